@@ -1,0 +1,31 @@
+#pragma once
+// Builds the particle set of a scene: the fluid lattice over the bed with hydrostatic density, and the
+// boundary particles of the chosen model along the end walls and the bed.
+#include <vector>
+
+#include "sphflume/eos.hpp"
+#include "sphflume/particles.hpp"
+#include "sphflume/scene.hpp"
+
+namespace sphflume {
+
+// Bed elevation tabulated at a fine uniform spacing: O(1) look-ups for the stability watch.
+struct BedTable {
+  double x0 = 0.0, step = 1.0;
+  std::vector<double> z;
+  explicit BedTable(const Tank& t = {}, double spacing = 0.01);
+  double at(double x) const;
+};
+
+struct Flume {
+  Particles particles;
+  // Repulsive model only: the inward wall normal of each boundary particle (empty otherwise).
+  std::vector<double> normal_x, normal_z;
+  double wall_spacing = 0.0;  // spacing of repulsive wall particles along the wall
+  TaitEos eos;
+};
+
+TaitEos scene_eos(const Scene& s);
+Flume build_flume(const Scene& s);
+
+}  // namespace sphflume

@@ -1,0 +1,54 @@
+#pragma once
+// Time stepping: the predictor-corrector of Monaghan (1989) as used in SPHysics, and the symplectic
+// position-Verlet scheme (Monaghan 2005; DualSPHysics form), each with the variable time step of
+// Monaghan & Kos (1999) or a fixed one. Both evaluate the rates twice per step.
+#include <memory>
+#include <vector>
+
+#include "sphflume/boundary_motion.hpp"
+#include "sphflume/flume.hpp"
+#include "sphflume/neighbour_grid.hpp"
+#include "sphflume/rates.hpp"
+#include "sphflume/scene.hpp"
+
+namespace sphflume {
+
+struct StepReport {
+  double dt = 0.0;       // the step just taken
+  bool resorted = false;
+};
+
+class Integrator {
+ public:
+  Integrator(const Scene& scene, Flume flume, std::unique_ptr<BoundaryMotion> paddle = nullptr);
+
+  // Advance one step; the state before it stays in the *0 arrays (the last good state).
+  StepReport step(double dt_max = 1e300);
+  double time() const { return t_; }
+  long steps() const { return steps_; }
+  const Particles& particles() const { return P_; }
+  Particles& particles() { return P_; }
+  const NeighbourGrid& grid() const { return grid_; }
+  // Restore the state saved at the start of the last step (for the last good snapshot).
+  void restore_step_start();
+  // The time step the scene's rule gives for the current rates.
+  double time_step_limit() const;
+
+ private:
+  void evaluate();
+  void move_boundaries(double t);
+  void clamp_boundary_density();
+
+  const Scene& scene_;
+  Particles P_;
+  std::vector<double> normal_x_, normal_z_;
+  std::vector<double> rest_x_, rest_z_;  // paddle rest positions (only with a paddle)
+  NeighbourGrid grid_;
+  RatesFn rates_ = nullptr;
+  RateParams prm_;
+  std::unique_ptr<BoundaryMotion> paddle_;
+  double t_ = 0.0, t_start_ = 0.0;
+  long steps_ = 0;
+};
+
+}  // namespace sphflume

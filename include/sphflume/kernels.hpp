@@ -1,0 +1,51 @@
+#pragma once
+// Smoothing kernels in 2D. Each kernel is a stateless type with inline W and dW/dr so the pair loop can be
+// specialised on it at compile time. q = r/h, support radius 2h for both.
+#include <cmath>
+#include <numbers>
+
+namespace sphflume {
+
+// Cubic spline, Monaghan & Lattanzio (1985), 2D normalisation 15/(7 pi h^2):
+// W = a (2/3 - q^2 + q^3/2) on [0,1), a (2-q)^3/6 on [1,2).
+struct CubicSpline {
+  static constexpr const char* name = "cubic_spline";
+  static constexpr double support = 2.0;  // in units of h
+  static double norm(double h) { return 15.0 / (7.0 * std::numbers::pi * h * h); }
+  static double W(double r, double h) {
+    const double q = r / h;
+    if (q < 1.0) return norm(h) * (2.0 / 3.0 - q * q + 0.5 * q * q * q);
+    if (q < 2.0) { const double t = 2.0 - q; return norm(h) * t * t * t / 6.0; }
+    return 0.0;
+  }
+  // dW/dr divided by r (so that grad_i W_ij = dWdr_over_r * r_ij); finite at r -> 0.
+  static double dWdr_over_r(double r, double h) {
+    const double q = r / h;
+    const double a = norm(h) / (h * h);
+    if (q < 1.0) return a * (-2.0 + 1.5 * q);
+    if (q < 2.0) { const double t = 2.0 - q; return -a * 0.5 * t * t / q; }
+    return 0.0;
+  }
+};
+
+// Wendland C2, Wendland (1995), 2D normalisation 7/(4 pi h^2): W = a (1 - q/2)^4 (2q + 1) on [0,2).
+struct WendlandC2 {
+  static constexpr const char* name = "wendland_c2";
+  static constexpr double support = 2.0;
+  static double norm(double h) { return 7.0 / (4.0 * std::numbers::pi * h * h); }
+  static double W(double r, double h) {
+    const double q = r / h;
+    if (q >= 2.0) return 0.0;
+    const double t = 1.0 - 0.5 * q;
+    return norm(h) * t * t * t * t * (2.0 * q + 1.0);
+  }
+  // dW/dr = a * (-5 q) (1 - q/2)^3 / h, divided by r = q h.
+  static double dWdr_over_r(double r, double h) {
+    const double q = r / h;
+    if (q >= 2.0) return 0.0;
+    const double t = 1.0 - 0.5 * q;
+    return -5.0 * norm(h) * t * t * t / (h * h);
+  }
+};
+
+}  // namespace sphflume

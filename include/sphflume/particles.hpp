@@ -1,0 +1,47 @@
+#pragma once
+// Particle storage: structure of arrays, kept in cell-sorted order by the neighbour grid.
+#include <cstdint>
+#include <cstddef>
+#include <vector>
+
+namespace sphflume {
+
+enum class Kind : std::uint8_t { fluid = 0, boundary = 1, paddle = 2 };
+
+struct Particles {
+  // state that evolves
+  std::vector<double> x, z, u, w, rho;
+  // step-start copies (predictor-corrector / symplectic), also the last good state for the stability watch
+  std::vector<double> x0, z0, u0, w0, rho0;
+  // rates of the last evaluation
+  std::vector<double> ax, az, drho, xu, xw;  // xu, xw: XSPH-corrected advection velocity
+  std::vector<double> p;                      // pressure of the last evaluation (EOS of rho)
+  std::vector<double> pr;                     // p / rho^2 of the last evaluation (pair-loop operand)
+  std::vector<float> max_mu;                  // max_j |mu_ij| for the viscous time-step limit
+  std::vector<Kind> kind;
+  std::vector<std::int32_t> id;
+  double mass = 0.0;  // one particle mass for all (rho0 dx^2)
+
+  std::size_t size() const { return x.size(); }
+  std::size_t count(Kind k) const {
+    std::size_t n = 0;
+    for (Kind q : kind) n += q == k;
+    return n;
+  }
+  void add(double xi, double zi, double rhoi, Kind k) {
+    x.push_back(xi); z.push_back(zi); u.push_back(0.0); w.push_back(0.0); rho.push_back(rhoi);
+    kind.push_back(k); id.push_back(static_cast<std::int32_t>(id.size()));
+  }
+  // Size the work arrays after the last add().
+  void finalise() {
+    const std::size_t n = size();
+    for (auto* v : {&x0, &z0, &u0, &w0, &rho0, &ax, &az, &drho, &xu, &xw, &p, &pr}) v->assign(n, 0.0);
+    max_mu.assign(n, 0.0f);
+  }
+  // Bytes held per particle (the memory figure of `check` and the benchmark).
+  double bytes_per_particle() const {
+    return static_cast<double>(17 * sizeof(double) + sizeof(float) + sizeof(Kind) + sizeof(std::int32_t));
+  }
+};
+
+}  // namespace sphflume

@@ -1,0 +1,33 @@
+#pragma once
+// The SPH rates of one evaluation: continuity, momentum (pressure, artificial viscosity, gravity, boundary
+// force), XSPH velocity, optional density diffusion, and the per-particle terms of the time-step limit.
+// The pair loop is specialised at compile time on kernel, boundary model and density diffusion; the
+// scene's choice picks one instantiation once, outside the particle loop.
+#include "sphflume/eos.hpp"
+#include "sphflume/neighbour_grid.hpp"
+#include "sphflume/particles.hpp"
+#include "sphflume/scene.hpp"
+
+namespace sphflume {
+
+struct RateParams {
+  double h = 0.0;
+  double alpha = 0.0;
+  double xsph_epsilon = 0.0;
+  double gravity = 9.81;
+  double delta = 0.0;      // density diffusion coefficient
+  TaitEos eos;
+  // repulsive boundary model
+  const double* normal_x = nullptr;
+  const double* normal_z = nullptr;
+  double wall_spacing = 0.0;
+  double wall_viscosity = 0.0;
+  double still_water_level = 0.0;  // z of the still-water surface, for eps(z) of Monaghan & Kos
+  double still_water_depth = 1.0;
+};
+
+using RatesFn = void (*)(Particles&, const NeighbourGrid&, const RateParams&);
+
+RatesFn select_rates(KernelKind k, BoundaryModelKind b, DiffusionKind d);
+
+}  // namespace sphflume

@@ -1,0 +1,78 @@
+#pragma once
+// A scene: plain structs in SI units, every value checked by the loader (scene_loader.hpp).
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sphflume {
+
+enum class KernelKind { cubic_spline, wendland_c2 };
+enum class BoundaryModelKind { dynamic, repulsive };
+enum class DiffusionKind { none, molteni_colagrossi_2009, fourtakas_2019 };
+enum class IntegratorKind { predictor_corrector, symplectic };
+
+struct BedPoint { double x, z; };
+
+struct Tank {
+  double length = 1.0;   // end walls at x = 0 and x = length
+  double height = 1.0;   // top of the walls, above z = 0
+  std::vector<BedPoint> bed;  // piecewise linear, x increasing, covering [0, length]
+  double bed_z(double x) const;  // bed elevation at x (constant extrapolation)
+};
+
+struct FluidBlock { double x_min, x_max, z_min, z_max; };
+
+struct Fluid {
+  std::optional<double> level;      // still-water level: fill the whole tank below it
+  std::vector<FluidBlock> blocks;   // or boxes (a dam-break column), above the bed
+  double rho0 = 1000.0;
+  double gravity = 9.81;
+};
+
+struct Numerics {
+  double dx = 0.02;
+  KernelKind kernel = KernelKind::cubic_spline;
+  double h = 0.0;             // resolved smoothing length
+  double gamma = 7.0;
+  double c0 = 0.0;            // resolved sound speed
+  double alpha = 0.01;
+  double xsph_epsilon = 0.5;
+  DiffusionKind diffusion = DiffusionKind::none;
+  double delta = 0.1;
+  BoundaryModelKind boundary = BoundaryModelKind::dynamic;
+  int boundary_layers = 2;
+  double wall_viscosity = 2e-4;  // repulsive model: kinematic viscosity of the wall friction [m^2/s]
+};
+
+struct TimeControl {
+  double end = 1.0;
+  IntegratorKind integrator = IntegratorKind::predictor_corrector;
+  double cfl = 0.2;
+  std::optional<double> fixed_dt;
+  double dt_min = 1e-7;   // stability floor
+};
+
+struct Output {
+  double interval = 0.1;
+  bool particles = true;
+};
+
+struct Stability {
+  double density_band = 0.3;  // allowed rho in [rho0 (1 - band), rho0 (1 + band)]
+};
+
+struct Scene {
+  std::string name;
+  std::string file;         // path it was read from
+  std::string file_hash;    // fnv1a64 of the file bytes, hex
+  Tank tank;
+  Fluid fluid;
+  Numerics numerics;
+  TimeControl time;
+  Output output;
+  Stability stability;
+  double max_depth() const;  // deepest fluid column at rest, for c0 and the Monaghan-Kos depth scale
+  double surface_level() const;  // highest still-water / block top
+};
+
+}  // namespace sphflume

@@ -1,0 +1,31 @@
+#pragma once
+// Reads a TOML scene into a Scene, checking every key: unknown keys, wrong types, missing required keys and
+// out-of-range values are SceneErrors naming file:line:column, the key, the value and what is allowed.
+// Physically suspect but legal choices are returned as warnings.
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sphflume/scene.hpp"
+
+namespace sphflume {
+
+struct SceneError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct LoadedScene {
+  Scene scene;
+  std::vector<std::string> warnings;
+};
+
+// overrides: "dotted.key=value" strings from --set; value is parsed as TOML (a bare word becomes a string).
+LoadedScene load_scene_file(const std::string& path, const std::vector<std::string>& overrides = {});
+// Same, from text (tests, and files already read); `name_for_errors` stands in for the file name.
+LoadedScene load_scene_text(const std::string& text, const std::string& name_for_errors,
+                            const std::vector<std::string>& overrides = {});
+
+// 64-bit FNV-1a of the bytes, as 16 hex digits: identifies the scene file in run.json.
+std::string fnv1a64_hex(const std::string& bytes);
+
+}  // namespace sphflume

@@ -1,0 +1,40 @@
+#pragma once
+// One run of a scene: build, time loop (step, stability watch, snapshots, progress), and the run.json
+// summary, the one place a run's figures are written.
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sphflume/integrator.hpp"
+#include "sphflume/scene.hpp"
+
+namespace sphflume {
+
+struct RunOptions {
+  std::string out_dir;          // empty: no files (tests)
+  int threads = 0;              // 0: OpenMP default
+  bool progress = true;         // progress lines on stderr
+  const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT) to stop cleanly after the current step
+  // Called after every step with the integrator (tests and in-run probes).
+  std::function<void(const Integrator&)> on_step;
+};
+
+struct RunResult {
+  std::string stability = "ok";   // "ok", "stopped by user", or the instability's cause
+  long steps = 0;
+  double simulated_time = 0.0;
+  double wall_seconds = 0.0;
+  double particle_steps_per_second = 0.0;
+  double dt_min = 0.0, dt_mean = 0.0, dt_max = 0.0;
+  std::size_t fluid = 0, boundary = 0;
+  int threads = 1;
+  int snapshots = 0;
+};
+
+RunResult run_scene(const Scene& scene, const RunOptions& opt);
+
+// Build type and version as written to run.json.
+std::string build_description();
+
+}  // namespace sphflume

@@ -1,0 +1,180 @@
+#include "sphflume/flume.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <unordered_map>
+#include <utility>
+
+namespace sphflume {
+
+BedTable::BedTable(const Tank& t, double spacing) : x0(-1.0), step(spacing) {
+  const double x1 = t.length + 1.0;
+  const std::size_t n = static_cast<std::size_t>(std::ceil((x1 - x0) / step)) + 2;
+  z.resize(n);
+  for (std::size_t i = 0; i < n; ++i) z[i] = t.bed.empty() ? 0.0 : t.bed_z(x0 + static_cast<double>(i) * step);
+}
+
+double BedTable::at(double x) const {
+  const double f = (x - x0) / step;
+  if (!(f > 0.0)) return z.front();
+  const std::size_t i = static_cast<std::size_t>(f);
+  if (i + 1 >= z.size()) return z.back();
+  const double a = f - static_cast<double>(i);
+  return z[i] + a * (z[i + 1] - z[i]);
+}
+
+TaitEos scene_eos(const Scene& s) { return TaitEos{s.fluid.rho0, s.numerics.c0, s.numerics.gamma}; }
+
+namespace {
+
+// The still-water surface above x used for hydrostatic initial densities (the level, or the top of any
+// block within a kernel support of x).
+double local_surface(const Scene& s, double x, double reach) {
+  double top = s.fluid.level.value_or(-1e300);
+  for (const auto& b : s.fluid.blocks)
+    if (x >= b.x_min - reach && x <= b.x_max + reach) top = std::max(top, b.z_max);
+  return top;
+}
+
+double hydrostatic_density(const Scene& s, const TaitEos& eos, double surface, double z) {
+  if (z >= surface) return s.fluid.rho0;
+  return tait_density(eos, s.fluid.rho0 * s.fluid.gravity * (surface - z));
+}
+
+void add_fluid(const Scene& s, const TaitEos& eos, Particles& p) {
+  const double dx = s.numerics.dx, tol = 1e-9 * dx;
+  const int ni = static_cast<int>(std::floor(s.tank.length / dx + 1e-9));
+  double zlo = 1e300;
+  for (const auto& b : s.tank.bed) zlo = std::min(zlo, b.z);
+  const int j0 = static_cast<int>(std::floor(zlo / dx)) - 1;
+  const int j1 = static_cast<int>(std::ceil(s.tank.height / dx)) + 1;
+  for (int i = 0; i < ni; ++i) {
+    const double x = (i + 0.5) * dx;
+    const double bed = s.tank.bed_z(x);
+    for (int j = j0; j <= j1; ++j) {
+      const double z = (j + 0.5) * dx;
+      if (z - 0.5 * dx < bed - tol || z + 0.5 * dx > s.tank.height + tol) continue;
+      double surface = -1e300;
+      if (s.fluid.level && z + 0.5 * dx <= *s.fluid.level + tol) surface = *s.fluid.level;
+      for (const auto& b : s.fluid.blocks)
+        if (x - 0.5 * dx >= b.x_min - tol && x + 0.5 * dx <= b.x_max + tol && z - 0.5 * dx >= b.z_min - tol &&
+            z + 0.5 * dx <= b.z_max + tol)
+          surface = std::max(surface, b.z_max);
+      if (surface == -1e300) continue;
+      p.add(x, z, hydrostatic_density(s, eos, surface, z), Kind::fluid);
+    }
+  }
+}
+
+// The tank outline as one polyline walked with the fluid on its left: down the left wall, along the bed,
+// up the right wall. Each segment is (a, b).
+std::vector<std::pair<BedPoint, BedPoint>> tank_outline(const Tank& t) {
+  std::vector<BedPoint> pts;
+  pts.push_back({0.0, t.height});
+  pts.push_back({0.0, t.bed_z(0.0)});
+  for (const auto& b : t.bed)
+    if (b.x > 0.0 && b.x < t.length) pts.push_back(b);
+  pts.push_back({t.length, t.bed_z(t.length)});
+  pts.push_back({t.length, t.height});
+  std::vector<std::pair<BedPoint, BedPoint>> segs;
+  for (std::size_t k = 1; k < pts.size(); ++k)
+    if (std::hypot(pts[k].x - pts[k - 1].x, pts[k].z - pts[k - 1].z) > 1e-12) segs.push_back({pts[k - 1], pts[k]});
+  return segs;
+}
+
+// Spatial hash that refuses a point closer than `min_dist` to one already accepted.
+class PointSet {
+ public:
+  explicit PointSet(double min_dist) : d_(min_dist) {}
+  bool insert(double x, double z) {
+    const long cx = static_cast<long>(std::floor(x / d_)), cz = static_cast<long>(std::floor(z / d_));
+    for (long a = cx - 1; a <= cx + 1; ++a)
+      for (long b = cz - 1; b <= cz + 1; ++b) {
+        auto it = cells_.find(key(a, b));
+        if (it == cells_.end()) continue;
+        for (const auto& q : it->second)
+          if ((q.first - x) * (q.first - x) + (q.second - z) * (q.second - z) < d_ * d_) return false;
+      }
+    cells_[key(cx, cz)].push_back({x, z});
+    return true;
+  }
+
+ private:
+  static long long key(long a, long b) { return (static_cast<long long>(a) << 32) ^ (b & 0xffffffffLL); }
+  double d_;
+  std::unordered_map<long long, std::vector<std::pair<double, double>>> cells_;
+};
+
+// Dynamic boundary particles (Dalrymple & Knio 2000): `layers` rows behind each wall segment, row k at
+// (k+1) dx/2 from the wall surface, rows staggered by dx/2 along the wall. Segments are extended past
+// their ends so convex corners fill; points that would sit inside the fluid region are dropped.
+void add_dynamic_boundary(const Scene& s, const TaitEos& eos, Particles& p) {
+  const double dx = s.numerics.dx;
+  const int layers = s.numerics.boundary_layers;
+  const double ext = (layers + 1) * 0.5 * dx;
+  PointSet seen(0.45 * dx);
+  const double reach = 2.0 * s.numerics.h;
+  for (int k = 0; k < layers; ++k) {
+    const double off = (k + 1) * 0.5 * dx;
+    const double shift = (k % 2) * 0.5 * dx;
+    for (const auto& [a, b] : tank_outline(s.tank)) {
+      const double L = std::hypot(b.x - a.x, b.z - a.z);
+      const double tx = (b.x - a.x) / L, tz = (b.z - a.z) / L;
+      const double nx = tz, nz = -tx;  // outward (away from the fluid, which is on the left)
+      const int m0 = static_cast<int>(std::floor((-ext - shift) / dx));
+      const int m1 = static_cast<int>(std::ceil((L + ext - shift) / dx));
+      for (int m = m0; m <= m1; ++m) {
+        const double sp = (m + 0.5) * dx + shift;
+        if (sp < -ext || sp > L + ext) continue;
+        const double x = a.x + sp * tx + off * nx, z = a.z + sp * tz + off * nz;
+        if (z > s.tank.height + 1e-9) continue;
+        const bool inside_x = x > 0.0 && x < s.tank.length;
+        if (inside_x && z > s.tank.bed_z(x) - 0.2 * dx) continue;  // would sit in the fluid region
+        if (!seen.insert(x, z)) continue;
+        p.add(x, z, hydrostatic_density(s, eos, local_surface(s, x, reach), z), Kind::boundary);
+      }
+    }
+  }
+}
+
+// Repulsive boundary particles (Monaghan & Kos 1999): one row on the wall surface at spacing db, each with
+// its inward normal.
+void add_repulsive_boundary(const Scene& s, Flume& f) {
+  const double db = 0.5 * s.numerics.dx;
+  f.wall_spacing = db;
+  PointSet seen(0.45 * db);
+  for (const auto& [a, b] : tank_outline(s.tank)) {
+    const double L = std::hypot(b.x - a.x, b.z - a.z);
+    const double tx = (b.x - a.x) / L, tz = (b.z - a.z) / L;
+    const int n = std::max(1, static_cast<int>(std::round(L / db)));
+    const double step = L / n;
+    for (int m = 0; m <= n; ++m) {
+      const double x = a.x + m * step * tx, z = a.z + m * step * tz;
+      if (!seen.insert(x, z)) continue;
+      f.particles.add(x, z, s.fluid.rho0, Kind::boundary);
+      f.normal_x.push_back(-tz);  // inward: the fluid is on the left of the walk
+      f.normal_z.push_back(tx);
+    }
+  }
+}
+
+}  // namespace
+
+Flume build_flume(const Scene& s) {
+  Flume f;
+  f.eos = scene_eos(s);
+  add_fluid(s, f.eos, f.particles);
+  if (s.numerics.boundary == BoundaryModelKind::dynamic) {
+    add_dynamic_boundary(s, f.eos, f.particles);
+  } else {
+    f.normal_x.assign(f.particles.size(), 0.0);
+    f.normal_z.assign(f.particles.size(), 0.0);
+    add_repulsive_boundary(s, f);
+  }
+  f.particles.mass = s.fluid.rho0 * s.numerics.dx * s.numerics.dx;
+  f.particles.finalise();
+  return f;
+}
+
+}  // namespace sphflume

@@ -1,0 +1,155 @@
+#include "sphflume/integrator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "sphflume/timestep.hpp"
+
+namespace sphflume {
+
+Integrator::Integrator(const Scene& scene, Flume flume, std::unique_ptr<BoundaryMotion> paddle)
+    : scene_(scene), P_(std::move(flume.particles)), normal_x_(std::move(flume.normal_x)),
+      normal_z_(std::move(flume.normal_z)), paddle_(std::move(paddle)) {
+  const Numerics& nm = scene.numerics;
+  const double margin = (nm.boundary_layers + 2) * nm.dx + 2.0 * nm.h;
+  double zlo = 0.0;
+  for (const auto& b : scene.tank.bed) zlo = std::min(zlo, b.z);
+  grid_ = NeighbourGrid(-margin, scene.tank.length + margin, zlo - margin, scene.tank.height + margin,
+                        2.0 * nm.h);
+  rates_ = select_rates(nm.kernel, nm.boundary, nm.diffusion);
+  prm_.h = nm.h;
+  prm_.alpha = nm.alpha;
+  prm_.xsph_epsilon = nm.xsph_epsilon;
+  prm_.gravity = scene.fluid.gravity;
+  prm_.delta = nm.diffusion == DiffusionKind::none ? 0.0 : nm.delta;
+  prm_.eos = flume.eos;
+  prm_.wall_spacing = flume.wall_spacing;
+  prm_.wall_viscosity = nm.wall_viscosity;
+  prm_.still_water_level = scene.surface_level();
+  prm_.still_water_depth = std::max(scene.max_depth(), nm.dx);
+  if (paddle_) {
+    rest_x_ = P_.x;
+    rest_z_ = P_.z;
+  }
+}
+
+void Integrator::move_boundaries(double t) {
+  if (!paddle_) return;
+  const MotionState s = paddle_->advance_to(t);
+  for (std::size_t i = 0; i < P_.size(); ++i)
+    if (P_.kind[i] == Kind::paddle) {
+      P_.x[i] = rest_x_[i] + s.x;
+      P_.z[i] = rest_z_[i] + s.z;
+      P_.u[i] = s.u;
+      P_.w[i] = s.w;
+    }
+}
+
+// Dynamic boundary densities are kept at or above rho0 so that a wall never pulls fluid towards it
+// (the same guard DualSPHysics applies to its boundary particles).
+void Integrator::clamp_boundary_density() {
+  const double rho0 = scene_.fluid.rho0;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < P_.size(); ++i)
+    if (P_.kind[i] != Kind::fluid && P_.rho[i] < rho0) P_.rho[i] = rho0;
+}
+
+void Integrator::evaluate() {
+  prm_.normal_x = normal_x_.empty() ? nullptr : normal_x_.data();
+  prm_.normal_z = normal_z_.empty() ? nullptr : normal_z_.data();
+  rates_(P_, grid_, prm_);
+}
+
+double Integrator::time_step_limit() const {
+  if (scene_.time.fixed_dt) return *scene_.time.fixed_dt;
+  const double h = scene_.numerics.h;
+  double dtf = std::numeric_limits<double>::infinity(), dtcv = dtf;
+  const TaitEos eos = prm_.eos;
+#pragma omp parallel for reduction(min : dtf, dtcv) schedule(static)
+  for (std::size_t i = 0; i < P_.size(); ++i) {
+    if (P_.kind[i] == Kind::fluid)
+      dtf = std::min(dtf, dt_force(h, std::hypot(P_.ax[i], P_.az[i])));
+    if (P_.kind[i] == Kind::fluid || scene_.numerics.boundary == BoundaryModelKind::dynamic)
+      dtcv = std::min(dtcv, dt_courant_viscous(h, tait_sound_speed(eos, P_.rho[i]), P_.max_mu[i]));
+  }
+  return monaghan_kos_dt(scene_.time.cfl, dtf, dtcv);
+}
+
+void Integrator::restore_step_start() {
+  P_.x = P_.x0; P_.z = P_.z0; P_.u = P_.u0; P_.w = P_.w0; P_.rho = P_.rho0;
+  t_ = t_start_;
+}
+
+StepReport Integrator::step(double dt_max) {
+  StepReport rep;
+  std::vector<std::vector<double>*> extra;
+  if (!normal_x_.empty()) { extra.push_back(&normal_x_); extra.push_back(&normal_z_); }
+  if (!rest_x_.empty()) { extra.push_back(&rest_x_); extra.push_back(&rest_z_); }
+  rep.resorted = grid_.sort(P_, extra);
+  evaluate();
+  const double dt = std::min(time_step_limit(), dt_max);
+  rep.dt = dt;
+  t_start_ = t_;
+  P_.x0 = P_.x; P_.z0 = P_.z; P_.u0 = P_.u; P_.w0 = P_.w; P_.rho0 = P_.rho;
+  const bool dynamic = scene_.numerics.boundary == BoundaryModelKind::dynamic;
+  const std::size_t n = P_.size();
+  const double half = 0.5 * dt;
+
+  // predictor: half step with the rates at t
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P_.kind[i] == Kind::fluid) {
+      P_.x[i] = P_.x0[i] + half * P_.xu[i];
+      P_.z[i] = P_.z0[i] + half * P_.xw[i];
+      P_.u[i] = P_.u0[i] + half * P_.ax[i];
+      P_.w[i] = P_.w0[i] + half * P_.az[i];
+      P_.rho[i] = P_.rho0[i] + half * P_.drho[i];
+    } else if (dynamic) {
+      P_.rho[i] = P_.rho0[i] + half * P_.drho[i];
+    }
+  }
+  if (dynamic) clamp_boundary_density();
+  move_boundaries(t_ + half);
+  evaluate();
+
+  if (scene_.time.integrator == IntegratorKind::predictor_corrector) {
+    // corrector and extrapolation phi^{n+1} = 2 phi^{n+1/2} - phi^n, i.e. phi^n + dt * rate(n+1/2)
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (P_.kind[i] == Kind::fluid) {
+        P_.x[i] = P_.x0[i] + dt * P_.xu[i];
+        P_.z[i] = P_.z0[i] + dt * P_.xw[i];
+        P_.u[i] = P_.u0[i] + dt * P_.ax[i];
+        P_.w[i] = P_.w0[i] + dt * P_.az[i];
+        P_.rho[i] = P_.rho0[i] + dt * P_.drho[i];
+      } else if (dynamic) {
+        P_.rho[i] = P_.rho0[i] + dt * P_.drho[i];
+      }
+    }
+  } else {
+    // symplectic corrector: kick with the half-step forces, drift the second half with the new velocity
+    // (plus the XSPH correction of the half step); density by the exact solution of d rho/dt = -rho div u.
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (P_.kind[i] == Kind::fluid || dynamic) {
+        const double eps = -P_.drho[i] / P_.rho[i] * dt;
+        P_.rho[i] = P_.rho0[i] * (2.0 - eps) / (2.0 + eps);
+      }
+      if (P_.kind[i] == Kind::fluid) {
+        const double un = P_.u0[i] + dt * P_.ax[i], wn = P_.w0[i] + dt * P_.az[i];
+        P_.x[i] += half * (un + P_.xu[i] - P_.u[i]);
+        P_.z[i] += half * (wn + P_.xw[i] - P_.w[i]);
+        P_.u[i] = un;
+        P_.w[i] = wn;
+      }
+    }
+  }
+  if (dynamic) clamp_boundary_density();
+  t_ += dt;
+  move_boundaries(t_);
+  ++steps_;
+  return rep;
+}
+
+}  // namespace sphflume

@@ -1,0 +1,115 @@
+#include "sphflume/particle_writer.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <numeric>
+#include <stdexcept>
+
+#include <hdf5.h>
+
+namespace sphflume {
+
+ParticleWriter::ParticleWriter(const std::string& dir)
+    : dir_(dir), h5_path_(dir + "/particles.h5"), xdmf_path_(dir + "/particles.xdmf") {
+  file_ = H5Fcreate(h5_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file_ < 0) throw std::runtime_error(h5_path_ + ": cannot create the HDF5 file");
+}
+
+ParticleWriter::~ParticleWriter() {
+  if (file_ >= 0) H5Fclose(file_);
+}
+
+namespace {
+std::string group_name(int k) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "/snapshot_%06d", k);
+  return buf;
+}
+
+template <class T>
+void write_dataset(hid_t group, const char* name, hid_t type, const std::vector<T>& data, hsize_t cols = 1) {
+  hsize_t dims[2] = {data.size() / cols, cols};
+  hid_t space = H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr);
+  hid_t ds = H5Dcreate2(group, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (ds < 0) throw std::runtime_error(std::string("HDF5: cannot create dataset ") + name);
+  H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
+  H5Dclose(ds);
+  H5Sclose(space);
+}
+}  // namespace
+
+void ParticleWriter::write(const Particles& p, const TaitEos& eos, double t) {
+  const std::size_t n = p.size();
+  std::vector<std::size_t> at(n);  // at[id] = storage index
+  for (std::size_t i = 0; i < n; ++i) at[static_cast<std::size_t>(p.id[i])] = i;
+  auto gather = [&](const std::vector<double>& v) {
+    std::vector<double> out(n);
+    for (std::size_t k = 0; k < n; ++k) out[k] = v[at[k]];
+    return out;
+  };
+  std::vector<double> pressure(n), position(3 * n);
+  std::vector<std::int32_t> ids(n);
+  std::vector<std::uint8_t> kinds(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = at[k];
+    pressure[k] = tait_pressure(eos, p.rho[i]);
+    position[3 * k] = p.x[i];
+    position[3 * k + 1] = 0.0;
+    position[3 * k + 2] = p.z[i];
+    ids[k] = p.id[i];
+    kinds[k] = static_cast<std::uint8_t>(p.kind[i]);
+  }
+  const int k = static_cast<int>(times_.size());
+  hid_t g = H5Gcreate2(file_, group_name(k).c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (g < 0) throw std::runtime_error(h5_path_ + ": cannot create group " + group_name(k));
+  hid_t aspace = H5Screate(H5S_SCALAR);
+  hid_t attr = H5Acreate2(g, "time", H5T_NATIVE_DOUBLE, aspace, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(attr, H5T_NATIVE_DOUBLE, &t);
+  H5Aclose(attr);
+  H5Sclose(aspace);
+  write_dataset(g, "x", H5T_NATIVE_DOUBLE, gather(p.x));
+  write_dataset(g, "z", H5T_NATIVE_DOUBLE, gather(p.z));
+  write_dataset(g, "u", H5T_NATIVE_DOUBLE, gather(p.u));
+  write_dataset(g, "w", H5T_NATIVE_DOUBLE, gather(p.w));
+  write_dataset(g, "rho", H5T_NATIVE_DOUBLE, gather(p.rho));
+  write_dataset(g, "p", H5T_NATIVE_DOUBLE, pressure);
+  write_dataset(g, "kind", H5T_NATIVE_UINT8, kinds);
+  write_dataset(g, "id", H5T_NATIVE_INT32, ids);
+  write_dataset(g, "position", H5T_NATIVE_DOUBLE, position, 3);
+  H5Gclose(g);
+  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  times_.push_back(t);
+  counts_.push_back(n);
+  write_xdmf();
+}
+
+void ParticleWriter::write_xdmf() const {
+  std::ofstream x(xdmf_path_ + ".tmp");
+  x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
+    << "<Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (std::size_t k = 0; k < times_.size(); ++k) {
+    const std::string g = group_name(static_cast<int>(k));
+    const std::size_t n = counts_[k];
+    x << " <Grid Name=\"t" << k << "\" GridType=\"Uniform\">\n  <Time Value=\"" << times_[k] << "\"/>\n"
+      << "  <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n"
+      << "  <Geometry GeometryType=\"XYZ\"><DataItem Dimensions=\"" << n << " 3\" NumberType=\"Float\" Precision=\"8\" "
+      << "Format=\"HDF\">particles.h5:" << g << "/position</DataItem></Geometry>\n";
+    auto attr = [&](const char* name, const char* type, int prec) {
+      x << "  <Attribute Name=\"" << name << "\" AttributeType=\"Scalar\" Center=\"Node\"><DataItem Dimensions=\"" << n
+        << "\" NumberType=\"" << type << "\" Precision=\"" << prec << "\" Format=\"HDF\">particles.h5:" << g << "/"
+        << name << "</DataItem></Attribute>\n";
+    };
+    attr("u", "Float", 8);
+    attr("w", "Float", 8);
+    attr("rho", "Float", 8);
+    attr("p", "Float", 8);
+    attr("kind", "UChar", 1);
+    attr("id", "Int", 4);
+    x << " </Grid>\n";
+  }
+  x << "</Grid>\n</Domain>\n</Xdmf>\n";
+  x.close();
+  std::rename((xdmf_path_ + ".tmp").c_str(), xdmf_path_.c_str());
+}
+
+}  // namespace sphflume

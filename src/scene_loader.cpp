@@ -1,0 +1,458 @@
+// Scene loading: a small schema reader over toml++ that records which keys it read, so that anything left
+// over is an unknown key, and that every message names file:line:column, key, value and what is allowed.
+#include "sphflume/scene_loader.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "sphflume/eos.hpp"
+
+namespace sphflume {
+namespace {
+
+std::string fmt_num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string node_text(const toml::node& n) {
+  std::ostringstream s;
+  if (auto* str = n.as_string()) s << '"' << str->get() << '"';
+  else if (n.is_table()) s << "(table)";
+  else if (n.is_array()) s << "(array)";
+  else n.visit([&](auto&& v) { s << v; });
+  return s.str();
+}
+
+std::string type_name(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::string: return "string";
+    case toml::node_type::integer: return "integer";
+    case toml::node_type::floating_point: return "float";
+    case toml::node_type::boolean: return "boolean";
+    case toml::node_type::table: return "table";
+    case toml::node_type::array: return "array";
+    default: return "value";
+  }
+}
+
+struct Range {
+  double lo = -INFINITY, hi = INFINITY;
+  bool lo_open = false, hi_open = false;
+  bool contains(double v) const {
+    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+  }
+  std::string text() const {
+    if (std::isinf(hi)) return std::string(lo_open ? "> " : ">= ") + fmt_num(lo);
+    if (std::isinf(lo)) return std::string(hi_open ? "< " : "<= ") + fmt_num(hi);
+    return std::string(lo_open ? "(" : "[") + fmt_num(lo) + ", " + fmt_num(hi) + (hi_open ? ")" : "]");
+  }
+};
+Range positive() { return {0.0, INFINITY, true, false}; }
+Range non_negative() { return {0.0, INFINITY, false, false}; }
+Range closed(double a, double b) { return {a, b, false, false}; }
+Range open_closed(double a, double b) { return {a, b, true, false}; }
+
+// Reads one scene; every read key is recorded (with the keys its table allows) for the unknown-key pass.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  std::string where(const toml::node* n) const {
+    if (n && n->source().begin.line > 0)
+      return file_ + ":" + std::to_string(n->source().begin.line) + ":" + std::to_string(n->source().begin.column);
+    return file_ + " (--set)";
+  }
+  [[noreturn]] void fail(const toml::node* n, const std::string& key, const std::string& msg) const {
+    throw SceneError(where(n) + ": key '" + key + "' " + msg);
+  }
+
+  // Look up `key` in table `t` (whose dotted path is `prefix`), marking it known and read.
+  const toml::node* get(const toml::table& t, const std::string& prefix, const std::string& key) {
+    const std::string path = join(prefix, key);
+    known_[prefix].insert(key);
+    read_.insert(path);
+    return t.get(key);
+  }
+
+  double number(const toml::table& t, const std::string& prefix, const std::string& key, Range r,
+                std::optional<double> def) {
+    const toml::node* n = get(t, prefix, key);
+    const std::string path = join(prefix, key);
+    if (!n) {
+      if (!def) fail(&t, path, "is missing: a number " + r.text() + " is required");
+      return *def;
+    }
+    if (!n->is_number()) fail(n, path, "= " + node_text(*n) + " (" + type_name(*n) + "): expected a number " + r.text());
+    const double v = n->value<double>().value();
+    if (!std::isfinite(v) || !r.contains(v)) fail(n, path, "= " + node_text(*n) + ": allowed " + r.text());
+    return v;
+  }
+  std::optional<double> optional_number(const toml::table& t, const std::string& prefix, const std::string& key,
+                                        Range r) {
+    if (!t.contains(key)) { get(t, prefix, key); return std::nullopt; }
+    return number(t, prefix, key, r, std::nullopt);
+  }
+  int integer(const toml::table& t, const std::string& prefix, const std::string& key, int lo, int hi, int def) {
+    const toml::node* n = get(t, prefix, key);
+    const std::string path = join(prefix, key);
+    const std::string allowed = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    if (!n) return def;
+    if (!n->is_integer()) fail(n, path, "= " + node_text(*n) + " (" + type_name(*n) + "): expected " + allowed);
+    const auto v = n->value<std::int64_t>().value();
+    if (v < lo || v > hi) fail(n, path, "= " + node_text(*n) + ": allowed " + allowed);
+    return static_cast<int>(v);
+  }
+  bool boolean(const toml::table& t, const std::string& prefix, const std::string& key, bool def) {
+    const toml::node* n = get(t, prefix, key);
+    if (!n) return def;
+    if (!n->is_boolean())
+      fail(n, join(prefix, key), "= " + node_text(*n) + " (" + type_name(*n) + "): expected true or false");
+    return n->value<bool>().value();
+  }
+  std::string string(const toml::table& t, const std::string& prefix, const std::string& key,
+                     std::optional<std::string> def) {
+    const toml::node* n = get(t, prefix, key);
+    const std::string path = join(prefix, key);
+    if (!n) {
+      if (!def) fail(&t, path, "is missing: a string is required");
+      return *def;
+    }
+    if (!n->is_string()) fail(n, path, "= " + node_text(*n) + " (" + type_name(*n) + "): expected a string");
+    return n->value<std::string>().value();
+  }
+  // A string from a fixed set of choices, mapped to an enum.
+  template <class E>
+  E choice(const toml::table& t, const std::string& prefix, const std::string& key,
+           const std::vector<std::pair<std::string, E>>& options, std::optional<E> def) {
+    const toml::node* n = get(t, prefix, key);
+    const std::string path = join(prefix, key);
+    std::string allowed;
+    for (const auto& [name, value] : options) allowed += (allowed.empty() ? "\"" : ", \"") + name + "\"";
+    if (!n) {
+      if (!def) fail(&t, path, "is missing: one of " + allowed + " is required");
+      return *def;
+    }
+    if (n->is_string())
+      for (const auto& [name, value] : options)
+        if (n->value<std::string>().value() == name) return value;
+    fail(n, path, "= " + node_text(*n) + ": allowed " + allowed);
+  }
+  // A sub-table (created empty when absent, so its defaults apply).
+  const toml::table& table(const toml::table& t, const std::string& prefix, const std::string& key) {
+    const toml::node* n = get(t, prefix, key);
+    if (!n) return empty_;
+    if (!n->is_table()) fail(n, join(prefix, key), "= " + node_text(*n) + ": expected a table [" + join(prefix, key) + "]");
+    return *n->as_table();
+  }
+  bool has(const toml::table& t, const std::string& key) const { return t.contains(key); }
+  void mark_read(const std::string& path) { read_.insert(path); }
+
+  // Every key present but never read is an error, listing what its table allows.
+  void reject_unknown(const toml::table& t, const std::string& prefix) const {
+    for (auto&& [k, v] : t) {
+      const std::string key(k.str());
+      const std::string path = join(prefix, key);
+      if (!read_.count(path)) {
+        std::string allowed;
+        auto it = known_.find(prefix);
+        if (it != known_.end())
+          for (const auto& a : it->second) allowed += (allowed.empty() ? "" : ", ") + a;
+        throw SceneError(where(&v) + ": unknown key '" + path + "'" +
+                         (allowed.empty() ? std::string(" (this table takes no keys)")
+                                          : "; allowed " + (prefix.empty() ? std::string("at top level") : "in [" + prefix + "]") + ": " + allowed));
+      }
+      if (auto* sub = v.as_table()) reject_unknown(*sub, path);
+      if (auto* arr = v.as_array())
+        for (std::size_t i = 0; i < arr->size(); ++i)
+          if (auto* st = arr->get(i)->as_table()) reject_unknown(*st, path + "[" + std::to_string(i) + "]");
+    }
+  }
+  const std::string& file() const { return file_; }
+
+ private:
+  static std::string join(const std::string& a, const std::string& b) { return a.empty() ? b : a + "." + b; }
+  std::string file_;
+  std::map<std::string, std::set<std::string>> known_;
+  std::set<std::string> read_;
+  toml::table empty_;
+};
+
+// --set a.b[0].c=value : navigate (creating tables) and assign the TOML-parsed value.
+void apply_override(toml::table& root, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw SceneError("--set '" + assignment + "': expected key.path=value");
+  const std::string path = assignment.substr(0, eq);
+  const std::string value = assignment.substr(eq + 1);
+  std::vector<std::string> parts;
+  std::stringstream ss(path);
+  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+  toml::table* t = &root;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    std::string name = parts[i];
+    std::optional<std::size_t> index;
+    if (auto b = name.find('['); b != std::string::npos) {
+      index = std::stoul(name.substr(b + 1));
+      name = name.substr(0, b);
+    }
+    toml::node* n = t->get(name);
+    if (!n) { t->insert(name, toml::table{}); n = t->get(name); }
+    if (index) {
+      auto* arr = n->as_array();
+      if (!arr || *index >= arr->size() || !arr->get(*index)->is_table())
+        throw SceneError("--set '" + assignment + "': no table " + parts[i] + " in the scene");
+      t = arr->get(*index)->as_table();
+    } else {
+      if (!n->is_table()) throw SceneError("--set '" + assignment + "': '" + name + "' is not a table");
+      t = n->as_table();
+    }
+  }
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    parsed = toml::table{{"v", value}};  // a bare word is a string
+  }
+  // Strip source positions: an override has none, and errors then say "(--set)".
+  toml::node& v = *parsed.get("v");
+  if (v.is_number() || v.is_string() || v.is_boolean()) {
+    toml::table fresh;
+    v.visit([&](auto&& val) {
+      using T = std::decay_t<decltype(val)>;
+      if constexpr (toml::is_value<T>) fresh.insert("v", val.get());
+    });
+    t->insert_or_assign(parts.back(), *fresh.get("v"));
+  } else {
+    t->insert_or_assign(parts.back(), v);
+  }
+}
+
+std::vector<BedPoint> read_bed_file(const std::string& path, const std::string& shown) {
+  std::ifstream in(path);
+  if (!in) throw SceneError(shown + ": cannot open the bed file");
+  std::vector<BedPoint> bed;
+  std::string line;
+  for (int lineno = 1; std::getline(in, line); ++lineno) {
+    if (auto c = line.find('#'); c != std::string::npos) line.resize(c);
+    for (char& ch : line) if (ch == ',' || ch == ';' || ch == '\t') ch = ' ';
+    std::istringstream ls(line);
+    double x, zz;
+    if (!(ls >> x)) continue;  // blank or header
+    if (!(ls >> zz) || !std::isfinite(x) || !std::isfinite(zz))
+      throw SceneError(shown + ":" + std::to_string(lineno) + ": expected two numbers 'x, z' per line, got '" + line + "'");
+    bed.push_back({x, zz});
+  }
+  return bed;
+}
+
+void read_tank(Reader& r, const toml::table& root, Scene& s, const std::filesystem::path& scene_dir) {
+  const toml::table& t = r.table(root, "", "tank");
+  if (!r.has(root, "tank")) r.fail(&root, "tank", "is missing: a table [tank] with length, height and bed is required");
+  s.tank.length = r.number(t, "tank", "length", positive(), std::nullopt);
+  s.tank.height = r.number(t, "tank", "height", positive(), std::nullopt);
+  const toml::node* bed = r.get(t, "tank", "bed");
+  const toml::node* bed_file = r.get(t, "tank", "bed_file");
+  if (bed && bed_file) r.fail(bed_file, "tank.bed_file", "conflicts with tank.bed: give one of them");
+  const toml::node* where = bed ? bed : bed_file;
+  if (bed) {
+    const auto* arr = bed->as_array();
+    if (!arr) r.fail(bed, "tank.bed", "= " + node_text(*bed) + ": expected an array of [x, z] pairs");
+    for (std::size_t i = 0; i < arr->size(); ++i) {
+      const auto* pt = arr->get(i)->as_array();
+      if (!pt || pt->size() != 2 || !pt->get(0)->is_number() || !pt->get(1)->is_number())
+        r.fail(arr->get(i), "tank.bed[" + std::to_string(i) + "]", "= " + node_text(*arr->get(i)) + ": expected [x, z] (two numbers)");
+      s.tank.bed.push_back({pt->get(0)->value<double>().value(), pt->get(1)->value<double>().value()});
+    }
+  } else if (bed_file) {
+    if (!bed_file->is_string()) r.fail(bed_file, "tank.bed_file", "= " + node_text(*bed_file) + ": expected a file name");
+    const std::string name = bed_file->value<std::string>().value();
+    const auto full = std::filesystem::path(name).is_absolute() ? std::filesystem::path(name) : scene_dir / name;
+    s.tank.bed = read_bed_file(full.string(), full.string());
+  } else {
+    s.tank.bed = {{0.0, 0.0}, {s.tank.length, 0.0}};  // flat bed at z = 0
+  }
+  const std::string key = bed ? "tank.bed" : "tank.bed_file";
+  if (s.tank.bed.size() < 2) r.fail(where, key, "has " + std::to_string(s.tank.bed.size()) + " point(s): at least 2 are required");
+  for (std::size_t i = 1; i < s.tank.bed.size(); ++i)
+    if (!(s.tank.bed[i].x > s.tank.bed[i - 1].x))
+      r.fail(where, key, "point " + std::to_string(i) + " has x = " + fmt_num(s.tank.bed[i].x) +
+                             ": x must increase strictly (previous x = " + fmt_num(s.tank.bed[i - 1].x) + ")");
+  if (s.tank.bed.front().x > 0.0 || s.tank.bed.back().x < s.tank.length)
+    r.fail(where, key, "spans x in [" + fmt_num(s.tank.bed.front().x) + ", " + fmt_num(s.tank.bed.back().x) +
+                           "]: it must cover the tank, [0, " + fmt_num(s.tank.length) + "]");
+  for (const auto& p : s.tank.bed)
+    if (p.z < -s.tank.height || p.z >= s.tank.height)
+      r.fail(where, key, "has z = " + fmt_num(p.z) + " at x = " + fmt_num(p.x) + ": allowed below tank.height = " + fmt_num(s.tank.height));
+}
+
+void read_fluid(Reader& r, const toml::table& root, Scene& s) {
+  if (!r.has(root, "fluid")) r.fail(&root, "fluid", "is missing: a table [fluid] with a level or [[fluid.block]] is required");
+  const toml::table& f = r.table(root, "", "fluid");
+  s.fluid.rho0 = r.number(f, "fluid", "rho0", positive(), 1000.0);
+  s.fluid.gravity = r.number(f, "fluid", "gravity", non_negative(), 9.81);
+  s.fluid.level = r.optional_number(f, "fluid", "level", open_closed(-s.tank.height, s.tank.height));
+  if (const toml::node* blocks = r.get(f, "fluid", "block")) {
+    const auto* arr = blocks->as_array();
+    if (!arr || !arr->is_array_of_tables()) r.fail(blocks, "fluid.block", "must be written as [[fluid.block]] tables");
+    for (std::size_t i = 0; i < arr->size(); ++i) {
+      const toml::table& b = *arr->get(i)->as_table();
+      const std::string p = "fluid.block[" + std::to_string(i) + "]";
+      FluidBlock fb{};
+      fb.x_min = r.number(b, p, "x_min", closed(0.0, s.tank.length), 0.0);
+      fb.x_max = r.number(b, p, "x_max", closed(0.0, s.tank.length), s.tank.length);
+      fb.z_min = r.number(b, p, "z_min", closed(-s.tank.height, s.tank.height), -s.tank.height);
+      fb.z_max = r.number(b, p, "z_max", closed(-s.tank.height, s.tank.height), std::nullopt);
+      if (!(fb.x_max > fb.x_min)) r.fail(b.get("x_max") ? b.get("x_max") : &b, p + ".x_max", "= " + fmt_num(fb.x_max) + ": must exceed x_min = " + fmt_num(fb.x_min));
+      if (!(fb.z_max > fb.z_min)) r.fail(b.get("z_max"), p + ".z_max", "= " + fmt_num(fb.z_max) + ": must exceed z_min = " + fmt_num(fb.z_min));
+      s.fluid.blocks.push_back(fb);
+    }
+  }
+  if (!s.fluid.level && s.fluid.blocks.empty())
+    r.fail(&f, "fluid.level", "is missing: give fluid.level (a still-water level) or at least one [[fluid.block]]");
+  if (s.fluid.level) {
+    double lowest = 1e300;
+    for (const auto& p : s.tank.bed) lowest = std::min(lowest, p.z);
+    if (*s.fluid.level <= lowest)
+      r.fail(f.get("level"), "fluid.level", "= " + fmt_num(*s.fluid.level) + ": must be above the lowest bed point z = " + fmt_num(lowest));
+  }
+}
+
+void read_numerics(Reader& r, const toml::table& root, Scene& s, std::vector<std::string>& warnings) {
+  Numerics& n = s.numerics;
+  const toml::table& part = r.table(root, "", "particles");
+  const double min_extent = std::min(s.tank.length, s.tank.height);
+  n.dx = r.number(part, "particles", "dx", open_closed(0.0, min_extent / 4.0), std::nullopt);
+
+  const toml::table& sph = r.table(root, "", "sph");
+  n.kernel = r.choice<KernelKind>(sph, "sph", "kernel",
+                                  {{"cubic_spline", KernelKind::cubic_spline}, {"wendland_c2", KernelKind::wendland_c2}},
+                                  KernelKind::cubic_spline);
+  const auto h = r.optional_number(sph, "sph", "h", open_closed(0.0, 4.0 * n.dx));
+  const auto hdx = r.optional_number(sph, "sph", "h_over_dx", open_closed(0.0, 4.0));
+  if (h && hdx) r.fail(sph.get("h_over_dx"), "sph.h_over_dx", "conflicts with sph.h: give one of them");
+  n.h = h ? *h : hdx.value_or(1.3) * n.dx;
+  if (n.h / n.dx < 1.0 || n.h / n.dx > 2.0)
+    warnings.push_back(r.file() + ": h/dx = " + fmt_num(n.h / n.dx) + " is outside [1, 2]: expect poor kernel sums (h/dx < 1) or heavy smoothing (h/dx > 2)");
+  n.xsph_epsilon = r.number(sph, "sph", "xsph_epsilon", closed(0.0, 1.0), 0.5);
+
+  const toml::table& eos = r.table(root, "", "eos");
+  n.gamma = r.number(eos, "eos", "gamma", closed(1.0, 10.0), 7.0);
+  const auto c0 = r.optional_number(eos, "eos", "c0", positive());
+  const auto coef = r.optional_number(eos, "eos", "c0_coefficient", positive());
+  if (c0 && coef) r.fail(eos.get("c0_coefficient"), "eos.c0_coefficient", "conflicts with eos.c0: give one of them");
+  const double c_long = std::sqrt(s.fluid.gravity * s.max_depth());
+  n.c0 = c0 ? *c0 : coef.value_or(10.0) * c_long;
+  if (!(n.c0 > 0.0)) r.fail(&eos, "eos.c0", "resolves to " + fmt_num(n.c0) + ": give eos.c0 explicitly (no gravity or depth to scale from)");
+  if (n.c0 < 10.0 * c_long)
+    warnings.push_back(r.file() + ": c0 = " + fmt_num(n.c0) + " m/s is under 10 max sqrt(g d) = " + fmt_num(10.0 * c_long) +
+                       " m/s: density errors above 1% are likely");
+
+  const toml::table& visc = r.table(root, "", "viscosity");
+  n.alpha = r.number(visc, "viscosity", "alpha", closed(0.0, 1.0), 0.01);
+
+  if (r.has(root, "density_diffusion")) {
+    const toml::table& dd = r.table(root, "", "density_diffusion");
+    n.diffusion = r.choice<DiffusionKind>(dd, "density_diffusion", "model",
+                                          {{"none", DiffusionKind::none},
+                                           {"molteni_colagrossi_2009", DiffusionKind::molteni_colagrossi_2009},
+                                           {"fourtakas_2019", DiffusionKind::fourtakas_2019}},
+                                          DiffusionKind::fourtakas_2019);
+    n.delta = r.number(dd, "density_diffusion", "delta", closed(0.0, 1.0), 0.1);
+  } else {
+    r.table(root, "", "density_diffusion");
+  }
+
+  const toml::table& bnd = r.table(root, "", "boundary");
+  n.boundary = r.choice<BoundaryModelKind>(bnd, "boundary", "model",
+                                           {{"dynamic", BoundaryModelKind::dynamic}, {"repulsive", BoundaryModelKind::repulsive}},
+                                           BoundaryModelKind::dynamic);
+  n.boundary_layers = r.integer(bnd, "boundary", "layers", 1, 6, n.boundary == BoundaryModelKind::dynamic ? 2 : 1);
+  n.wall_viscosity = r.number(bnd, "boundary", "wall_viscosity", non_negative(), 2e-4);
+}
+
+void read_time(Reader& r, const toml::table& root, Scene& s) {
+  const toml::table& t = r.table(root, "", "time");
+  if (!r.has(root, "time")) r.fail(&root, "time", "is missing: a table [time] with end is required");
+  s.time.end = r.number(t, "time", "end", positive(), std::nullopt);
+  s.time.integrator = r.choice<IntegratorKind>(t, "time", "integrator",
+                                               {{"predictor_corrector", IntegratorKind::predictor_corrector},
+                                                {"symplectic", IntegratorKind::symplectic}},
+                                               IntegratorKind::predictor_corrector);
+  s.time.cfl = r.number(t, "time", "cfl", open_closed(0.0, 1.0), 0.2);
+  s.time.fixed_dt = r.optional_number(t, "time", "dt", open_closed(0.0, s.time.end));
+  s.time.dt_min = r.number(t, "time", "dt_min", positive(), 1e-7);
+  if (s.time.fixed_dt && *s.time.fixed_dt < s.time.dt_min)
+    r.fail(t.get("dt"), "time.dt", "= " + fmt_num(*s.time.fixed_dt) + ": must be at least time.dt_min = " + fmt_num(s.time.dt_min));
+
+  const toml::table& o = r.table(root, "", "output");
+  s.output.interval = r.number(o, "output", "interval", open_closed(0.0, 1e9), std::max(s.time.end / 20.0, 1e-6));
+  s.output.particles = r.boolean(o, "output", "particles", true);
+  const toml::table& st = r.table(root, "", "stability");
+  s.stability.density_band = r.number(st, "stability", "density_band", open_closed(0.0, 1.0), 0.3);
+}
+
+LoadedScene load(toml::table root, const std::string& shown, const std::filesystem::path& dir,
+                 const std::vector<std::string>& overrides) {
+  for (const auto& o : overrides) apply_override(root, o);
+  Reader r(shown);
+  LoadedScene out;
+  Scene& s = out.scene;
+  s.file = shown;
+  s.name = r.string(root, "", "name", std::filesystem::path(shown).stem().string());
+  read_tank(r, root, s, dir);
+  read_fluid(r, root, s);
+  read_numerics(r, root, s, out.warnings);
+  read_time(r, root, s);
+  r.reject_unknown(root, "");
+  // Allocation guard: refuse scenes whose particle count would not fit before anything is built.
+  const double cells = (s.tank.length + 8 * s.numerics.dx) * (s.tank.height + 8 * s.numerics.dx) /
+                       (s.numerics.dx * s.numerics.dx);
+  if (cells > 5e7)
+    throw SceneError(shown + ": key 'particles.dx' = " + fmt_num(s.numerics.dx) + " gives up to " + fmt_num(cells) +
+                     " particles: allowed at most 5e7 (raise dx)");
+  return out;
+}
+
+}  // namespace
+
+std::string fnv1a64_hex(const std::string& bytes) {
+  std::uint64_t hsh = 1469598103934665603ull;
+  for (unsigned char c : bytes) { hsh ^= c; hsh *= 1099511628211ull; }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(hsh));
+  return buf;
+}
+
+LoadedScene load_scene_text(const std::string& text, const std::string& name_for_errors,
+                            const std::vector<std::string>& overrides) {
+  toml::table root;
+  try {
+    root = toml::parse(text, name_for_errors);
+  } catch (const toml::parse_error& e) {
+    throw SceneError(name_for_errors + ":" + std::to_string(e.source().begin.line) + ":" +
+                     std::to_string(e.source().begin.column) + ": TOML syntax error: " + std::string(e.description()));
+  }
+  auto dir = std::filesystem::path(name_for_errors).parent_path();
+  LoadedScene out = load(std::move(root), name_for_errors, dir, overrides);
+  out.scene.file_hash = fnv1a64_hex(text);
+  return out;
+}
+
+LoadedScene load_scene_file(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(path + ": cannot open the scene file");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return load_scene_text(buf.str(), path, overrides);
+}
+
+}  // namespace sphflume

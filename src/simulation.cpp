@@ -1,0 +1,138 @@
+#include "sphflume/simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+#include <omp.h>
+#include <unistd.h>
+
+#include "sphflume/flume.hpp"
+#include "sphflume/particle_writer.hpp"
+#include "sphflume/stability.hpp"
+
+#ifndef SPHFLUME_BUILD_TYPE
+#define SPHFLUME_BUILD_TYPE "unknown"
+#endif
+#ifndef SPHFLUME_VERSION
+#define SPHFLUME_VERSION "0"
+#endif
+
+namespace sphflume {
+
+std::string build_description() { return SPHFLUME_BUILD_TYPE; }
+
+namespace {
+
+void write_run_json(const std::string& dir, const Scene& s, const RunResult& r) {
+  nlohmann::ordered_json j;
+  j["scene"] = s.name;
+  j["scene_file"] = s.file;
+  j["scene_file_hash"] = "fnv1a64:" + s.file_hash;
+  j["version"] = SPHFLUME_VERSION;
+  j["build_type"] = build_description();
+  j["threads"] = r.threads;
+  j["particles"] = {{"fluid", r.fluid}, {"boundary", r.boundary}, {"total", r.fluid + r.boundary}};
+  j["steps"] = r.steps;
+  j["simulated_time"] = r.simulated_time;
+  j["wall_seconds"] = r.wall_seconds;
+  j["particle_steps_per_second"] = r.particle_steps_per_second;
+  j["dt_min"] = r.dt_min;
+  j["dt_mean"] = r.dt_mean;
+  j["dt_max"] = r.dt_max;
+  j["snapshots"] = r.snapshots;
+  j["stability"] = r.stability;
+  std::ofstream out(dir + "/run.json.tmp");
+  out << j.dump(2) << "\n";
+  out.close();
+  std::filesystem::rename(dir + "/run.json.tmp", dir + "/run.json");
+}
+
+std::string eta_text(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "--";
+  char buf[32];
+  const long s = static_cast<long>(seconds);
+  std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  return buf;
+}
+
+}  // namespace
+
+RunResult run_scene(const Scene& scene, const RunOptions& opt) {
+  if (opt.threads > 0) omp_set_num_threads(opt.threads);
+  RunResult res;
+  res.threads = omp_get_max_threads();
+  Integrator integ(scene, build_flume(scene));
+  const Particles& P = integ.particles();
+  res.fluid = P.count(Kind::fluid);
+  res.boundary = P.size() - res.fluid;
+  const TaitEos eos = scene_eos(scene);
+  StabilityWatch watch(scene);
+
+  std::unique_ptr<ParticleWriter> writer;
+  if (!opt.out_dir.empty()) {
+    std::filesystem::create_directories(opt.out_dir);
+    if (scene.output.particles) writer = std::make_unique<ParticleWriter>(opt.out_dir);
+  }
+  double next_output = 0.0;
+  if (writer) { writer->write(P, eos, 0.0); next_output = scene.output.interval; }
+
+  const bool tty = isatty(STDERR_FILENO);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto last_report = t0;
+  double dt_sum = 0.0;
+  res.dt_min = INFINITY;
+  res.dt_max = 0.0;
+  const double eps_t = 1e-12 * scene.time.end;
+  while (integ.time() < scene.time.end - eps_t) {
+    if (opt.stop && opt.stop->load()) { res.stability = "stopped by user"; break; }
+    const StepReport rep = integ.step(scene.time.end - integ.time());
+    if (auto bad = watch.check(P, rep.dt, integ.steps(), integ.time())) {
+      res.stability = bad->cause;
+      integ.restore_step_start();  // the last good state goes to disk, never the broken one
+      if (writer) writer->write(P, eos, integ.time());
+      break;
+    }
+    dt_sum += rep.dt;
+    res.dt_min = std::min(res.dt_min, rep.dt);
+    res.dt_max = std::max(res.dt_max, rep.dt);
+    if (opt.on_step) opt.on_step(integ);
+    if (writer && integ.time() >= next_output - eps_t) {
+      writer->write(P, eos, integ.time());
+      next_output += scene.output.interval;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    const double since = std::chrono::duration<double>(now - last_report).count();
+    if (opt.progress && since > (tty ? 0.5 : 10.0)) {
+      last_report = now;
+      const double wall = std::chrono::duration<double>(now - t0).count();
+      const double frac = integ.time() / scene.time.end;
+      std::fprintf(stderr, "%st = %.4f s (%5.1f%%)  dt = %.3g s  %.0f steps/s  ETA %s%s", tty ? "\r" : "",
+                   integ.time(), 100.0 * frac, rep.dt, integ.steps() / wall,
+                   eta_text(wall * (1.0 - frac) / std::max(frac, 1e-12)).c_str(), tty ? "   " : "\n");
+      std::fflush(stderr);
+    }
+  }
+  if (opt.progress && tty) std::fprintf(stderr, "\n");
+  res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  res.steps = integ.steps() - (res.stability == "ok" || res.stability == "stopped by user" ? 0 : 1);
+  res.simulated_time = integ.time();
+  res.dt_mean = res.steps > 0 ? dt_sum / static_cast<double>(res.steps) : 0.0;
+  if (res.steps == 0) res.dt_min = 0.0;
+  res.particle_steps_per_second = static_cast<double>(P.size()) * static_cast<double>(res.steps) /
+                                  std::max(res.wall_seconds, 1e-9);
+  if (writer) {
+    if (res.stability == "stopped by user" && (writer->snapshots() == 0 || integ.time() > 0))
+      writer->write(P, eos, integ.time());
+    res.snapshots = writer->snapshots();
+  }
+  if (!opt.out_dir.empty()) write_run_json(opt.out_dir, scene, res);
+  return res;
+}
+
+}  // namespace sphflume

@@ -1,0 +1,27 @@
+# wavegen: wave theory, spectra, paddle motion (SUNDIALS CVODE), spectral analysis (FFTW).
+# Knows nothing of particles; the SPH core consumes its PaddleState as a boundary motion.
+add_library(wavegen STATIC
+  src/dispersion.cpp
+  src/transfer_function.cpp
+  src/regular_wave.cpp
+  src/spectrum.cpp
+  src/irregular_wave.cpp
+  src/ramp.cpp
+  src/wavemaker.cpp
+  src/validate.cpp
+  src/awas.cpp
+  src/paddle_ode.cpp
+  src/spectral_analysis.cpp
+  src/record_statistics.cpp
+  src/target_elevation.cpp)
+add_library(sphflume::wavegen ALIAS wavegen)
+target_include_directories(wavegen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_features(wavegen PUBLIC cxx_std_20)
+target_compile_options(wavegen PRIVATE ${SPHFLUME_WARNINGS})
+# The cvode library of SUNDIALS 6 also carries the dense matrix/solver and the
+# fixed-point solver objects; the separate targets are named for clarity.
+target_link_libraries(wavegen
+  PUBLIC  SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+  PRIVATE SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
+          SUNDIALS::sunnonlinsolfixedpoint_shared PkgConfig::FFTW3)
+set_target_properties(wavegen PROPERTIES POSITION_INDEPENDENT_CODE ON)

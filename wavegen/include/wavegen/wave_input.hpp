@@ -1,0 +1,70 @@
+#pragma once
+// The far-field wave a paddle should make: plain structs, SI units.
+// Scene keys: [paddle.wave] (see docs/wavegen.md).
+#include <cstdint>
+#include <variant>
+
+#include <wavegen/dispersion.hpp>
+
+namespace sphflume::wavegen {
+
+enum class Spacing { equal, stretched };
+enum class AmplitudeMode { deterministic, rayleigh };
+
+// Regular (monochromatic) wave; eta(0,t) = H/2 cos(omega t + phase) at the paddle.
+struct RegularWave {
+  double height = 0.1;  // H [m]                     paddle.wave.height
+  double period = 2.0;  // T [s]                     paddle.wave.period
+  int order = 1;        // 1 linear, 2 Madsen (1971)  paddle.wave.order
+  double phase = 0.0;   // [rad]                     paddle.wave.phase
+};
+
+// Discretisation of a spectrum into components (shared by JONSWAP and PM).
+struct SpectralBand {
+  int n_components = 200;  // paddle.wave.n_components
+  double f_min = 0.0;      // [Hz]; 0 = 0.5 fp        paddle.wave.f_min
+  double f_max = 0.0;      // [Hz]; 0 = 3 fp          paddle.wave.f_max
+  Spacing spacing = Spacing::equal;                   // paddle.wave.spacing
+  AmplitudeMode amplitudes = AmplitudeMode::deterministic;  // paddle.wave.amplitudes
+  std::uint64_t seed = 1;  // phases (and Rayleigh amplitudes) paddle.wave.seed
+  int order = 1;           // 1 linear, 2 Schaffer (1996)       paddle.wave.order
+};
+
+struct JonswapWave {
+  double Hs = 0.1;        // significant wave height Hm0 [m]  paddle.wave.Hs
+  double Tp = 2.0;        // peak period [s]                  paddle.wave.Tp
+  double gamma = 3.3;     // peak enhancement                 paddle.wave.gamma
+  double sigma_a = 0.07;  // peak width for f <= fp           paddle.wave.sigma_a
+  double sigma_b = 0.09;  // peak width for f > fp            paddle.wave.sigma_b
+  SpectralBand band{};
+};
+
+struct PiersonMoskowitzWave {
+  double Hs = 0.1;  // paddle.wave.Hs
+  double Tp = 2.0;  // paddle.wave.Tp
+  SpectralBand band{};
+};
+
+using WaveKind = std::variant<RegularWave, JonswapWave, PiersonMoskowitzWave>;
+
+struct WaveInput {
+  WaveKind wave = RegularWave{};  // paddle.wave.type = regular | jonswap | pierson_moskowitz
+  double depth = 1.0;             // still water depth at the paddle [m]   paddle.wave.depth
+  double gravity = default_gravity;  // [m/s^2]                            paddle.wave.gravity
+  double ramp_duration = 0.0;     // start-up ramp [s], 0 = none            paddle.wave.ramp
+  bool drift_removal = true;      // cancel the ramp's mean offset          paddle.wave.drift_removal
+};
+
+// Band edges with the 0 = automatic defaults resolved (0.5 fp and 3 fp).
+struct ResolvedBand {
+  double f_min;
+  double f_max;
+};
+ResolvedBand resolve_band(const SpectralBand& band, double Tp);
+
+// Peak (regular: the) period of the input.
+double characteristic_period(const WaveInput& input);
+// Wave order of the input (1 or 2).
+int wave_order(const WaveInput& input);
+
+}  // namespace sphflume::wavegen
