@@ -106,18 +106,20 @@ class PointSet {
   std::unordered_map<long long, std::vector<std::pair<double, double>>> cells_;
 };
 
-// Dynamic boundary particles (Dalrymple & Knio 2000): `layers` rows behind each wall segment, row k at
-// (k+1) dx/2 from the wall surface, rows staggered by dx/2 along the wall. Segments are extended past
+// Dynamic boundary particles (Dalrymple & Knio 2000): `layers` rows behind each wall segment; lattice rows
+// at (k+1/2) dx continue the fluid lattice, staggered rows (SPHysics) sit at (k+1) dx/2, shifted dx/2
+// along the wall from row to row. Segments are extended past
 // their ends so convex corners fill; points that would sit inside the fluid region are dropped.
 void add_dynamic_boundary(const Scene& s, const TaitEos& eos, Particles& p) {
   const double dx = s.numerics.dx;
   const int layers = s.numerics.boundary_layers;
-  const double ext = (layers + 1) * 0.5 * dx;
+  const double ext = layers * dx;
   PointSet seen(0.45 * dx);
   const double reach = 2.0 * s.numerics.h;
   for (int k = 0; k < layers; ++k) {
-    const double off = (k + 1) * 0.5 * dx;
-    const double shift = (k % 2) * 0.5 * dx;
+    const bool lattice = s.numerics.arrangement == BoundaryArrangement::lattice;
+    const double off = lattice ? (k + 0.5) * dx : (k + 1) * 0.5 * dx;
+    const double shift = lattice ? 0.0 : (k % 2) * 0.5 * dx;
     for (const auto& [a, b] : tank_outline(s.tank)) {
       const double L = std::hypot(b.x - a.x, b.z - a.z);
       const double tx = (b.x - a.x) / L, tz = (b.z - a.z) / L;

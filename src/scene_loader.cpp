@@ -375,6 +375,10 @@ void read_numerics(Reader& r, const toml::table& root, Scene& s, std::vector<std
   n.boundary = r.choice<BoundaryModelKind>(bnd, "boundary", "model",
                                            {{"dynamic", BoundaryModelKind::dynamic}, {"repulsive", BoundaryModelKind::repulsive}},
                                            BoundaryModelKind::dynamic);
+  n.arrangement = r.choice<BoundaryArrangement>(bnd, "boundary", "arrangement",
+                                                {{"lattice", BoundaryArrangement::lattice},
+                                                 {"staggered", BoundaryArrangement::staggered}},
+                                                BoundaryArrangement::lattice);
   n.boundary_layers = r.integer(bnd, "boundary", "layers", 1, 6, n.boundary == BoundaryModelKind::dynamic ? 2 : 1);
   n.wall_viscosity = r.number(bnd, "boundary", "wall_viscosity", non_negative(), 2e-4);
 }
@@ -425,7 +429,7 @@ LoadedScene load(toml::table root, const std::string& shown, const std::filesyst
 }  // namespace
 
 std::string fnv1a64_hex(const std::string& bytes) {
-  std::uint64_t hsh = 1469598103934665603ull;
+  std::uint64_t hsh = 14695981039346656037ull;  // FNV-1a 64 offset basis
   for (unsigned char c : bytes) { hsh ^= c; hsh *= 1099511628211ull; }
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(hsh));

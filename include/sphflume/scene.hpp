@@ -8,6 +8,9 @@ namespace sphflume {
 
 enum class KernelKind { cubic_spline, wendland_c2 };
 enum class BoundaryModelKind { dynamic, repulsive };
+// Dynamic boundary rows: `lattice` continues the fluid lattice (rows (k+1/2) dx behind the wall);
+// `staggered` is the SPHysics arrangement (rows (k+1) dx/2 behind the wall, shifted dx/2 along it).
+enum class BoundaryArrangement { lattice, staggered };
 enum class DiffusionKind { none, molteni_colagrossi_2009, fourtakas_2019 };
 enum class IntegratorKind { predictor_corrector, symplectic };
 
@@ -41,6 +44,7 @@ struct Numerics {
   double delta = 0.1;
   BoundaryModelKind boundary = BoundaryModelKind::dynamic;
   int boundary_layers = 2;
+  BoundaryArrangement arrangement = BoundaryArrangement::lattice;
   double wall_viscosity = 2e-4;  // repulsive model: kinematic viscosity of the wall friction [m^2/s]
 };
 

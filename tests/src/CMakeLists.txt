@@ -1,1 +1,17 @@
+sphflume_add_gtest(core_unit_tests
+  SOURCES kernels_test.cpp eos_test.cpp viscosity_test.cpp timestep_test.cpp boundary_force_test.cpp
+          density_diffusion_test.cpp scene_loader_test.cpp neighbour_grid_test.cpp flume_test.cpp
+  LIBS sphflume_core)
+gtest_discover_tests(core_unit_tests PROPERTIES LABELS unit)
 
+sphflume_add_gtest(core_integration_tests
+  SOURCES integration/still_water_test.cpp integration/dam_break_test.cpp
+  LIBS sphflume_core)
+gtest_discover_tests(core_integration_tests PROPERTIES LABELS integration TIMEOUT 600)
+
+sphflume_add_gtest(core_validation_tests
+  SOURCES validation/dam_break_validation_test.cpp
+  LIBS sphflume_core)
+gtest_discover_tests(core_validation_tests PROPERTIES LABELS validation TIMEOUT 3600)
+
+add_subdirectory(app)

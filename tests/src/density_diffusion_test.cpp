@@ -1,0 +1,31 @@
+#include "sphflume/density_diffusion.hpp"
+
+#include <gtest/gtest.h>
+
+#include "sphflume/eos.hpp"
+#include "sphflume/kernels.hpp"
+
+namespace sphflume {
+namespace {
+
+TEST(MolteniColagrossi, DiffusesTowardsTheDenserNeighbour) {
+  const double h = 0.02, r = 0.015, F = CubicSpline::dWdr_over_r(r, h);
+  // j denser than i: i's density rate rises
+  EXPECT_GT(molteni_colagrossi_pair(0.1 * h * 20.0, +2.0, F, r * r, h * h, 1e-4), 0.0);
+  EXPECT_LT(molteni_colagrossi_pair(0.1 * h * 20.0, -2.0, F, r * r, h * h, 1e-4), 0.0);
+  // hand value: -delta h c0 * 2 drho F r^2/(r^2 + 0.01 h^2) V
+  const double v = molteni_colagrossi_pair(0.04, 1.5, F, r * r, h * h, 4e-4);
+  EXPECT_NEAR(v, -0.04 * 2.0 * 1.5 * F * (r * r) / (r * r + 0.01 * h * h) * 4e-4, 1e-15);
+}
+
+TEST(Fourtakas, HydrostaticDifferenceMatchesTaitInverse) {
+  const TaitEos e{1000.0, 25.0, 7.0};
+  const double g = 9.81, dz = 0.05;  // j is 5 cm below i: denser by the hydrostatic amount
+  const double expected = tait_density(e, 1000.0 * g * dz) - 1000.0;
+  EXPECT_NEAR(fourtakas_hydrostatic_drho(1000.0, g, tait_B(e), 7.0, -dz) , -expected, 0.02);
+  EXPECT_NEAR(fourtakas_hydrostatic_drho(1000.0, g, tait_B(e), 7.0, dz), expected, 0.02);
+  EXPECT_GT(fourtakas_hydrostatic_drho(1000.0, g, tait_B(e), 7.0, dz), 0.0);
+}
+
+}  // namespace
+}  // namespace sphflume

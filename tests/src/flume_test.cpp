@@ -1,0 +1,104 @@
+#include "sphflume/flume.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "sphflume/scene_loader.hpp"
+
+namespace sphflume {
+namespace {
+
+Scene tank_scene(const std::string& extra = "") {
+  return load_scene_text(R"(
+[tank]
+length = 1.0
+height = 0.6
+bed = [[0.0, 0.0], [0.5, 0.0], [1.0, 0.1]]
+[fluid]
+level = 0.3
+[particles]
+dx = 0.02
+[time]
+end = 0.1
+)" + extra, "f.toml").scene;
+}
+
+TEST(Flume, FluidFillsBelowLevelAboveBedWithHydrostaticDensity) {
+  const Scene s = tank_scene();
+  const Flume f = build_flume(s);
+  const Particles& p = f.particles;
+  double area = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::fluid) continue;
+    area += s.numerics.dx * s.numerics.dx;
+    EXPECT_LT(p.z[i], 0.3);
+    EXPECT_GE(p.z[i] - 0.5 * s.numerics.dx, s.tank.bed_z(p.x[i]) - 1e-9);
+    EXPECT_NEAR(tait_pressure(f.eos, p.rho[i]), 1000.0 * 9.81 * (0.3 - p.z[i]), 1e-6);
+  }
+  // wetted area: 0.5*0.3 + trapezoid 0.5 * (0.3 + 0.2)/2 = 0.275 m^2, within the lattice's staircase error
+  EXPECT_NEAR(area, 0.275, 0.01);
+  EXPECT_DOUBLE_EQ(p.mass, 1000.0 * 0.02 * 0.02);
+}
+
+double distance_to_segment(double px, double pz, double ax, double az, double bx, double bz) {
+  const double tx = bx - ax, tz = bz - az;
+  const double s = std::clamp(((px - ax) * tx + (pz - az) * tz) / (tx * tx + tz * tz), 0.0, 1.0);
+  return std::hypot(px - ax - s * tx, pz - az - s * tz);
+}
+
+double distance_to_outline(const Scene& s, double x, double z) {
+  double d = std::min(distance_to_segment(x, z, 0.0, s.tank.height, 0.0, s.tank.bed_z(0.0)),
+                      distance_to_segment(x, z, s.tank.length, s.tank.bed_z(s.tank.length), s.tank.length, s.tank.height));
+  for (std::size_t k = 1; k < s.tank.bed.size(); ++k)
+    d = std::min(d, distance_to_segment(x, z, s.tank.bed[k - 1].x, s.tank.bed[k - 1].z, s.tank.bed[k].x, s.tank.bed[k].z));
+  return d;
+}
+
+TEST(Flume, DynamicBoundaryRowsLieBehindTheWalls) {
+  const Scene s = tank_scene();
+  const Flume f = build_flume(s);
+  const Particles& p = f.particles;
+  std::size_t nb = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::boundary) continue;
+    ++nb;
+    const bool behind_wall = p.x[i] < 0.0 || p.x[i] > 1.0;
+    const bool below_bed = p.z[i] < s.tank.bed_z(p.x[i]);
+    EXPECT_TRUE(behind_wall || below_bed) << p.x[i] << " " << p.z[i];
+    // no boundary particle farther from the tank outline than the second row (1.5 dx), or than the corner
+    // of that row's square fill around a convex corner (1.5 sqrt(2) dx)
+    EXPECT_LT(distance_to_outline(s, p.x[i], p.z[i]), 1.5 * std::sqrt(2.0) * s.numerics.dx + 1e-9) << p.x[i] << " " << p.z[i];
+  }
+  // flat bed row: 50 columns x 2 rows; walls 2 x 2 x (0.6 / 0.02) rows: roughly 100 + 120 + slope
+  EXPECT_GT(nb, 200u);
+}
+
+TEST(Flume, RepulsiveWallHasOneRowWithInwardNormals) {
+  const Scene s = tank_scene("[boundary]\nmodel = \"repulsive\"\n");
+  const Flume f = build_flume(s);
+  const Particles& p = f.particles;
+  ASSERT_EQ(f.normal_x.size(), p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::boundary) continue;
+    EXPECT_NEAR(std::hypot(f.normal_x[i], f.normal_z[i]), 1.0, 1e-12);
+    if (std::abs(p.x[i]) < 1e-12 && p.z[i] > 0.01) {  // left wall
+      EXPECT_NEAR(f.normal_x[i], 1.0, 1e-12);
+    }
+    if (p.x[i] > 0.05 && p.x[i] < 0.45) {  // flat bed
+      EXPECT_NEAR(p.z[i], 0.0, 1e-12);
+      EXPECT_NEAR(f.normal_z[i], 1.0, 1e-12);
+    }
+  }
+  EXPECT_DOUBLE_EQ(f.wall_spacing, 0.01);
+}
+
+TEST(BedTable, InterpolatesTheProfile) {
+  const Scene s = tank_scene();
+  const BedTable t(s.tank, 0.005);
+  for (double x : {0.0, 0.3, 0.5, 0.77, 1.0}) EXPECT_NEAR(t.at(x), s.tank.bed_z(x), 1e-12);
+}
+
+}  // namespace
+}  // namespace sphflume

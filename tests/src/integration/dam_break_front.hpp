@@ -1,0 +1,65 @@
+#pragma once
+// Runs cases/dam_break.toml and records the surge front x/a against T = t sqrt(2 g / a), the front being the
+// largest fluid-particle x plus dx/2 (the edge of the particle's cell).
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "sphflume/scene_loader.hpp"
+#include "sphflume/simulation.hpp"
+
+namespace sphflume::testing {
+
+struct FrontHistory {
+  std::vector<double> T, Z;
+  RunResult run;
+  double a = 0.0;
+  double at(double Tq) const {  // linear interpolation
+    auto it = std::lower_bound(T.begin(), T.end(), Tq);
+    if (it == T.begin()) return Z.front();
+    if (it == T.end()) return Z.back();
+    const std::size_t k = static_cast<std::size_t>(it - T.begin());
+    return Z[k - 1] + (Z[k] - Z[k - 1]) * (Tq - T[k - 1]) / (T[k] - T[k - 1]);
+  }
+};
+
+inline FrontHistory run_dam_break(const std::vector<std::string>& sets = {}) {
+  const auto ls = load_scene_file(std::string(SPHFLUME_SOURCE_DIR) + "/cases/dam_break.toml", sets);
+  const Scene& s = ls.scene;
+  FrontHistory f;
+  f.a = s.fluid.blocks.at(0).x_max - s.fluid.blocks.at(0).x_min;
+  const double scale = std::sqrt(2.0 * s.fluid.gravity / f.a), dx = s.numerics.dx;
+  RunOptions opt;
+  opt.progress = false;
+  opt.on_step = [&](const Integrator& it) {
+    const Particles& p = it.particles();
+    double xmax = -1e9;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.kind[i] == Kind::fluid) xmax = std::max(xmax, p.x[i]);
+    f.T.push_back(it.time() * scale);
+    f.Z.push_back((xmax + 0.5 * dx) / f.a);
+  };
+  f.run = run_scene(s, opt);
+  return f;
+}
+
+// Reads "T,Z" pairs (one header line) from a CSV of ../shared/data; empty when the file is absent.
+inline std::vector<std::pair<double, double>> read_front_data(const std::string& relative) {
+  std::vector<std::pair<double, double>> out;
+  std::ifstream in(std::string(SPHFLUME_DATA_DIR) + "/" + relative);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream ls(line);
+    double T, Z;
+    if (ls >> T >> Z) out.push_back({T, Z});
+  }
+  return out;
+}
+
+}  // namespace sphflume::testing

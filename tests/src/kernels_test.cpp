@@ -1,0 +1,121 @@
+#include "sphflume/kernels.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+namespace sphflume {
+namespace {
+
+template <class K>
+class KernelTest : public ::testing::Test {};
+using Kernels = ::testing::Types<CubicSpline, WendlandC2>;
+TYPED_TEST_SUITE(KernelTest, Kernels);
+
+// Kernel sums on an interior square lattice of spacing dx, particle at the origin.
+template <class K>
+void lattice_sums(double h_over_dx, double& sumW, double& gx, double& gz) {
+  const double dx = 0.01, h = h_over_dx * dx, V = dx * dx;
+  sumW = gx = gz = 0.0;
+  for (int i = -8; i <= 8; ++i)
+    for (int j = -8; j <= 8; ++j) {
+      const double rx = -i * dx, rz = -j * dx + 0.0;  // r_ij = r_i - r_j with r_i at the origin
+      const double r = std::hypot(rx, rz);
+      sumW += V * K::W(r, h);
+      const double F = K::dWdr_over_r(r, h);
+      if (r > 0) { gx += V * F * rx; gz += V * F * rz; }
+    }
+}
+
+TYPED_TEST(KernelTest, IntegratesToOne) {
+  // 2 pi int_0^2h W(r) r dr by composite Simpson: the normalisation 15/(7 pi h^2) or 7/(4 pi h^2).
+  const double h = 0.037;
+  const int n = 20000;
+  const double b = 2.0 * h, step = b / n;
+  double s = 0.0;
+  for (int k = 0; k <= n; ++k) {
+    const double r = k * step;
+    const double wgt = (k == 0 || k == n) ? 1.0 : (k % 2 ? 4.0 : 2.0);
+    s += wgt * TypeParam::W(r, h) * r;
+  }
+  s *= step / 3.0 * 2.0 * std::numbers::pi;
+  EXPECT_NEAR(s, 1.0, 1e-6);
+}
+
+TYPED_TEST(KernelTest, VanishesOutsideSupportAndIsPositiveInside) {
+  const double h = 0.02;
+  EXPECT_EQ(TypeParam::W(2.0 * h, h), 0.0);
+  EXPECT_EQ(TypeParam::W(3.0 * h, h), 0.0);
+  EXPECT_EQ(TypeParam::dWdr_over_r(2.0 * h, h), 0.0);
+  for (double q = 0.0; q < 2.0; q += 0.05) EXPECT_GT(TypeParam::W(q * h, h), 0.0) << q;
+}
+
+TYPED_TEST(KernelTest, DerivativeMatchesFiniteDifference) {
+  const double h = 0.03;
+  for (double q = 0.05; q < 1.99; q += 0.07) {
+    const double r = q * h, e = 1e-7 * h;
+    const double fd = (TypeParam::W(r + e, h) - TypeParam::W(r - e, h)) / (2 * e);
+    EXPECT_NEAR(TypeParam::dWdr_over_r(r, h) * r, fd, 1e-5 * std::abs(TypeParam::W(0, h) / h)) << "q = " << q;
+  }
+}
+
+TYPED_TEST(KernelTest, LatticeGradientSumVanishes) {
+  double sW, gx, gz;
+  lattice_sums<TypeParam>(1.3, sW, gx, gz);
+  EXPECT_NEAR(gx, 0.0, 1e-9);
+  EXPECT_NEAR(gz, 0.0, 1e-9);
+}
+
+TYPED_TEST(KernelTest, LatticeSumIsOneAtHOverDx2) {
+  double sW, gx, gz;
+  lattice_sums<TypeParam>(2.0, sW, gx, gz);
+  EXPECT_NEAR(sW, 1.0, 0.01);
+}
+
+TYPED_TEST(KernelTest, GradientIsAntisymmetric) {
+  const double h = 0.025;
+  const double xi = 0.011, zi = -0.004, xj = -0.013, zj = 0.017;
+  const double rij_x = xi - xj, rij_z = zi - zj, r = std::hypot(rij_x, rij_z);
+  const double F = TypeParam::dWdr_over_r(r, h);
+  // grad_i W_ij = F r_ij, grad_j W_ji = F r_ji: equal and opposite
+  EXPECT_DOUBLE_EQ(F * rij_x, -(F * -rij_x));
+  EXPECT_DOUBLE_EQ(F * rij_z, -(F * -rij_z));
+  EXPECT_LT(F, 0.0);  // W decreases outwards, so grad_i W_ij points from i to j
+}
+
+TEST(CubicSpline, LatticeSumWithinOnePercentAtPaperAndDefaultResolutions) {
+  for (double hdx : {1.0, 1.3, 1.3864, 1.5}) {
+    double sW, gx, gz;
+    lattice_sums<CubicSpline>(hdx, sW, gx, gz);
+    EXPECT_NEAR(sW, 1.0, 0.01) << "h/dx = " << hdx;
+  }
+}
+
+TEST(WendlandC2, LatticeSumWithinOnePercentFromHOverDx1_4) {
+  for (double hdx : {1.4, 1.5, 2.0}) {
+    double sW, gx, gz;
+    lattice_sums<WendlandC2>(hdx, sW, gx, gz);
+    EXPECT_NEAR(sW, 1.0, 0.01) << "h/dx = " << hdx;
+  }
+  // Below that the Wendland kernel overestimates the sum: measured 1.0105 at h/dx = 1.3.
+  double sW, gx, gz;
+  lattice_sums<WendlandC2>(1.3, sW, gx, gz);
+  EXPECT_GT(sW, 1.01);
+}
+
+TEST(CubicSpline, HandValues) {
+  const double h = 0.1, a = 15.0 / (7.0 * std::numbers::pi * h * h);
+  EXPECT_NEAR(CubicSpline::W(0.0, h), a * 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(CubicSpline::W(0.5 * h, h), a * (2.0 / 3.0 - 0.25 + 0.0625), 1e-9);
+  EXPECT_NEAR(CubicSpline::W(1.5 * h, h), a * 0.125 / 6.0, 1e-9);
+}
+
+TEST(WendlandC2, HandValues) {
+  const double h = 0.1, a = 7.0 / (4.0 * std::numbers::pi * h * h);
+  EXPECT_NEAR(WendlandC2::W(0.0, h), a, 1e-9);
+  EXPECT_NEAR(WendlandC2::W(h, h), a * 0.0625 * 3.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace sphflume

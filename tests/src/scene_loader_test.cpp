@@ -1,0 +1,166 @@
+#include "sphflume/scene_loader.hpp"
+
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace sphflume {
+namespace {
+
+const char* kMinimal = R"(name = "t"
+[tank]
+length = 1.0
+height = 0.8
+[fluid]
+level = 0.5
+[particles]
+dx = 0.02
+[time]
+end = 1.0
+)";
+
+std::string error_of(const std::string& text, const std::vector<std::string>& sets = {}) {
+  try {
+    load_scene_text(text, "scene.toml", sets);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(SceneLoader, MinimalSceneResolvesDefaults) {
+  const auto ls = load_scene_text(kMinimal, "scene.toml");
+  const Scene& s = ls.scene;
+  EXPECT_EQ(s.name, "t");
+  EXPECT_DOUBLE_EQ(s.numerics.h, 1.3 * 0.02);
+  EXPECT_NEAR(s.numerics.c0, 10.0 * std::sqrt(9.81 * 0.5), 1e-12);
+  EXPECT_EQ(s.numerics.kernel, KernelKind::cubic_spline);
+  EXPECT_EQ(s.numerics.boundary, BoundaryModelKind::dynamic);
+  EXPECT_EQ(s.numerics.diffusion, DiffusionKind::none);
+  EXPECT_EQ(s.time.integrator, IntegratorKind::predictor_corrector);
+  EXPECT_FALSE(s.time.fixed_dt.has_value());
+  EXPECT_EQ(s.tank.bed.size(), 2u);
+  EXPECT_TRUE(ls.warnings.empty());
+}
+
+TEST(SceneLoader, UnknownKeyNamesLineAndAllowedKeys) {
+  const std::string e = error_of(std::string(kMinimal) + "[sph]\nkernal = \"wendland_c2\"\n");
+  EXPECT_NE(e.find("scene.toml:12:1"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key 'sph.kernal'"), std::string::npos) << e;
+  EXPECT_NE(e.find("kernel"), std::string::npos) << e;
+}
+
+TEST(SceneLoader, UnknownTopLevelTable) {
+  const std::string e = error_of(std::string(kMinimal) + "[paddel]\nx = 1\n");
+  EXPECT_NE(e.find("unknown key 'paddel'"), std::string::npos) << e;
+  EXPECT_NE(e.find("scene.toml:11:"), std::string::npos) << e;
+}
+
+TEST(SceneLoader, WrongTypeNamesKeyValueAndExpectedType) {
+  std::string text = kMinimal;
+  text.replace(text.find("dx = 0.02"), 9, "dx = \"fine\"");
+  const std::string e = error_of(text);
+  EXPECT_NE(e.find("scene.toml:8:6"), std::string::npos) << e;
+  EXPECT_NE(e.find("'particles.dx'"), std::string::npos) << e;
+  EXPECT_NE(e.find("\"fine\""), std::string::npos) << e;
+  EXPECT_NE(e.find("expected a number"), std::string::npos) << e;
+}
+
+TEST(SceneLoader, MissingRequiredKey) {
+  std::string text = kMinimal;
+  text.replace(text.find("end = 1.0"), 9, "");
+  const std::string e = error_of(text);
+  EXPECT_NE(e.find("'time.end' is missing"), std::string::npos) << e;
+  EXPECT_NE(e.find("scene.toml:9:"), std::string::npos) << e;  // the [time] table
+}
+
+TEST(SceneLoader, OutOfRangeNamesAllowedRange) {
+  std::string text = kMinimal;
+  text.replace(text.find("dx = 0.02"), 9, "dx = -0.02");
+  const std::string e = error_of(text);
+  EXPECT_NE(e.find("scene.toml:8:6"), std::string::npos) << e;
+  EXPECT_NE(e.find("'particles.dx' = -0.02: allowed (0, 0.2]"), std::string::npos) << e;
+}
+
+TEST(SceneLoader, BadChoiceListsAllowedValues) {
+  const std::string e = error_of(std::string(kMinimal) + "[boundary]\nmodel = \"ghost\"\n");
+  EXPECT_NE(e.find("scene.toml:12:9"), std::string::npos) << e;
+  EXPECT_NE(e.find("\"dynamic\", \"repulsive\""), std::string::npos) << e;
+}
+
+TEST(SceneLoader, ConflictingKeys) {
+  const std::string e = error_of(std::string(kMinimal) + "[sph]\nh = 0.03\nh_over_dx = 1.5\n");
+  EXPECT_NE(e.find("conflicts with sph.h"), std::string::npos) << e;
+  EXPECT_NE(e.find("scene.toml:13:"), std::string::npos) << e;
+}
+
+TEST(SceneLoader, SyntaxErrorHasLine) {
+  const std::string e = error_of(std::string(kMinimal) + "[time\n");
+  EXPECT_NE(e.find("scene.toml:11:"), std::string::npos) << e;
+  EXPECT_NE(e.find("TOML syntax error"), std::string::npos) << e;
+}
+
+TEST(SceneLoader, BedMustIncreaseAndCoverTheTank) {
+  std::string text = kMinimal;
+  text.replace(text.find("height = 0.8"), 12, "height = 0.8\nbed = [[0.0, 0.0], [0.6, 0.1], [0.5, 0.1]]");
+  std::string e = error_of(text);
+  EXPECT_NE(e.find("x must increase strictly"), std::string::npos) << e;
+  text = kMinimal;
+  text.replace(text.find("height = 0.8"), 12, "height = 0.8\nbed = [[0.0, 0.0], [0.6, 0.1]]");
+  e = error_of(text);
+  EXPECT_NE(e.find("must cover the tank"), std::string::npos) << e;
+}
+
+TEST(SceneLoader, SuspectChoicesAreWarnings) {
+  const auto ls = load_scene_text(std::string(kMinimal) + "[sph]\nh_over_dx = 0.8\n[eos]\nc0 = 5.0\n", "scene.toml");
+  ASSERT_EQ(ls.warnings.size(), 2u);
+  EXPECT_NE(ls.warnings[0].find("h/dx = 0.8"), std::string::npos);
+  EXPECT_NE(ls.warnings[1].find("c0 = 5"), std::string::npos);
+}
+
+TEST(SceneLoader, SetOverridesByDottedPath) {
+  const auto ls = load_scene_text(kMinimal, "scene.toml",
+                                  {"sph.kernel=wendland_c2", "particles.dx=0.01", "time.dt=1e-4", "boundary.model=repulsive"});
+  EXPECT_EQ(ls.scene.numerics.kernel, KernelKind::wendland_c2);
+  EXPECT_DOUBLE_EQ(ls.scene.numerics.dx, 0.01);
+  EXPECT_DOUBLE_EQ(ls.scene.time.fixed_dt.value(), 1e-4);
+  EXPECT_EQ(ls.scene.numerics.boundary, BoundaryModelKind::repulsive);
+  const std::string e = error_of(kMinimal, {"particles.dx=0"});
+  EXPECT_NE(e.find("(--set): key 'particles.dx' = 0: allowed"), std::string::npos) << e;
+  EXPECT_NE(error_of(kMinimal, {"sph.hh=3"}).find("unknown key 'sph.hh'"), std::string::npos);
+}
+
+TEST(SceneLoader, TooManyParticlesRefusedBeforeAllocation) {
+  const std::string e = error_of(kMinimal, {"particles.dx=0.0001"});
+  EXPECT_NE(e.find("'particles.dx'"), std::string::npos) << e;
+  EXPECT_NE(e.find("at most 5e7"), std::string::npos) << e;
+}
+
+TEST(SceneLoader, FluidBlocks) {
+  const auto ls = load_scene_text(R"(
+[tank]
+length = 2.0
+height = 1.0
+[fluid]
+[[fluid.block]]
+x_max = 0.5
+z_max = 0.6
+[particles]
+dx = 0.05
+[time]
+end = 0.5
+)", "db.toml");
+  ASSERT_EQ(ls.scene.fluid.blocks.size(), 1u);
+  EXPECT_DOUBLE_EQ(ls.scene.fluid.blocks[0].x_min, 0.0);
+  EXPECT_DOUBLE_EQ(ls.scene.max_depth(), 0.6);
+  EXPECT_EQ(ls.scene.name, "db");
+}
+
+TEST(SceneLoader, HashIdentifiesTheText) {
+  EXPECT_EQ(fnv1a64_hex(""), "cbf29ce484222325");
+  EXPECT_EQ(fnv1a64_hex("a"), "af63dc4c8601ec8c");
+}
+
+}  // namespace
+}  // namespace sphflume

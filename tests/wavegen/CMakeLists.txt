@@ -1,0 +1,17 @@
+sphflume_add_gtest(wavegen_tests
+  SOURCES
+    dispersion_test.cpp
+    transfer_function_test.cpp
+    regular_wave_test.cpp
+    spectrum_test.cpp
+    irregular_wave_test.cpp
+    ramp_test.cpp
+    wavemaker_test.cpp
+    validate_test.cpp
+    awas_test.cpp
+    paddle_ode_test.cpp
+    spectral_analysis_test.cpp
+    record_statistics_test.cpp
+    target_elevation_test.cpp
+  LIBS wavegen)
+gtest_discover_tests(wavegen_tests PROPERTIES LABELS unit)

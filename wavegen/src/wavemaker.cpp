@@ -1,0 +1,89 @@
+#include <wavegen/wavemaker.hpp>
+
+#include <type_traits>
+
+#include <wavegen/ramp.hpp>
+#include <wavegen/spectrum.hpp>
+
+namespace sphflume::wavegen {
+
+double characteristic_period(const WaveInput& input) {
+  return std::visit(
+      [](const auto& w) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(w)>, RegularWave>) {
+          return w.period;
+        } else {
+          return w.Tp;
+        }
+      },
+      input.wave);
+}
+
+int wave_order(const WaveInput& input) {
+  return std::visit(
+      [](const auto& w) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(w)>, RegularWave>) {
+          return w.order;
+        } else {
+          return w.band.order;
+        }
+      },
+      input.wave);
+}
+
+WavemakerCommand::WavemakerCommand(const WaveInput& input) : input_(input) {
+  if (const auto* r = std::get_if<RegularWave>(&input.wave)) {
+    regular_ = regular_paddle_motion(r->height, r->period, r->order, r->phase, input.depth, input.gravity);
+    f_top_ = (r->order >= 2 ? 2.0 : 1.0) / r->period;
+  } else {
+    is_regular_ = false;
+    irregular_ = std::make_shared<IrregularPaddleMotion>(wave_components(input), input.depth, input.gravity,
+                                                         wave_order(input));
+    f_top_ = irregular_->highest_frequency();
+  }
+  x0_ = raw(0.0).X;
+  if (input_.ramp_duration > 0.0) {
+    drift_ = ramp_offset_integral([this](double t) { return raw(t).X; }, input_.ramp_duration,
+                                  input_.ramp_duration, f_top_);
+  } else {
+    drift_ = x0_;
+  }
+}
+
+Kinematics WavemakerCommand::raw(double t) const {
+  if (is_regular_) return {regular_.displacement(t), regular_.velocity(t), regular_.acceleration(t)};
+  return irregular_->evaluate(t);
+}
+
+double WavemakerCommand::velocity(double t) const {
+  const double T = input_.ramp_duration;
+  if (T <= 0.0) return raw(t).U;
+  if (t <= 0.0) return 0.0;
+  const double d = input_.drift_removal ? drift_ : 0.0;
+  if (t >= T) return raw(t).U;
+  return ramp_factor(t, T) * raw(t).U + d * ramp_rate(t, T);
+}
+
+double WavemakerCommand::acceleration(double t) const {
+  const double T = input_.ramp_duration;
+  if (T <= 0.0) return raw(t).A;
+  if (t <= 0.0) return 0.0;
+  if (t >= T) return raw(t).A;
+  const Kinematics k = raw(t);
+  const double d = input_.drift_removal ? drift_ : 0.0;
+  return ramp_rate(t, T) * k.U + ramp_factor(t, T) * k.A + d * ramp_curvature(t, T);
+}
+
+double WavemakerCommand::displacement(double t) const {
+  const double T = input_.ramp_duration;
+  if (T <= 0.0) return raw(t).X - x0_;
+  if (t <= 0.0) return 0.0;
+  const double d = input_.drift_removal ? drift_ : 0.0;
+  if (t >= T) return raw(t).X - drift_ + d;
+  const double I = ramp_offset_integral([this](double s) { return raw(s).X; }, t, T, f_top_);
+  return ramp_factor(t, T) * raw(t).X - I + d * ramp_factor(t, T);
+}
+
+Kinematics WavemakerCommand::command(double t) const { return {displacement(t), velocity(t), acceleration(t)}; }
+
+}  // namespace sphflume::wavegen
