@@ -76,7 +76,7 @@ std::vector<std::pair<BedPoint, BedPoint>> tank_outline(const Tank& t) {
   for (const auto& b : t.bed)
     if (b.x > 0.0 && b.x < t.length) pts.push_back(b);
   pts.push_back({t.length, t.bed_z(t.length)});
-  pts.push_back({t.length, t.height});
+  if (t.bed_z(t.length) < t.height) pts.push_back({t.length, t.height});
   std::vector<std::pair<BedPoint, BedPoint>> segs;
   for (std::size_t k = 1; k < pts.size(); ++k)
     if (std::hypot(pts[k].x - pts[k - 1].x, pts[k].z - pts[k - 1].z) > 1e-12) segs.push_back({pts[k - 1], pts[k]});

@@ -289,9 +289,12 @@ void read_tank(Reader& r, const toml::table& root, Scene& s, const std::filesyst
   if (s.tank.bed.front().x > 0.0 || s.tank.bed.back().x < s.tank.length)
     r.fail(where, key, "spans x in [" + fmt_num(s.tank.bed.front().x) + ", " + fmt_num(s.tank.bed.back().x) +
                            "]: it must cover the tank, [0, " + fmt_num(s.tank.length) + "]");
+  // A beach may rise above the wall tops further along; at the offshore wall the bed must be inside the tank.
   for (const auto& p : s.tank.bed)
-    if (p.z < -s.tank.height || p.z >= s.tank.height)
-      r.fail(where, key, "has z = " + fmt_num(p.z) + " at x = " + fmt_num(p.x) + ": allowed below tank.height = " + fmt_num(s.tank.height));
+    if (p.z <= -s.tank.height)
+      r.fail(where, key, "has z = " + fmt_num(p.z) + " at x = " + fmt_num(p.x) + ": allowed above -tank.height = " + fmt_num(-s.tank.height));
+  if (s.tank.bed_z(0.0) >= s.tank.height)
+    r.fail(where, key, "is at z = " + fmt_num(s.tank.bed_z(0.0)) + " at x = 0: allowed below tank.height = " + fmt_num(s.tank.height));
 }
 
 void read_fluid(Reader& r, const toml::table& root, Scene& s) {

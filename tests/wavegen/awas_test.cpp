@@ -70,6 +70,9 @@ double residual_reflection(bool awas_on) {
 TEST(Awas, CancelsSyntheticReflectedWave) {
   // Incoming wave of amplitude 5 mm (period 9 s) on a 10 s target wave in 0.5 m of water:
   // without absorption the paddle re-reflects it fully; with AWAS less than 1% is left.
-  EXPECT_GT(residual_reflection(false), 0.99);
-  EXPECT_LT(residual_reflection(true), 0.01);
+  const double off = residual_reflection(false), on = residual_reflection(true);
+  EXPECT_GT(off, 0.99);
+  EXPECT_LT(on, 0.01);
+  RecordProperty("residual_without_awas", std::to_string(off));
+  RecordProperty("residual_with_awas", std::to_string(on));
 }

@@ -1,6 +1,7 @@
 #include <wavegen/paddle_ode.hpp>
 
 #include <cmath>
+#include <cstdio>
 
 #include <gtest/gtest.h>
 
@@ -74,6 +75,9 @@ TEST(PaddleOde, ServoMatchesAnalyticAmplitudeRatioAndPhaseLag) {
   EXPECT_NEAR(ratio, exact_ratio, 1e-6);
   EXPECT_NEAR(lag, exact_lag, 1e-6);
   EXPECT_GT(exact_lag, 0.05);  // a real lag is being measured
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.2e / %.2e", ratio - exact_ratio, lag - exact_lag);
+  RecordProperty("ratio_and_lag_error", buf);
 }
 
 TEST(PaddleOde, StiffServoBdfTakesFarFewerStepsThanAdams) {

@@ -55,7 +55,13 @@ TEST(Spectrum, ComponentVarianceEqualsDiscretisedM0) {
   ASSERT_EQ(c.size(), 300u);
   const auto& j = std::get<JonswapWave>(in.wave);
   double m0_band = 0;  // midpoint rule of the same band
-  for (const auto& w : c) m0_band += jonswap_density(w.f, j.Hs, j.Tp) * w.df;
+  const double norm = j.Hs * j.Hs / 16 / jonswap_unit_variance(j.Tp, j.gamma, j.sigma_a, j.sigma_b);
+  for (const auto& w : c) {
+    m0_band += norm * pierson_moskowitz_density(w.f, 1.0, j.Tp) *
+               jonswap_peak_enhancement(w.f, j.Tp, j.gamma, j.sigma_a, j.sigma_b) * w.df;
+  }
+  EXPECT_NEAR(norm * pierson_moskowitz_density(0.6, 1.0, j.Tp) * jonswap_peak_enhancement(0.6, j.Tp, 3.3, 0.07, 0.09),
+              jonswap_density(0.6, j.Hs, j.Tp), 1e-15);
   EXPECT_NEAR(component_variance(c) / m0_band, 1.0, 1e-12);
   // the band [fp/2, 4 fp] carries Hs^2/16 within 1%
   EXPECT_NEAR(component_variance(c) / (j.Hs * j.Hs / 16), 1.0, 0.01);

@@ -1,0 +1,93 @@
+// Throughput benchmark: the paper's regular-wave tank (CASES.md section 1: 22.5 m, 1:20 slope from
+// x = 1.82 m, d = 0.70 m, dx = 0.022, h = 0.0305, dynamic boundaries, predictor-corrector) run for a fixed
+// number of steps at 1 and 2 threads. Prints particles, steps, wall seconds, particle-steps/s and pair
+// interactions/s, and writes them as JSON. Each predictor-corrector step (two rate evaluations) counts once.
+// Usage: throughput [steps] [out.json]
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <omp.h>
+
+#include "sphflume/flume.hpp"
+#include "sphflume/integrator.hpp"
+#include "sphflume/scene_loader.hpp"
+
+namespace {
+const char* kScene = R"(name = "paper_regular_wave_tank"
+[tank]
+length = 22.5
+height = 0.97
+bed = [[0.0, 0.0], [1.82, 0.0], [22.5, 1.034]]
+[fluid]
+level = 0.70
+[particles]
+dx = 0.022
+[sph]
+kernel = "cubic_spline"
+h = 0.0305
+[eos]
+c0_coefficient = 10.0
+[viscosity]
+alpha = 0.055
+[boundary]
+model = "dynamic"
+arrangement = "staggered"
+[time]
+end = 100.0
+)";
+
+// Pairs within the support, counted once per evaluation (each particle's gather visits them from both ends).
+double count_pairs(const sphflume::Integrator& it, double h) {
+  const auto& p = it.particles();
+  const auto& g = it.grid();
+  double pairs = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    sphflume::NeighbourGrid::Range r[3];
+    g.stencil(static_cast<int>(g.cell_of[i]) / g.ncz, static_cast<int>(g.cell_of[i]) % g.ncz, r);
+    for (auto& rg : r)
+      for (auto j = rg.begin; j < rg.end; ++j) {
+        const double dx = p.x[i] - p.x[j], dz = p.z[i] - p.z[j];
+        if (j != i && dx * dx + dz * dz < 4 * h * h) pairs += 1.0;
+      }
+  }
+  return pairs;  // ordered pairs i->j, the pair-loop iterations of one evaluation
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  const long steps = argc > 1 ? std::stol(argv[1]) : 400;
+  const std::string out = argc > 2 ? argv[2] : "throughput.json";
+  const auto ls = sphflume::load_scene_text(kScene, "throughput");
+  const sphflume::Scene& s = ls.scene;
+  nlohmann::ordered_json j;
+  j["scene"] = s.name;
+  j["runs"] = nlohmann::json::array();
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    sphflume::Integrator it(s, sphflume::build_flume(s));
+    for (int k = 0; k < 20; ++k) it.step();  // warm-up: sorted, caches hot
+    const double pairs = count_pairs(it, s.numerics.h);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (long k = 0; k < steps; ++k) it.step();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double n = static_cast<double>(it.particles().size());
+    const double ps = n * static_cast<double>(steps) / wall;
+    const double pair_rate = 2.0 * pairs * static_cast<double>(steps) / wall;
+    std::printf("threads %d: particles %.0f, steps %ld, wall %.3f s, particle_steps_per_second %.4g, "
+                "pair_interactions_per_second %.4g, bytes_per_particle %.0f\n",
+                threads, n, steps, wall, ps, pair_rate, it.particles().bytes_per_particle());
+    j["runs"].push_back({{"threads", threads}, {"particles", n}, {"steps", steps}, {"wall_seconds", wall},
+                         {"particle_steps_per_second", ps}, {"pair_interactions_per_second", pair_rate},
+                         {"bytes_per_particle", it.particles().bytes_per_particle()}});
+  }
+  j["particle_steps_per_second"] = j["runs"].back()["particle_steps_per_second"];
+  j["speedup_2_over_1"] = j["runs"][1]["particle_steps_per_second"].get<double>() /
+                          j["runs"][0]["particle_steps_per_second"].get<double>();
+  std::ofstream(out) << j.dump(2) << "\n";
+  std::printf("wrote %s\n", out.c_str());
+  return 0;
+}
