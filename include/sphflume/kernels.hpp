@@ -26,6 +26,14 @@ struct CubicSpline {
     if (q < 2.0) { const double t = 2.0 - q; return -a * 0.5 * t * t / q; }
     return 0.0;
   }
+  // W and dW/dr / r together for the pair loop, from q = r/h and 1/q (one division shared by the caller).
+  static void W_and_F(double q, double inv_q, double h, double& W, double& F) {
+    const double a = norm(h), b = a / (h * h);
+    if (q < 1.0) { W = a * (2.0 / 3.0 - q * q + 0.5 * q * q * q); F = b * (-2.0 + 1.5 * q); return; }
+    const double t = q < 2.0 ? 2.0 - q : 0.0;
+    W = a * t * t * t / 6.0;
+    F = -b * 0.5 * t * t * inv_q;
+  }
 };
 
 // Wendland C2, Wendland (1995), 2D normalisation 7/(4 pi h^2): W = a (1 - q/2)^4 (2q + 1) on [0,2).
@@ -45,6 +53,11 @@ struct WendlandC2 {
     if (q >= 2.0) return 0.0;
     const double t = 1.0 - 0.5 * q;
     return -5.0 * norm(h) * t * t * t / (h * h);
+  }
+  static void W_and_F(double q, double /*inv_q*/, double h, double& W, double& F) {
+    const double t = q < 2.0 ? 1.0 - 0.5 * q : 0.0, t3 = t * t * t;
+    W = norm(h) * t3 * t * (2.0 * q + 1.0);
+    F = -5.0 * norm(h) * t3 / (h * h);
   }
 };
 
