@@ -7,7 +7,7 @@ inline constexpr double default_gravity = 9.81;
 inline constexpr double pi = 3.14159265358979323846;
 
 // Wavenumber k [rad/m] solving omega^2 = g k tanh(k d) (Airy 1845); Newton from the
-// explicit start of Guo (2002); relative residual < 1e-12 for k d in [1e-4, 1e3].
+// explicit start of Guo (2002); relative residual < 1e-12 for k d in [1e-3, 50] (tested).
 double wavenumber(double omega, double depth, double g = default_gravity);
 // Angular frequency omega = sqrt(g k tanh(k d)) (Airy 1845).
 double angular_frequency(double k, double depth, double g = default_gravity);
