@@ -1,5 +1,8 @@
 #include "sphflume/flume.hpp"
 
+#include "sphflume/boundary_force.hpp"
+#include "sphflume/kernels.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -140,27 +143,85 @@ void add_dynamic_boundary(const Scene& s, const TaitEos& eos, Particles& p) {
   }
 }
 
-// Repulsive boundary particles (Monaghan & Kos 1999): one row on the wall surface at spacing db, each with
-// its inward normal.
+// Repulsive boundary particles (Monaghan & Kos 1999): one row at spacing db, each with its inward normal.
+// The row stands `standoff - dx/2` behind the wall surface, so that the fluid lattice (first row dx/2 from
+// the surface) starts where the wall force balances the pressure force of its truncated kernel.
 void add_repulsive_boundary(const Scene& s, Flume& f) {
   const double db = 0.5 * s.numerics.dx;
   f.wall_spacing = db;
+  f.wall_offset = repulsive_equilibrium_standoff(s, false) - 0.5 * s.numerics.dx;
+  const double wall_offset = repulsive_equilibrium_standoff(s, true) - 0.5 * s.numerics.dx;
   PointSet seen(0.45 * db);
   for (const auto& [a, b] : tank_outline(s.tank)) {
     const double L = std::hypot(b.x - a.x, b.z - a.z);
     const double tx = (b.x - a.x) / L, tz = (b.z - a.z) / L;
-    const int n = std::max(1, static_cast<int>(std::round(L / db)));
-    const double step = L / n;
+    const double nx = -tz, nz = tx;  // inward: the fluid is on the left of the walk
+    const double off = std::abs(tz) > std::abs(tx) ? wall_offset : f.wall_offset;
+    const double ext = std::max(off, 0.0);  // reach the neighbouring segment's row at convex corners
+    const int n = std::max(1, static_cast<int>(std::round((L + 2.0 * ext) / db)));
+    const double step = (L + 2.0 * ext) / n;
     for (int m = 0; m <= n; ++m) {
-      const double x = a.x + m * step * tx, z = a.z + m * step * tz;
+      const double sp = -ext + m * step;
+      const double x = a.x + sp * tx - off * nx, z = a.z + sp * tz - off * nz;
+      if (z > s.tank.height + 1e-9) continue;
       if (!seen.insert(x, z)) continue;
       f.particles.add(x, z, s.fluid.rho0, Kind::boundary);
-      f.normal_x.push_back(-tz);  // inward: the fluid is on the left of the walk
-      f.normal_z.push_back(tx);
+      f.normal_x.push_back(nx);
+      f.normal_z.push_back(nz);
     }
   }
 }
 
+// Acceleration along the wall normal n of a fluid particle in the first row of a hydrostatic lattice that
+// stands `psi` from a straight repulsive wall, with its centre at height zi: the SPH pressure force of its
+// truncated neighbourhood, the weight's normal part, and the Monaghan & Kos (1999) wall force.
+template <class K>
+double first_row_acceleration(const Scene& s, double psi, double nx, double nz, double zi) {
+  const double dx = s.numerics.dx, h = s.numerics.h, rho0 = s.fluid.rho0, g = s.fluid.gravity;
+  const TaitEos eos = scene_eos(s);
+  const double level = s.surface_level(), d0 = std::max(s.max_depth(), dx);
+  const double tx = nz, tz = -nx;
+  auto rho_at = [&](double z) { return tait_density(eos, rho0 * g * std::max(level - z, 0.0)); };
+  const double rhoi = rho_at(zi), pri = tait_pressure(eos, rhoi) / (rhoi * rhoi), m = rho0 * dx * dx;
+  const int reach = static_cast<int>(std::ceil(2.0 * h / dx)) + 1;
+  double an = -g * nz;
+  for (int k = 0; k <= reach; ++k)
+    for (int c = -reach; c <= reach; ++c) {
+      if (k == 0 && c == 0) continue;
+      const double rx = -(k * dx * nx + c * dx * tx), rz = -(k * dx * nz + c * dx * tz);  // r_ij = r_i - r_j
+      const double rhoj = rho_at(zi - rz), prj = tait_pressure(eos, rhoj) / (rhoj * rhoj);
+      an += -m * (pri + prj) * K::dWdr_over_r(std::hypot(rx, rz), h) * (rx * nx + rz * nz);
+    }
+  const double db = 0.5 * dx;
+  const double eps = monaghan_kos_eps(zi - level, d0, 0.0, eos.c0);
+  const int nw = static_cast<int>(std::ceil(2.0 * h / db));
+  for (int k = -nw; k <= nw; ++k)
+    an += monaghan_kos_R(psi, h, tait_sound_speed(eos, rhoi)) * monaghan_kos_P(k * db, db) * eps;
+  return an;
+}
+
+}  // namespace
+
+double repulsive_equilibrium_standoff(const Scene& s, bool vertical_wall) {
+  const double level = s.surface_level(), d0 = std::max(s.max_depth(), s.numerics.dx);
+  auto accel = [&](double psi) {
+    // the bed at its deepest point; an end wall at mid-depth (its balance does not depend on depth)
+    const double nx = vertical_wall ? 1.0 : 0.0, nz = vertical_wall ? 0.0 : 1.0;
+    const double zi = vertical_wall ? level - 0.5 * d0 : level - d0 + psi;
+    return s.numerics.kernel == KernelKind::wendland_c2 ? first_row_acceleration<WendlandC2>(s, psi, nx, nz, zi)
+                                                        : first_row_acceleration<CubicSpline>(s, psi, nx, nz, zi);
+  };
+  // The wall force falls off with distance: bisect for the stand-off where the net acceleration vanishes.
+  double lo = 0.05 * s.numerics.dx, hi = 2.0 * s.numerics.h * 0.999;
+  if (!(accel(lo) > 0.0) || !(accel(hi) < 0.0)) return 0.5 * s.numerics.dx;  // no equilibrium: wall on the surface
+  for (int it = 0; it < 60; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (accel(mid) > 0.0 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+namespace {
 }  // namespace
 
 Flume build_flume(const Scene& s) {

@@ -22,10 +22,16 @@ struct Flume {
   // Repulsive model only: the inward wall normal of each boundary particle (empty otherwise).
   std::vector<double> normal_x, normal_z;
   double wall_spacing = 0.0;  // spacing of repulsive wall particles along the wall
+  double wall_offset = 0.0;   // how far the repulsive wall row stands behind the bed surface
   TaitEos eos;
 };
 
 TaitEos scene_eos(const Scene& s);
 Flume build_flume(const Scene& s);
+
+// Distance from a repulsive wall at which the first fluid row of a hydrostatic lattice is in equilibrium
+// (wall force = pressure force of the truncated kernel + weight): for the bed at the scene's deepest point,
+// or for a vertical end wall.
+double repulsive_equilibrium_standoff(const Scene& s, bool vertical_wall);
 
 }  // namespace sphflume

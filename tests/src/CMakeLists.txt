@@ -10,7 +10,7 @@ sphflume_add_gtest(core_integration_tests
 gtest_discover_tests(core_integration_tests PROPERTIES LABELS integration TIMEOUT 600)
 
 sphflume_add_gtest(core_validation_tests
-  SOURCES validation/dam_break_validation_test.cpp
+  SOURCES validation/dam_break_validation_test.cpp validation/still_water_repulsive_validation_test.cpp
   LIBS sphflume_core)
 gtest_discover_tests(core_validation_tests PROPERTIES LABELS validation TIMEOUT 3600)
 

@@ -83,15 +83,34 @@ TEST(Flume, RepulsiveWallHasOneRowWithInwardNormals) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != Kind::boundary) continue;
     EXPECT_NEAR(std::hypot(f.normal_x[i], f.normal_z[i]), 1.0, 1e-12);
-    if (std::abs(p.x[i]) < 1e-12 && p.z[i] > 0.01) {  // left wall
+    if (p.x[i] < 0.0 && p.z[i] > 0.05) {  // left wall
       EXPECT_NEAR(f.normal_x[i], 1.0, 1e-12);
     }
     if (p.x[i] > 0.05 && p.x[i] < 0.45) {  // flat bed
-      EXPECT_NEAR(p.z[i], 0.0, 1e-12);
+      EXPECT_NEAR(p.z[i], -f.wall_offset, 1e-12);
       EXPECT_NEAR(f.normal_z[i], 1.0, 1e-12);
     }
   }
   EXPECT_DOUBLE_EQ(f.wall_spacing, 0.01);
+}
+
+TEST(Flume, RepulsiveWallStandsWhereTheFirstFluidRowIsInEquilibrium) {
+  const Scene s = tank_scene("[boundary]\nmodel = \"repulsive\"\n");
+  const double bed = repulsive_equilibrium_standoff(s, false), wall = repulsive_equilibrium_standoff(s, true);
+  // The truncated kernel pushes the first row towards a force-only wall; the balance lies beyond dx/2
+  // (measured 0.0183 m for dx = 0.02, h = 0.026) and inside the kernel support.
+  EXPECT_GT(bed, 0.5 * s.numerics.dx);
+  EXPECT_LT(bed, 2.0 * s.numerics.h);
+  EXPECT_GT(wall, 0.5 * s.numerics.dx);
+  const Flume f = build_flume(s);
+  EXPECT_NEAR(f.wall_offset, bed - 0.5 * s.numerics.dx, 1e-12);
+  bool found = false;
+  for (std::size_t i = 0; i < f.particles.size(); ++i)
+    if (f.particles.kind[i] == Kind::boundary && f.particles.x[i] > 0.1 && f.particles.x[i] < 0.4) {
+      EXPECT_NEAR(f.particles.z[i], -f.wall_offset, 1e-12);
+      found = true;
+    }
+  EXPECT_TRUE(found);
 }
 
 TEST(BedTable, InterpolatesTheProfile) {
