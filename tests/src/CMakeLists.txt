@@ -5,8 +5,8 @@ sphflume_add_gtest(core_unit_tests
 gtest_discover_tests(core_unit_tests PROPERTIES LABELS unit)
 
 sphflume_add_gtest(core_integration_tests
-  SOURCES integration/still_water_test.cpp integration/dam_break_test.cpp
-  LIBS sphflume_core)
+  SOURCES integration/still_water_test.cpp integration/dam_break_test.cpp integration/stability_test.cpp
+  LIBS sphflume_core hdf5::hdf5)
 gtest_discover_tests(core_integration_tests PROPERTIES LABELS integration TIMEOUT 600)
 
 sphflume_add_gtest(core_validation_tests

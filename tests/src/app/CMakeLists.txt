@@ -12,3 +12,7 @@ add_test(NAME app.short_run_writes_outputs
   COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/dam_break.toml
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/short_run -P ${CMAKE_CURRENT_SOURCE_DIR}/short_run.cmake)
 set_tests_properties(app.short_run_writes_outputs PROPERTIES LABELS integration)
+add_test(NAME app.ctrl_c_stops_cleanly
+  COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/still_water.toml
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/sigint_run -P ${CMAKE_CURRENT_SOURCE_DIR}/sigint_run.cmake)
+set_tests_properties(app.ctrl_c_stops_cleanly PROPERTIES LABELS integration)
