@@ -77,12 +77,13 @@ int main(int argc, char** argv) {
     const double n = static_cast<double>(it.particles().size());
     const double ps = n * static_cast<double>(steps) / wall;
     const double pair_rate = 2.0 * pairs * static_cast<double>(steps) / wall;
+    const double bytes = static_cast<double>(it.bytes()) / n;
     std::printf("threads %d: particles %.0f, steps %ld, wall %.3f s, particle_steps_per_second %.4g, "
-                "pair_interactions_per_second %.4g, bytes_per_particle %.0f\n",
-                threads, n, steps, wall, ps, pair_rate, it.particles().bytes_per_particle());
+                "pair_interactions_per_second %.4g, bytes_per_particle %.0f (all solver arrays)\n",
+                threads, n, steps, wall, ps, pair_rate, bytes);
     j["runs"].push_back({{"threads", threads}, {"particles", n}, {"steps", steps}, {"wall_seconds", wall},
                          {"particle_steps_per_second", ps}, {"pair_interactions_per_second", pair_rate},
-                         {"bytes_per_particle", it.particles().bytes_per_particle()}});
+                         {"bytes_per_particle", bytes}});
   }
   j["particle_steps_per_second"] = j["runs"].back()["particle_steps_per_second"];
   j["speedup_2_over_1"] = j["runs"][1]["particle_steps_per_second"].get<double>() /

@@ -34,20 +34,22 @@ bool NeighbourGrid::sort(Particles& p, const std::vector<std::vector<double>*>& 
   const std::size_t n = p.size();
   const std::size_t ncell = static_cast<std::size_t>(ncx) * ncz;
   bool unchanged = cell_of.size() == n;
-  std::vector<std::uint32_t> fresh(n);
+  std::vector<std::uint32_t>& fresh = fresh_;
+  fresh.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     fresh[i] = cell_index(p.x[i], p.z[i]);
     if (unchanged && (i > 0 && fresh[i] < fresh[i - 1])) unchanged = false;
   }
   if (unchanged) {  // still sorted: only the offsets may need refreshing
     if (fresh == cell_of) return false;
-    cell_of.swap(fresh);
+    cell_of = fresh;
   } else {
     count_.assign(ncell + 1, 0);
     for (std::size_t i = 0; i < n; ++i) ++count_[fresh[i] + 1];
     for (std::size_t c = 0; c < ncell; ++c) count_[c + 1] += count_[c];
     order_.resize(n);
-    std::vector<std::uint32_t> next(count_.begin(), count_.end() - 1);
+    std::vector<std::uint32_t>& next = next_;
+    next.assign(count_.begin(), count_.end() - 1);
     for (std::size_t i = 0; i < n; ++i) order_[next[fresh[i]]++] = static_cast<std::uint32_t>(i);
     for (auto* v : {&p.x, &p.z, &p.u, &p.w, &p.rho}) permute(*v, order_, scratch_);
     for (auto* v : extra) permute(*v, order_, scratch_);

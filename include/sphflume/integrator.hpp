@@ -31,6 +31,8 @@ class Integrator {
   const NeighbourGrid& grid() const { return grid_; }
   // Restore the state saved at the start of the last step (for the last good snapshot).
   void restore_step_start();
+  // Heap bytes held by the particle arrays, the wall data and the neighbour grid.
+  std::size_t bytes() const;
   // The time step the scene's rule gives for the current rates.
   double time_step_limit() const;
 

@@ -25,6 +25,12 @@ struct NeighbourGrid {
   // order changed. Particles outside the grid fall into its edge cells (the stability watch catches them).
   bool sort(Particles& p, const std::vector<std::vector<double>*>& extra = {});
 
+  // Heap bytes held by the grid (offsets, per-particle cells and sort buffers).
+  std::size_t bytes() const {
+    return (cell_start.capacity() + cell_of.capacity() + order_.capacity() + count_.capacity() + fresh_.capacity() +
+            next_.capacity()) * sizeof(std::uint32_t) + scratch_.capacity() * sizeof(double);
+  }
+
   // The three contiguous ranges [begin, end) holding the 3x3 stencil around cell (cx, cz).
   struct Range { std::uint32_t begin, end; };
   void stencil(int cx, int cz, Range out[3]) const {
@@ -37,7 +43,7 @@ struct NeighbourGrid {
   }
 
  private:
-  std::vector<std::uint32_t> order_, count_;
+  std::vector<std::uint32_t> order_, count_, fresh_, next_;
   std::vector<double> scratch_;
 };
 
