@@ -9,16 +9,30 @@ add_library(sphflume_core STATIC
   particle_writer.cpp
   simulation.cpp
   scene_report.cpp
+  probes.cpp
+  gauge_recorder.cpp
 )
 add_library(sphflume::core ALIAS sphflume_core)
 target_include_directories(sphflume_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
-target_link_libraries(sphflume_core PUBLIC OpenMP::OpenMP_CXX
+# wavegen is public: scene.hpp holds the paddle's wavegen structs (sphflume/paddle_scene.hpp).
+target_link_libraries(sphflume_core PUBLIC OpenMP::OpenMP_CXX wavegen
   PRIVATE tomlplusplus::tomlplusplus hdf5::hdf5 nlohmann_json::nlohmann_json)
 target_compile_options(sphflume_core PRIVATE ${SPHFLUME_WARNINGS})
 target_compile_definitions(sphflume_core PRIVATE
   SPHFLUME_BUILD_TYPE="${CMAKE_BUILD_TYPE}" SPHFLUME_VERSION="${PROJECT_VERSION}")
 
+# What the commands do beyond parsing options (paddle motion, record analysis, CSV records), kept out of
+# main.cpp so that the tests can call it.
+add_library(sphflume_app STATIC
+  app/csv_table.cpp
+  app/paddle_run.cpp
+  app/record_analysis.cpp
+)
+target_include_directories(sphflume_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sphflume_app PUBLIC sphflume_core wavegen PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(sphflume_app PRIVATE ${SPHFLUME_WARNINGS})
+
 add_executable(sphflume app/main.cpp)
-target_link_libraries(sphflume PRIVATE sphflume_core CLI11::CLI11)
+target_link_libraries(sphflume PRIVATE sphflume_app CLI11::CLI11)
 target_compile_options(sphflume PRIVATE ${SPHFLUME_WARNINGS})
 set_target_properties(sphflume PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -71,10 +71,15 @@ void add_fluid(const Scene& s, const TaitEos& eos, Particles& p) {
 }
 
 // The tank outline as one polyline walked with the fluid on its left: down the left wall, along the bed,
-// up the right wall. Each segment is (a, b).
-std::vector<std::pair<BedPoint, BedPoint>> tank_outline(const Tank& t) {
+// up the right wall. With a paddle there is no left wall: the bed starts `back` behind the paddle's rest
+// position so that the paddle never uncovers it. Each segment is (a, b).
+std::vector<std::pair<BedPoint, BedPoint>> tank_outline(const Tank& t, double back) {
   std::vector<BedPoint> pts;
-  pts.push_back({0.0, t.height});
+  if (back > 0.0) {
+    pts.push_back({-back, t.bed_z(0.0)});
+  } else {
+    pts.push_back({0.0, t.height});
+  }
   pts.push_back({0.0, t.bed_z(0.0)});
   for (const auto& b : t.bed)
     if (b.x > 0.0 && b.x < t.length) pts.push_back(b);
@@ -84,6 +89,15 @@ std::vector<std::pair<BedPoint, BedPoint>> tank_outline(const Tank& t) {
   for (std::size_t k = 1; k < pts.size(); ++k)
     if (std::hypot(pts[k].x - pts[k - 1].x, pts[k].z - pts[k - 1].z) > 1e-12) segs.push_back({pts[k - 1], pts[k]});
   return segs;
+}
+
+// How far behind its rest position the bed must reach under a paddle: its stroke limit when one is set,
+// else the water depth (far more than any non-breaking wave needs), plus the wall rows.
+double paddle_back_travel(const Scene& s) {
+  if (!s.paddle) return 0.0;
+  const double depth = std::max(s.fluid.level.value_or(s.surface_level()) - s.tank.bed_z(0.0), s.numerics.dx);
+  const double stroke = std::min(s.paddle->spec.stroke_limit, depth);
+  return stroke + (s.numerics.boundary_layers + 1) * s.numerics.dx;
 }
 
 // Spatial hash that refuses a point closer than `min_dist` to one already accepted.
@@ -123,7 +137,7 @@ void add_dynamic_boundary(const Scene& s, const TaitEos& eos, Particles& p) {
     const bool lattice = s.numerics.arrangement == BoundaryArrangement::lattice;
     const double off = lattice ? (k + 0.5) * dx : (k + 1) * 0.5 * dx;
     const double shift = lattice ? 0.0 : (k % 2) * 0.5 * dx;
-    for (const auto& [a, b] : tank_outline(s.tank)) {
+    for (const auto& [a, b] : tank_outline(s.tank, paddle_back_travel(s))) {
       const double L = std::hypot(b.x - a.x, b.z - a.z);
       const double tx = (b.x - a.x) / L, tz = (b.z - a.z) / L;
       const double nx = tz, nz = -tx;  // outward (away from the fluid, which is on the left)
@@ -152,7 +166,7 @@ void add_repulsive_boundary(const Scene& s, Flume& f) {
   f.wall_offset = repulsive_equilibrium_standoff(s, false) - 0.5 * s.numerics.dx;
   const double wall_offset = repulsive_equilibrium_standoff(s, true) - 0.5 * s.numerics.dx;
   PointSet seen(0.45 * db);
-  for (const auto& [a, b] : tank_outline(s.tank)) {
+  for (const auto& [a, b] : tank_outline(s.tank, paddle_back_travel(s))) {
     const double L = std::hypot(b.x - a.x, b.z - a.z);
     const double tx = (b.x - a.x) / L, tz = (b.z - a.z) / L;
     const double nx = -tz, nz = tx;  // inward: the fluid is on the left of the walk
@@ -222,6 +236,28 @@ double repulsive_equilibrium_standoff(const Scene& s, bool vertical_wall) {
 }
 
 namespace {
+// The paddle: a vertical wall at x = 0 (its rest position) from the bed to the top of the tank, built like the
+// end walls of the chosen boundary model, of kind `paddle` so that the motion moves it.
+void add_dynamic_paddle(const Scene& s, const TaitEos& eos, Particles& p) {
+  const double dx = s.numerics.dx, bed = s.tank.bed_z(0.0);
+  const bool lattice = s.numerics.arrangement == BoundaryArrangement::lattice;
+  for (int k = 0; k < s.numerics.boundary_layers; ++k) {
+    const double x = lattice ? -(k + 0.5) * dx : -(k + 1) * 0.5 * dx;
+    const double shift = lattice ? 0.0 : (k % 2) * 0.5 * dx;
+    for (double z = bed + 0.5 * dx + shift; z <= s.tank.height + 1e-9; z += dx)
+      p.add(x, z, hydrostatic_density(s, eos, local_surface(s, x, 2.0 * s.numerics.h), z), Kind::paddle);
+  }
+}
+
+void add_repulsive_paddle(const Scene& s, Flume& f) {
+  const double db = f.wall_spacing, off = repulsive_equilibrium_standoff(s, true) - 0.5 * s.numerics.dx;
+  for (double z = s.tank.bed_z(0.0) + 0.5 * db; z <= s.tank.height + 1e-9; z += db) {
+    f.particles.add(-off, z, s.fluid.rho0, Kind::paddle);
+    f.normal_x.push_back(1.0);
+    f.normal_z.push_back(0.0);
+  }
+}
+
 }  // namespace
 
 Flume build_flume(const Scene& s) {
@@ -230,10 +266,12 @@ Flume build_flume(const Scene& s) {
   add_fluid(s, f.eos, f.particles);
   if (s.numerics.boundary == BoundaryModelKind::dynamic) {
     add_dynamic_boundary(s, f.eos, f.particles);
+    if (s.paddle) add_dynamic_paddle(s, f.eos, f.particles);
   } else {
     f.normal_x.assign(f.particles.size(), 0.0);
     f.normal_z.assign(f.particles.size(), 0.0);
     add_repulsive_boundary(s, f);
+    if (s.paddle) add_repulsive_paddle(s, f);
   }
   f.particles.mass = s.fluid.rho0 * s.numerics.dx * s.numerics.dx;
   f.particles.finalise();

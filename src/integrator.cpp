@@ -31,12 +31,14 @@ Integrator::Integrator(const Scene& scene, Flume flume, std::unique_ptr<Boundary
   if (paddle_) {
     rest_x_ = P_.x;
     rest_z_ = P_.z;
+    move_boundaries(0.0);
   }
 }
 
 void Integrator::move_boundaries(double t) {
   if (!paddle_) return;
   const MotionState s = paddle_->advance_to(t);
+  paddle_state_ = s;
   for (std::size_t i = 0; i < P_.size(); ++i)
     if (P_.kind[i] == Kind::paddle) {
       P_.x[i] = rest_x_[i] + s.x;
@@ -155,6 +157,16 @@ StepReport Integrator::step(double dt_max) {
     }
   }
   if (dynamic) clamp_boundary_density();
+  if (damping_) {
+    const DampingZone d = *damping_;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      if (P_.kind[i] == Kind::fluid) {
+        const double f = sponge_factor(d, P_.x[i], dt);
+        P_.u[i] *= f;
+        P_.w[i] *= f;
+      }
+  }
   t_ += dt;
   move_boundaries(t_);
   ++steps_;

@@ -2,7 +2,10 @@
 // over is an unknown key, and that every message names file:line:column, key, value and what is allowed.
 #include "sphflume/scene_loader.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +14,7 @@
 #include <sstream>
 
 #include <toml++/toml.h>
+#include <wavegen/validate.hpp>
 
 #include "sphflume/eos.hpp"
 
@@ -26,7 +30,15 @@ std::string fmt_num(double v) {
 std::string node_text(const toml::node& n) {
   std::ostringstream s;
   if (auto* str = n.as_string()) s << '"' << str->get() << '"';
-  else if (n.is_table()) s << "(table)";
+  else if (auto* f = n.as_floating_point()) {
+    // Shortest text that reads back the same number (0.1, not toml++'s 0.10000000000000001), still spelt
+    // as a TOML float (40.0, not 40).
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, f->get());
+    std::string text(buf, r.ptr);
+    if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
+    s << text;
+  } else if (n.is_table()) s << "(table)";
   else if (n.is_array()) s << "(array)";
   else n.visit([&](auto&& v) { s << v; });
   return s.str();
@@ -47,10 +59,13 @@ std::string type_name(const toml::node& n) {
 struct Range {
   double lo = -INFINITY, hi = INFINITY;
   bool lo_open = false, hi_open = false;
+  bool inf_ok = false;  // `inf` is a legal value (a limit that is not there)
   bool contains(double v) const {
     return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
   }
   std::string text() const {
+    if (inf_ok) return std::string(lo_open ? "> " : ">= ") + fmt_num(lo) + ", or inf (no limit)";
+    if (std::isinf(lo) && std::isinf(hi)) return "any finite number";
     if (std::isinf(hi)) return std::string(lo_open ? "> " : ">= ") + fmt_num(lo);
     if (std::isinf(lo)) return std::string(hi_open ? "< " : "<= ") + fmt_num(hi);
     return std::string(lo_open ? "(" : "[") + fmt_num(lo) + ", " + fmt_num(hi) + (hi_open ? ")" : "]");
@@ -60,6 +75,8 @@ Range positive() { return {0.0, INFINITY, true, false}; }
 Range non_negative() { return {0.0, INFINITY, false, false}; }
 Range closed(double a, double b) { return {a, b, false, false}; }
 Range open_closed(double a, double b) { return {a, b, true, false}; }
+Range positive_or_inf() { return {0.0, INFINITY, true, false, true}; }
+Range any_number() { return {}; }
 
 // Reads one scene; every read key is recorded (with the keys its table allows) for the unknown-key pass.
 class Reader {
@@ -93,7 +110,8 @@ class Reader {
     }
     if (!n->is_number()) fail(n, path, "= " + node_text(*n) + " (" + type_name(*n) + "): expected a number " + r.text());
     const double v = n->value<double>().value();
-    if (!std::isfinite(v) || !r.contains(v)) fail(n, path, "= " + node_text(*n) + ": allowed " + r.text());
+    const bool finite_or_allowed_inf = std::isfinite(v) || (r.inf_ok && v == INFINITY);
+    if (!finite_or_allowed_inf || !r.contains(v)) fail(n, path, "= " + node_text(*n) + ": allowed " + r.text());
     return v;
   }
   std::optional<double> optional_number(const toml::table& t, const std::string& prefix, const std::string& key,
@@ -102,6 +120,10 @@ class Reader {
     return number(t, prefix, key, r, std::nullopt);
   }
   int integer(const toml::table& t, const std::string& prefix, const std::string& key, int lo, int hi, int def) {
+    return static_cast<int>(integer64(t, prefix, key, lo, hi, def));
+  }
+  std::int64_t integer64(const toml::table& t, const std::string& prefix, const std::string& key, std::int64_t lo,
+                         std::int64_t hi, std::int64_t def) {
     const toml::node* n = get(t, prefix, key);
     const std::string path = join(prefix, key);
     const std::string allowed = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
@@ -109,7 +131,7 @@ class Reader {
     if (!n->is_integer()) fail(n, path, "= " + node_text(*n) + " (" + type_name(*n) + "): expected " + allowed);
     const auto v = n->value<std::int64_t>().value();
     if (v < lo || v > hi) fail(n, path, "= " + node_text(*n) + ": allowed " + allowed);
-    return static_cast<int>(v);
+    return v;
   }
   bool boolean(const toml::table& t, const std::string& prefix, const std::string& key, bool def) {
     const toml::node* n = get(t, prefix, key);
@@ -177,6 +199,14 @@ class Reader {
     }
   }
   const std::string& file() const { return file_; }
+  // Every key looked up so far, as dotted paths (tables included), sorted.
+  std::vector<std::string> keys() const {
+    std::vector<std::string> out;
+    for (const auto& [prefix, names] : known_)
+      for (const auto& n : names) out.push_back(join(prefix, n));
+    std::sort(out.begin(), out.end());
+    return out;
+  }
 
  private:
   static std::string join(const std::string& a, const std::string& b) { return a.empty() ? b : a + "." + b; }
@@ -407,6 +437,223 @@ void read_time(Reader& r, const toml::table& root, Scene& s) {
   s.stability.density_band = r.number(st, "stability", "density_band", open_closed(0.0, 1.0), 0.3);
 }
 
+// The node at a dotted key path below root; when the key is absent (a default was used), the deepest table
+// on the path that exists, so that a message still points at the right place. `exact` says which it is.
+const toml::node* node_at(const toml::table& root, const std::string& path, bool& exact) {
+  const toml::node* found = &root;
+  const toml::table* t = &root;
+  exact = false;
+  std::stringstream ss(path);
+  for (std::string part; std::getline(ss, part, '.');) {
+    const toml::node* n = t ? t->get(part) : nullptr;
+    if (!n) return found;
+    found = n;
+    t = n->as_table();
+  }
+  exact = true;
+  return found;
+}
+const toml::node* node_at(const toml::table& root, const std::string& path) {
+  bool exact = false;
+  return node_at(root, path, exact);
+}
+
+// wavegen::validate's findings as the loader words them: errors stop the load (all of them listed, one a
+// line), warnings are handed back. wavegen knows the keys, the loader knows where they are in the file.
+void report_paddle_issues(const Reader& r, const toml::table& root, const PaddleScene& ps,
+                          const std::vector<wavegen::Issue>& issues, std::vector<std::string>& warnings) {
+  std::string errors;
+  for (const auto& i : issues) {
+    bool exact = false;
+    const toml::node* n = node_at(root, i.key, exact);
+    std::string value = fmt_num(i.value);
+    if (exact) value = node_text(*n);
+    else if (i.key == "paddle.wave.depth" && ps.depth_from_tank) value += " (from fluid.level - bed z at x = 0)";
+    else if (i.key == "paddle.wave.gravity" && ps.gravity_from_fluid) value += " (from fluid.gravity)";
+    else value += " (default)";
+    const std::string text = r.where(n) + ": key '" + i.key + "' = " + value + ": " +
+                             (i.is_error ? "allowed " : "advised ") + i.allowed;
+    if (i.is_error) errors += (errors.empty() ? "" : "\n") + text;
+    else warnings.push_back(text);
+  }
+  if (!errors.empty()) throw SceneError(errors);
+}
+
+// The spectral band keys shared by the JONSWAP and Pierson-Moskowitz waves.
+wavegen::SpectralBand read_band(Reader& r, const toml::table& w) {
+  const std::string at = "paddle.wave";
+  wavegen::SpectralBand b;
+  b.n_components = r.integer(w, at, "n_components", 1, 20000, 200);
+  b.f_min = r.number(w, at, "f_min", non_negative(), 0.0);
+  b.f_max = r.number(w, at, "f_max", non_negative(), 0.0);
+  b.spacing = r.choice<wavegen::Spacing>(w, at, "spacing",
+                                         {{"equal", wavegen::Spacing::equal}, {"stretched", wavegen::Spacing::stretched}},
+                                         wavegen::Spacing::equal);
+  b.amplitudes = r.choice<wavegen::AmplitudeMode>(
+      w, at, "amplitudes",
+      {{"deterministic", wavegen::AmplitudeMode::deterministic}, {"rayleigh", wavegen::AmplitudeMode::rayleigh}},
+      wavegen::AmplitudeMode::deterministic);
+  // TOML integers are signed 64-bit, so the seed's scene range is half of std::mt19937_64's.
+  b.seed = static_cast<std::uint64_t>(r.integer64(w, at, "seed", 0, INT64_MAX, 1));
+  b.order = r.integer(w, at, "order", 1, 2, 1);
+  return b;
+}
+
+// [paddle.wave] -> WaveInput. Only the keys of the chosen kind are read, so another kind's key (a `height`
+// under kind = "jonswap") is an unknown key listing what this kind takes.
+wavegen::WaveInput read_wave(Reader& r, const toml::table& root, const toml::table& p, PaddleScene& ps,
+                             const Scene& s) {
+  enum class WaveType { regular, jonswap, pierson_moskowitz };
+  const std::string at = "paddle.wave";
+  const toml::table& w = r.table(p, "paddle", "wave");
+  wavegen::WaveInput in;
+  const WaveType kind = r.choice<WaveType>(w, at, "kind",
+                                   {{"regular", WaveType::regular},
+                                    {"jonswap", WaveType::jonswap},
+                                    {"pierson_moskowitz", WaveType::pierson_moskowitz}},
+                                   WaveType::regular);
+  // The paddle stands at the offshore wall: its depth is the tank's there, unless the scene says otherwise.
+  const auto depth = r.optional_number(w, at, "depth", positive());
+  std::optional<double> tank_depth;
+  if (s.fluid.level) tank_depth = *s.fluid.level - s.tank.bed_z(0.0);
+  if (tank_depth && !(*tank_depth > 0.0))
+    r.fail(node_at(root, "fluid.level"), "fluid.level",
+           "= " + fmt_num(*s.fluid.level) + " leaves the paddle dry: allowed above the bed at x = 0, z = " +
+               fmt_num(s.tank.bed_z(0.0)));
+  if (!depth && !tank_depth)
+    r.fail(&w, at + ".depth", "is missing: the scene has no fluid.level to take the depth at the paddle from");
+  in.depth = depth ? *depth : *tank_depth;
+  ps.depth_from_tank = !depth;
+  const auto gravity = r.optional_number(w, at, "gravity", positive());
+  in.gravity = gravity.value_or(s.fluid.gravity);
+  ps.gravity_from_fluid = !gravity;
+  in.ramp_duration = r.number(w, at, "ramp", non_negative(), 0.0);
+  in.drift_removal = r.boolean(w, at, "drift_removal", true);
+  if (kind == WaveType::regular) {
+    wavegen::RegularWave rw;
+    rw.height = r.number(w, at, "height", positive(), 0.1);
+    rw.period = r.number(w, at, "period", positive(), 2.0);
+    rw.order = r.integer(w, at, "order", 1, 2, 1);
+    rw.phase = r.number(w, at, "phase", any_number(), 0.0);
+    in.wave = rw;
+  } else if (kind == WaveType::jonswap) {
+    wavegen::JonswapWave jw;
+    jw.Hs = r.number(w, at, "Hs", positive(), 0.1);
+    jw.Tp = r.number(w, at, "Tp", positive(), 2.0);
+    jw.gamma = r.number(w, at, "gamma", closed(1.0, 20.0), 3.3);
+    jw.sigma_a = r.number(w, at, "sigma_a", open_closed(0.0, 0.5), 0.07);
+    jw.sigma_b = r.number(w, at, "sigma_b", open_closed(0.0, 0.5), 0.09);
+    jw.band = read_band(r, w);
+    in.wave = jw;
+  } else {
+    wavegen::PiersonMoskowitzWave pm;
+    pm.Hs = r.number(w, at, "Hs", positive(), 0.1);
+    pm.Tp = r.number(w, at, "Tp", positive(), 2.0);
+    pm.band = read_band(r, w);
+    in.wave = pm;
+  }
+  return in;
+}
+
+// Highest frequency in the paddle signal [Hz]: the band top (or 1/T), doubled at second order.
+double highest_frequency(const wavegen::WaveInput& in) {
+  if (const auto* rw = std::get_if<wavegen::RegularWave>(&in.wave)) return rw->order / rw->period;
+  const double Tp = wavegen::characteristic_period(in);
+  const wavegen::SpectralBand& b = std::holds_alternative<wavegen::JonswapWave>(in.wave)
+                                       ? std::get<wavegen::JonswapWave>(in.wave).band
+                                       : std::get<wavegen::PiersonMoskowitzWave>(in.wave).band;
+  return b.order * wavegen::resolve_band(b, Tp).f_max;
+}
+
+// [paddle], [paddle.servo], [paddle.awas], [paddle.wave]. Types and fixed ranges are checked here, key by
+// key; what depends on several keys (kd range, band edges, breaking, the stroke the wave needs against the
+// limit) is wavegen::validate's, called by check_paddle over [0, time.end].
+void read_paddle(Reader& r, const toml::table& root, Scene& s) {
+  const toml::table& p = r.table(root, "", "paddle");
+  if (!r.has(root, "paddle")) return;  // no wavemaker: nothing else is read, the scene is as before
+  PaddleScene ps;
+  wavegen::PaddleSpec& spec = ps.spec;
+  spec.model = r.choice<wavegen::PaddleModel>(
+      p, "paddle", "model", {{"ideal", wavegen::PaddleModel::ideal}, {"servo", wavegen::PaddleModel::servo}},
+      wavegen::PaddleModel::ideal);
+  spec.stroke_limit = r.number(p, "paddle", "stroke_limit", positive_or_inf(), INFINITY);
+  spec.velocity_limit = r.number(p, "paddle", "velocity_limit", positive_or_inf(), INFINITY);
+  spec.method = r.choice<wavegen::OdeMethod>(p, "paddle", "ode_method",
+                                             {{"auto", wavegen::OdeMethod::automatic},
+                                              {"bdf", wavegen::OdeMethod::bdf},
+                                              {"adams", wavegen::OdeMethod::adams}},
+                                             wavegen::OdeMethod::automatic);
+  spec.rtol = r.number(p, "paddle", "rtol", closed(1e-14, 1e-2), 1e-8);
+  spec.atol = r.number(p, "paddle", "atol", positive(), 1e-10);
+  spec.max_steps = static_cast<long>(r.integer64(p, "paddle", "max_steps", 1, 1000000000, 1000000));
+  const auto interval = r.optional_number(p, "paddle", "output_interval", open_closed(0.0, s.time.end));
+
+  const toml::table& sv = r.table(p, "paddle", "servo");
+  spec.omega_n = r.number(sv, "paddle.servo", "omega_n", positive(), 100.0);
+  spec.zeta = r.number(sv, "paddle.servo", "zeta", positive(), 0.7);
+
+  const toml::table& aw = r.table(p, "paddle", "awas");
+  spec.awas.enabled = r.boolean(aw, "paddle.awas", "enabled", false);
+  spec.awas.gauge_offset = r.number(aw, "paddle.awas", "gauge_offset", closed(0.0, s.tank.length), 0.0);
+  spec.awas.gain = r.number(aw, "paddle.awas", "gain", open_closed(0.0, 2.0), 1.0);
+  spec.awas.drift_time_constant = r.number(aw, "paddle.awas", "drift_time_constant", non_negative(), 0.0);
+  spec.awas.stroke_limit = r.number(aw, "paddle.awas", "stroke_limit", positive_or_inf(), INFINITY);
+
+  ps.wave = read_wave(r, root, p, ps, s);
+  ps.output_interval = interval.value_or(0.0);  // 0: resolved in check_paddle, once the input is valid
+  s.paddle = ps;
+}
+
+// After the unknown-key pass (a misspelt key must not surface as a range error of its default): the
+// paddle's cross-key checks, as errors with the key's line, or warnings.
+void check_paddle(const Reader& r, const toml::table& root, Scene& s, std::vector<std::string>& warnings) {
+  if (!s.paddle) return;
+  PaddleScene& ps = *s.paddle;
+  if (!ps.depth_from_tank && s.fluid.level) {
+    const double tank_depth = *s.fluid.level - s.tank.bed_z(0.0);
+    if (std::abs(ps.wave.depth - tank_depth) > 1e-9 * tank_depth)
+      warnings.push_back(r.where(node_at(root, "paddle.wave.depth")) + ": key 'paddle.wave.depth' = " +
+                         fmt_num(ps.wave.depth) + " differs from the tank's depth at the paddle, fluid.level - bed z(0) = " +
+                         fmt_num(tank_depth) + ": the paddle makes the wave of another tank");
+  }
+  if (!ps.gravity_from_fluid && ps.wave.gravity != s.fluid.gravity)
+    warnings.push_back(r.where(node_at(root, "paddle.wave.gravity")) + ": key 'paddle.wave.gravity' = " +
+                       fmt_num(ps.wave.gravity) + " differs from fluid.gravity = " + fmt_num(s.fluid.gravity) +
+                       ": the paddle makes the wave of another gravity");
+  report_paddle_issues(r, root, ps, wavegen::validate(ps.wave, ps.spec, s.time.end), warnings);
+  // 20 samples per period of the highest frequency in the signal, and at least 100 a second.
+  if (ps.output_interval == 0.0) ps.output_interval = std::min(0.01, 1.0 / (20.0 * highest_frequency(ps.wave)));
+}
+
+// [[gauge]]: name and x only for now (the target elevation of `sphflume paddle`); more keys come with probes.
+void read_gauges(Reader& r, const toml::table& root, Scene& s) {
+  const toml::node* g = r.get(root, "", "gauge");
+  if (!g) return;
+  const auto* arr = g->as_array();
+  if (!arr || !arr->is_array_of_tables()) r.fail(g, "gauge", "must be written as [[gauge]] tables");
+  std::map<std::string, const toml::node*> seen;
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    const toml::table& b = *arr->get(i)->as_table();
+    const std::string at = "gauge[" + std::to_string(i) + "]";
+    GaugeScene gs;
+    gs.name = r.string(b, at, "name", std::nullopt);
+    const toml::node* name_node = b.get("name");
+    const bool plain = !gs.name.empty() && gs.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                                                      "0123456789_-") == std::string::npos;
+    // The name becomes the CSV column eta_<name>: keep it a word, and clear of the paddle's own column.
+    if (!plain)
+      r.fail(name_node, at + ".name", "= " + node_text(*name_node) + ": allowed a non-empty word of letters, digits, '_' and '-'");
+    if (gs.name == "paddle")
+      r.fail(name_node, at + ".name", "= \"paddle\": reserved (target.csv's eta_paddle column is the paddle's)");
+    if (auto it = seen.find(gs.name); it != seen.end())
+      r.fail(name_node, at + ".name", "= " + node_text(*name_node) + ": gauge names must be unique (first at " +
+                                          r.where(it->second) + ")");
+    seen[gs.name] = name_node;
+    gs.x = r.number(b, at, "x", closed(0.0, s.tank.length), std::nullopt);
+    s.gauges.push_back(gs);
+  }
+}
+
 LoadedScene load(toml::table root, const std::string& shown, const std::filesystem::path& dir,
                  const std::vector<std::string>& overrides) {
   for (const auto& o : overrides) apply_override(root, o);
@@ -419,7 +666,11 @@ LoadedScene load(toml::table root, const std::string& shown, const std::filesyst
   read_fluid(r, root, s);
   read_numerics(r, root, s, out.warnings);
   read_time(r, root, s);
+  read_gauges(r, root, s);
+  read_paddle(r, root, s);
   r.reject_unknown(root, "");
+  check_paddle(r, root, s, out.warnings);
+  out.keys = r.keys();
   // Allocation guard: refuse scenes whose particle count would not fit before anything is built.
   const double cells = (s.tank.length + 8 * s.numerics.dx) * (s.tank.height + 8 * s.numerics.dx) /
                        (s.numerics.dx * s.numerics.dx);

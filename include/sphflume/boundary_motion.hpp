@@ -2,6 +2,7 @@
 // What the SPH core knows of a moving boundary: its rigid displacement, velocity and acceleration at time t.
 // A motion may be known only step by step (integrated, with feedback from a gauge), so advance_to() is
 // called with non-decreasing times, once per integrator stage.
+#include <functional>
 #include <memory>
 
 namespace sphflume {
@@ -12,10 +13,16 @@ struct MotionState {
   double ax = 0.0, az = 0.0;  // acceleration [m/s^2]
 };
 
+// Free-surface elevation above still water at x in the current SPH state (NaN where dry): how a motion with
+// feedback (active absorption) reads the tank.
+using ElevationProbe = std::function<double(double x)>;
+
 class BoundaryMotion {
  public:
   virtual ~BoundaryMotion() = default;
   virtual MotionState advance_to(double t) = 0;
+  // Called once before the run by motions that need the tank's elevation; the default ignores it.
+  virtual void attach_elevation_probe(ElevationProbe) {}
 };
 
 }  // namespace sphflume

@@ -3,9 +3,11 @@
 // position-Verlet scheme (Monaghan 2005; DualSPHysics form), each with the variable time step of
 // Monaghan & Kos (1999) or a fixed one. Both evaluate the rates twice per step.
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "sphflume/boundary_motion.hpp"
+#include "sphflume/damping.hpp"
 #include "sphflume/flume.hpp"
 #include "sphflume/neighbour_grid.hpp"
 #include "sphflume/rates.hpp"
@@ -31,6 +33,11 @@ class Integrator {
   const NeighbourGrid& grid() const { return grid_; }
   // Restore the state saved at the start of the last step (for the last good snapshot).
   void restore_step_start();
+  // A sponge layer applied to the fluid velocity after every step.
+  void set_damping(const DampingZone& d) { damping_ = d; }
+  bool has_paddle() const { return paddle_ != nullptr; }
+  const MotionState& paddle_state() const { return paddle_state_; }
+  BoundaryMotion* paddle() { return paddle_.get(); }
   // Heap bytes held by the particle arrays, the wall data and the neighbour grid.
   std::size_t bytes() const;
   // The time step the scene's rule gives for the current rates.
@@ -49,6 +56,8 @@ class Integrator {
   RatesFn rates_ = nullptr;
   RateParams prm_;
   std::unique_ptr<BoundaryMotion> paddle_;
+  MotionState paddle_state_;
+  std::optional<DampingZone> damping_;
   double t_ = 0.0, t_start_ = 0.0;
   long steps_ = 0;
 };

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "sphflume/paddle_scene.hpp"
+
 namespace sphflume {
 
 enum class KernelKind { cubic_spline, wendland_c2 };
@@ -65,6 +67,12 @@ struct Stability {
   double density_band = 0.3;  // allowed rho in [rho0 (1 - band), rho0 (1 + band)]
 };
 
+// A free-surface gauge, [[gauge]]: for now only where the target elevation is wanted (`sphflume paddle`).
+struct GaugeScene {
+  std::string name;  // unique; a CSV column suffix, so letters, digits, '_' and '-'
+  double x = 0.0;    // distance from the paddle's rest position (the wall at x = 0) [m]
+};
+
 struct Scene {
   std::string name;
   std::string file;         // path it was read from
@@ -75,6 +83,8 @@ struct Scene {
   TimeControl time;
   Output output;
   Stability stability;
+  std::optional<PaddleScene> paddle;  // [paddle]: absent = no wavemaker (the scene is as before)
+  std::vector<GaugeScene> gauges;     // [[gauge]]
   double max_depth() const;  // deepest fluid column at rest, for c0 and the Monaghan-Kos depth scale
   double surface_level() const;  // highest still-water / block top
 };

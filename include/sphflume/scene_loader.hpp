@@ -17,6 +17,9 @@ struct SceneError : std::runtime_error {
 struct LoadedScene {
   Scene scene;
   std::vector<std::string> warnings;
+  // Every dotted key the loader looked up for this scene, given or defaulted ("paddle.wave.height",
+  // "gauge[0].x"): the schema the scene was read with, the paths --set takes (tests check the docs with it).
+  std::vector<std::string> keys;
 };
 
 // overrides: "dotted.key=value" strings from --set; value is parsed as TOML (a bare word becomes a string).

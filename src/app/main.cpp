@@ -1,4 +1,7 @@
-// sphflume: the command-line program. `check` validates and prints a scene; `run` runs it.
+// sphflume: the command-line program. `check` validates and prints a scene; `run` runs it; `paddle` computes
+// the scene's paddle motion without SPH; `spectrum` analyses a record.
+// Exit codes: 0 ok, 1 unexpected failure, 2 bad input (scene, option, record file), 3 a run that went
+// unstable or a paddle that left its limits, 130 stopped by the user.
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -7,6 +10,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/csv_table.hpp"
+#include "app/paddle_run.hpp"
+#include "app/record_analysis.hpp"
 #include "sphflume/flume.hpp"
 #include "sphflume/scene_loader.hpp"
 #include "sphflume/scene_report.hpp"
@@ -21,15 +27,73 @@ sphflume::LoadedScene load_or_exit(const std::string& path, const std::vector<st
   for (const auto& w : ls.warnings) std::cerr << "warning: " << w << "\n";
   return ls;
 }
+
+const char* method_name(sphflume::wavegen::OdeMethod m) {
+  return m == sphflume::wavegen::OdeMethod::bdf ? "BDF" : "Adams";
+}
+
+int paddle_command(const std::string& scene_path, const std::vector<std::string>& sets, std::string out_dir) {
+  const auto ls = load_or_exit(scene_path, sets);
+  const sphflume::Scene& s = ls.scene;
+  if (!s.paddle)
+    throw sphflume::SceneError(s.file + ": no [paddle] table: `sphflume paddle` needs one (see docs/scene_paddle.md)");
+  if (out_dir.empty()) out_dir = "out/" + s.name;
+  try {
+    const auto r = sphflume::app::run_paddle(s, out_dir);
+    const auto& st = r.stats;
+    std::printf("%s: paddle motion, %zu samples every %g s over [0, %g] s\n"
+                "max |X| %.6g m at t = %g s, max |U| %.6g m/s at t = %g s, max |A| %.6g m/s^2 at t = %g s\n"
+                "CVODE %s: %ld steps, %ld rhs evaluations, %ld error test failures, %ld nonlinear iterations, "
+                "%ld nonlinear convergence failures\noutputs in %s (paddle.csv, target.csv)\n",
+                s.name.c_str(), r.samples, r.dt, s.time.end, r.max_X, r.t_max_X, r.max_U, r.t_max_U, r.max_A,
+                r.t_max_A, method_name(st.method), st.steps, st.rhs_evals, st.error_test_failures,
+                st.nonlinear_iterations, st.nonlinear_failures, std::filesystem::absolute(out_dir).string().c_str());
+    if (s.paddle->spec.awas.enabled)
+      std::cerr << "warning: paddle.awas.enabled: without SPH there is no measured elevation; the motion above has "
+                   "no absorption correction\n";
+    return 0;
+  } catch (const sphflume::wavegen::PaddleLimitError& e) {
+    std::cerr << "error: " << s.file << ": " << e.what() << "\n(the motion up to there is in "
+              << std::filesystem::absolute(out_dir).string() << ")\n";
+    return 3;
+  }
+}
+
+int spectrum_command(const std::string& file, const std::string& column, std::string out_dir, double segment,
+                     double start) {
+  const auto table = sphflume::app::read_csv(file);
+  const std::size_t c = table.column(column);
+  const double dt = sphflume::app::uniform_step(table, 1e-3);
+  const auto& t = table.values.front();
+  std::vector<double> x;
+  for (std::size_t i = 0; i < table.rows(); ++i)
+    if (t[i] >= t.front() + start - 1e-9 * dt) x.push_back(table.values[c][i]);
+  sphflume::app::RecordAnalysis a;
+  try {
+    a = sphflume::app::analyse_record(x, dt, segment);
+  } catch (const std::invalid_argument& e) {
+    throw sphflume::app::CsvError(file + ", column '" + column + "'" +
+                                  (start > 0.0 ? " from --start " + std::to_string(start) + " s" : "") + ": " + e.what());
+  }
+  if (out_dir.empty()) out_dir = std::filesystem::path(file).parent_path().string();
+  if (out_dir.empty()) out_dir = ".";
+  std::filesystem::create_directories(out_dir);
+  const auto out = std::filesystem::path(out_dir) / "spectrum.csv";
+  sphflume::app::write_spectrum_csv(a.spectrum, out.string());
+  std::cout << sphflume::app::analysis_json(a, file, column, start) << "\n";
+  std::cerr << "spectrum in " << std::filesystem::absolute(out).string() << "\n";
+  return 0;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"sphflume: a 2D SPH numerical wave flume"};
   app.require_subcommand(1);
 
-  std::string scene_path, out_dir;
+  std::string scene_path, out_dir, record_path, column;
   std::vector<std::string> sets;
   int threads = 0;
+  double segment = 0.0, start = 0.0;
 
   auto* check = app.add_subcommand("check", "validate a scene and print what it resolves to");
   check->add_option("scene", scene_path, "scene file (.toml)")->required();
@@ -41,6 +105,20 @@ int main(int argc, char** argv) {
   run->add_option("--set", sets, "override a scene key: key.path=value (repeatable)");
   run->add_option("--threads", threads, "OpenMP threads (default: all)")->check(CLI::PositiveNumber);
 
+  auto* paddle = app.add_subcommand("paddle", "compute the scene's paddle motion without SPH: paddle.csv, target.csv");
+  paddle->add_option("scene", scene_path, "scene file (.toml) with a [paddle] table")->required();
+  paddle->add_option("--out", out_dir, "output directory (default out/<scene name>)");
+  paddle->add_option("--set", sets, "override a scene key: key.path=value (repeatable)");
+
+  auto* spectrum = app.add_subcommand("spectrum", "wave parameters (JSON on stdout) and spectrum.csv of a record");
+  spectrum->add_option("file", record_path, "CSV with a header; first column time [s], uniformly sampled")->required();
+  spectrum->add_option("--column", column, "the column to analyse, by its header name")->required();
+  spectrum->add_option("--out", out_dir, "directory for spectrum.csv (default: the record's directory)");
+  spectrum->add_option("--segment", segment, "Welch segment length [s], 50 % overlap (default: the whole record)")
+      ->check(CLI::PositiveNumber);
+  spectrum->add_option("--start", start, "skip the record before first time + START [s] (e.g. the ramp)")
+      ->check(CLI::NonNegativeNumber);
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*check) {
@@ -48,8 +126,16 @@ int main(int argc, char** argv) {
       std::cout << sphflume::scene_report(ls.scene, sphflume::build_flume(ls.scene));
       return 0;
     }
+    if (*paddle) return paddle_command(scene_path, sets, out_dir);
+    if (*spectrum) return spectrum_command(record_path, column, out_dir, segment, start);
     if (*run) {
       const auto ls = load_or_exit(scene_path, sets);
+      // Refused rather than warned: a run that looked like a wave run but kept the paddle still would be
+      // mistaken for one. The coupling is issue 4.
+      if (ls.scene.paddle)
+        throw sphflume::SceneError(ls.scene.file + ": [paddle] is not coupled to the SPH run yet: `sphflume run` "
+                                   "would keep the paddle still. `sphflume paddle` computes its motion; remove "
+                                   "[paddle] to run the tank without waves");
       if (out_dir.empty()) out_dir = "out/" + ls.scene.name;
       std::signal(SIGINT, on_sigint);
       sphflume::RunOptions opt;
@@ -65,6 +151,9 @@ int main(int argc, char** argv) {
       return r.stability == "ok" ? 0 : (r.stability == "stopped by user" ? 130 : 3);
     }
   } catch (const sphflume::SceneError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const sphflume::app::CsvError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

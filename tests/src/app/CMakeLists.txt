@@ -16,3 +16,59 @@ add_test(NAME app.ctrl_c_stops_cleanly
   COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/still_water.toml
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/sigint_run -P ${CMAKE_CURRENT_SOURCE_DIR}/sigint_run.cmake)
 set_tests_properties(app.ctrl_c_stops_cleanly PROPERTIES LABELS integration)
+
+# ---- issue 3: the paddle and spectrum commands --------------------------------------------------------
+sphflume_add_gtest(app_unit_tests SOURCES app_commands_test.cpp LIBS sphflume_app nlohmann_json::nlohmann_json)
+gtest_discover_tests(app_unit_tests TEST_PREFIX app. PROPERTIES LABELS unit)
+
+set(EXAMPLES ${CMAKE_SOURCE_DIR}/cases/examples)
+foreach(ex paddle_regular_order1 paddle_regular_order2 paddle_jonswap paddle_pierson_moskowitz)
+  add_test(NAME app.check_${ex} COMMAND sphflume check ${EXAMPLES}/${ex}.toml)
+  set_tests_properties(app.check_${ex} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "paddle +piston at x = 0")
+endforeach()
+
+# `sphflume paddle` on the regular example writes paddle.csv and target.csv; `sphflume spectrum` reads
+# target.csv back (the generated CSV of the next tests).
+set(PADDLE_OUT ${CMAKE_CURRENT_BINARY_DIR}/paddle_regular)
+add_test(NAME app.paddle_writes_csv
+  COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${EXAMPLES}/paddle_regular_order1.toml
+          -DOUT=${PADDLE_OUT} -P ${CMAKE_CURRENT_SOURCE_DIR}/paddle_outputs.cmake)
+set_tests_properties(app.paddle_writes_csv PROPERTIES LABELS unit FIXTURES_SETUP paddle_csv)
+add_test(NAME app.paddle_prints_maxima_and_cvode COMMAND sphflume paddle ${EXAMPLES}/paddle_regular_order1.toml
+         --out ${CMAKE_CURRENT_BINARY_DIR}/paddle_regular_print)
+set_tests_properties(app.paddle_prints_maxima_and_cvode PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "max \\|X\\| 0.023[0-9]* m.*max \\|U\\|.*max \\|A\\|.*CVODE Adams: [0-9]+ steps")
+add_test(NAME app.spectrum_prints_Hm0
+  COMMAND sphflume spectrum ${PADDLE_OUT}/target.csv --column eta_paddle --start 5 --out ${PADDLE_OUT})
+set_tests_properties(app.spectrum_prints_Hm0 PROPERTIES LABELS unit FIXTURES_REQUIRED paddle_csv
+  PASS_REGULAR_EXPRESSION "\"Hm0\": 0.0707")
+
+# Refusals: each one both fails (WILL_FAIL) and says why, naming the key (PASS_REGULAR_EXPRESSION).
+function(sphflume_refusal name regex)
+  add_test(NAME app.${name}_is_refused COMMAND sphflume ${ARGN})
+  set_tests_properties(app.${name}_is_refused PROPERTIES LABELS unit WILL_FAIL TRUE ${fixture})
+  add_test(NAME app.${name}_message COMMAND sphflume ${ARGN})
+  set_tests_properties(app.${name}_message PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "${regex}" ${fixture})
+endfunction()
+set(REGULAR ${EXAMPLES}/paddle_regular_order1.toml)
+sphflume_refusal(paddle_negative_height "paddle_regular_order1.toml \\(--set\\): key 'paddle.wave.height' = -0.1: allowed > 0"
+  check ${REGULAR} --set paddle.wave.height=-0.1)
+sphflume_refusal(paddle_band_edges "key 'paddle.wave.f_min' = 2.0: allowed < f_max = 1 Hz"
+  check ${EXAMPLES}/paddle_jonswap.toml --set paddle.wave.f_min=2.0 --set paddle.wave.f_max=1.0)
+sphflume_refusal(paddle_servo_zeta "key 'paddle.servo.zeta' = 0.0: allowed > 0"
+  check ${EXAMPLES}/paddle_regular_order2.toml --set paddle.servo.zeta=0.0)
+sphflume_refusal(paddle_stroke_over_limit "key 'paddle.stroke_limit' = 0.01: allowed >= the commanded \\|X\\| = 0.023"
+  paddle ${REGULAR} --set paddle.stroke_limit=0.01 --out ${CMAKE_CURRENT_BINARY_DIR}/refused)
+# The command keeps within the limit, the soft servo does not: found by the integration, exit 3.
+sphflume_refusal(paddle_servo_overshoot "paddle.stroke_limit: paddle \\|X\\| = 0.03[0-9]* at t = "
+  paddle ${REGULAR} --set paddle.model=servo --set paddle.servo.omega_n=5 --set paddle.servo.zeta=0.05
+  --set paddle.stroke_limit=0.03 --out ${CMAKE_CURRENT_BINARY_DIR}/overshoot)
+sphflume_refusal(paddle_needs_a_paddle "no \\[paddle\\] table" paddle ${CMAKE_SOURCE_DIR}/cases/still_water.toml
+  --out ${CMAKE_CURRENT_BINARY_DIR}/no_paddle)
+sphflume_refusal(run_with_paddle "\\[paddle\\] is not coupled to the SPH run yet" run ${REGULAR}
+  --out ${CMAKE_CURRENT_BINARY_DIR}/run_refused)
+sphflume_refusal(spectrum_uneven "uneven.csv:7: t = 0.5 follows t = 0.3 \\(line 6\\)"
+  spectrum ${CMAKE_CURRENT_SOURCE_DIR}/data/uneven.csv --column eta --out ${CMAKE_CURRENT_BINARY_DIR}/uneven)
+set(fixture FIXTURES_REQUIRED paddle_csv)
+sphflume_refusal(spectrum_missing_column "target.csv: no column 'eta_g9'; the header has: t, eta_paddle, eta_g1"
+  spectrum ${PADDLE_OUT}/target.csv --column eta_g9)

@@ -1,0 +1,36 @@
+#pragma once
+// In-run measurements from the particles, as a laboratory records them.
+// - Fluid fraction phi(x, z) = sum_j V_j W(|x - x_j|, h) over fluid particles (V_j = m / rho_j): 1 inside the
+//   fluid, falling through 0.5 across the free surface.
+// - Free-surface gauge at x: the lowest height above the bed where phi, sampled upwards from the first
+//   fluid row (bed + dx/2) in steps of dx/4, falls below 0.5 (linear interpolation between samples). The
+//   first crossing from below ignores spray and droplets above the surface.
+// - Velocity probe at (x, z): the Shepard-normalised interpolation sum V_j u_j W / sum V_j W; dry (NaN) where
+//   phi < 0.5, i.e. above the free surface as the gauge defines it.
+#include <limits>
+
+#include "sphflume/neighbour_grid.hpp"
+#include "sphflume/particles.hpp"
+#include "sphflume/scene.hpp"
+
+namespace sphflume {
+
+struct ProbeSample {
+  double phi = 0.0;  // fluid fraction
+  double u = std::numeric_limits<double>::quiet_NaN();
+  double w = std::numeric_limits<double>::quiet_NaN();
+};
+
+// Everything the probes need, fixed for a run.
+struct ProbeContext {
+  KernelKind kernel = KernelKind::cubic_spline;
+  double h = 0.0, dx = 0.0;
+};
+
+ProbeSample sample_point(const ProbeContext& c, const Particles& p, const NeighbourGrid& g, double x, double z);
+
+// Free-surface elevation (absolute z) at x above a bed at z_bed, scanning up to z_top; NaN when dry.
+double free_surface_z(const ProbeContext& c, const Particles& p, const NeighbourGrid& g, double x, double z_bed,
+                      double z_top);
+
+}  // namespace sphflume

@@ -1,0 +1,79 @@
+#include "sphflume/gauge_recorder.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <wavegen/record_statistics.hpp>
+
+namespace sphflume {
+
+GaugeRecorder::GaugeRecorder(std::vector<GaugeDefinition> gauges, ProbeContext ctx, const Tank& tank,
+                             double still_water_level, const std::string& csv_path)
+    : gauges_(std::move(gauges)), ctx_(ctx), swl_(still_water_level), z_top_(tank.height), eta_(gauges_.size()) {
+  for (const auto& g : gauges_) bed_.push_back(tank.bed_z(g.x));
+  if (csv_path.empty()) return;
+  csv_ = std::fopen(csv_path.c_str(), "w");
+  if (!csv_) throw std::runtime_error(csv_path + ": cannot create the gauge file");
+  std::fprintf(csv_,
+               "# sphflume gauges: eta = free-surface elevation above still water [m] (fluid fraction 0.5 crossing);\n"
+               "# u, w = Shepard-interpolated fluid velocity [m/s] at the given height above the bed [m];\n"
+               "# nan = dry (fluid fraction below 0.5 at the probe, or no water at the gauge)\n");
+  std::fprintf(csv_, "t");
+  for (const auto& g : gauges_) std::fprintf(csv_, ",eta_%s", g.name.c_str());
+  for (const auto& g : gauges_)
+    for (double zh : g.heights) std::fprintf(csv_, ",u_%s_%g,w_%s_%g", g.name.c_str(), zh, g.name.c_str(), zh);
+  std::fprintf(csv_, "\n");
+}
+
+GaugeRecorder::~GaugeRecorder() {
+  if (csv_) std::fclose(csv_);
+}
+
+void GaugeRecorder::sample(double t, const Particles& p, const NeighbourGrid& g) {
+  t_.push_back(t);
+  if (csv_) std::fprintf(csv_, "%.6f", t);
+  for (std::size_t k = 0; k < gauges_.size(); ++k) {
+    const double zs = free_surface_z(ctx_, p, g, gauges_[k].x, bed_[k], z_top_);
+    eta_[k].push_back(zs - swl_);
+    if (csv_) std::fprintf(csv_, ",%.6g", zs - swl_);
+  }
+  if (csv_) {
+    for (std::size_t k = 0; k < gauges_.size(); ++k)
+      for (double zh : gauges_[k].heights) {
+        const ProbeSample s = sample_point(ctx_, p, g, gauges_[k].x, bed_[k] + zh);
+        std::fprintf(csv_, ",%.6g,%.6g", s.u, s.w);
+      }
+    std::fprintf(csv_, "\n");
+    if (t - last_flush_ >= 1.0) { flush(); last_flush_ = t; }
+  }
+}
+
+void GaugeRecorder::flush() {
+  if (csv_) std::fflush(csv_);
+}
+
+GaugeStatistics GaugeRecorder::statistics(std::size_t k, double t0, double t1) const {
+  GaugeStatistics s;
+  s.name = gauges_[k].name;
+  s.x = gauges_[k].x;
+  std::vector<double> record;
+  double dt = 0.0;
+  for (std::size_t i = 0; i < t_.size(); ++i)
+    if (t_[i] >= t0 && t_[i] <= t1 && std::isfinite(eta_[k][i])) {
+      record.push_back(eta_[k][i]);
+      if (i > 0) dt = t_[i] - t_[i - 1];
+    }
+  s.samples = record.size();
+  if (record.size() < 4) return s;
+  const auto m = wavegen::moments(record);
+  s.mean = m.mean;
+  s.std = m.std;
+  s.skewness = m.skewness;
+  const auto z = wavegen::zero_crossing(record, dt);
+  s.wave_height = z.Hmean;
+  s.wave_period = z.Tz;
+  s.waves = z.n_waves;
+  return s;
+}
+
+}  // namespace sphflume
