@@ -27,6 +27,7 @@ add_library(sphflume_app STATIC
   app/csv_table.cpp
   app/paddle_run.cpp
   app/record_analysis.cpp
+  app/wavegen_paddle.cpp
 )
 target_include_directories(sphflume_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sphflume_app PUBLIC sphflume_core wavegen PRIVATE nlohmann_json::nlohmann_json)

@@ -45,24 +45,40 @@ double hydrostatic_density(const Scene& s, const TaitEos& eos, double surface, d
   return tait_density(eos, s.fluid.rho0 * s.fluid.gravity * (surface - z));
 }
 
+}  // namespace
+
+// Rows of the fluid lattice: from the lowest bed point up, with a spacing that puts a whole number of rows
+// between it and the still-water level, so the water stands exactly at the level (a square lattice of dx
+// leaves it up to dx/2 low: 1.8 cm for d = 0.70 m, dx = 0.022). The change from dx is at most dx^2/(2 d).
+double fill_row_spacing(const Scene& s) {
+  const double dx = s.numerics.dx;
+  if (!s.fluid.level) return dx;
+  double zlo = 1e300;
+  for (const auto& b : s.tank.bed) zlo = std::min(zlo, b.z);
+  const double depth = *s.fluid.level - zlo;
+  const double rows = std::max(1.0, std::round(depth / dx));
+  return depth / rows;
+}
+
+namespace {
+
 void add_fluid(const Scene& s, const TaitEos& eos, Particles& p) {
-  const double dx = s.numerics.dx, tol = 1e-9 * dx;
+  const double dx = s.numerics.dx, dz = fill_row_spacing(s), tol = 1e-9 * dx;
   const int ni = static_cast<int>(std::floor(s.tank.length / dx + 1e-9));
   double zlo = 1e300;
   for (const auto& b : s.tank.bed) zlo = std::min(zlo, b.z);
-  const int j0 = static_cast<int>(std::floor(zlo / dx)) - 1;
-  const int j1 = static_cast<int>(std::ceil(s.tank.height / dx)) + 1;
+  const int nj = static_cast<int>(std::ceil((s.tank.height - zlo) / dz)) + 1;
   for (int i = 0; i < ni; ++i) {
     const double x = (i + 0.5) * dx;
     const double bed = s.tank.bed_z(x);
-    for (int j = j0; j <= j1; ++j) {
-      const double z = (j + 0.5) * dx;
-      if (z - 0.5 * dx < bed - tol || z + 0.5 * dx > s.tank.height + tol) continue;
+    for (int j = 0; j <= nj; ++j) {
+      const double z = zlo + (j + 0.5) * dz;
+      if (z - 0.5 * dz < bed - tol || z + 0.5 * dz > s.tank.height + tol) continue;
       double surface = -1e300;
-      if (s.fluid.level && z + 0.5 * dx <= *s.fluid.level + tol) surface = *s.fluid.level;
+      if (s.fluid.level && z + 0.5 * dz <= *s.fluid.level + tol) surface = *s.fluid.level;
       for (const auto& b : s.fluid.blocks)
-        if (x - 0.5 * dx >= b.x_min - tol && x + 0.5 * dx <= b.x_max + tol && z - 0.5 * dx >= b.z_min - tol &&
-            z + 0.5 * dx <= b.z_max + tol)
+        if (x - 0.5 * dx >= b.x_min - tol && x + 0.5 * dx <= b.x_max + tol && z - 0.5 * dz >= b.z_min - tol &&
+            z + 0.5 * dz <= b.z_max + tol)
           surface = std::max(surface, b.z_max);
       if (surface == -1e300) continue;
       p.add(x, z, hydrostatic_density(s, eos, surface, z), Kind::fluid);
@@ -273,7 +289,7 @@ Flume build_flume(const Scene& s) {
     add_repulsive_boundary(s, f);
     if (s.paddle) add_repulsive_paddle(s, f);
   }
-  f.particles.mass = s.fluid.rho0 * s.numerics.dx * s.numerics.dx;
+  f.particles.mass = s.fluid.rho0 * s.numerics.dx * fill_row_spacing(s);
   f.particles.finalise();
   return f;
 }

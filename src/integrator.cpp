@@ -33,6 +33,7 @@ Integrator::Integrator(const Scene& scene, Flume flume, std::unique_ptr<Boundary
     rest_z_ = P_.z;
     move_boundaries(0.0);
   }
+  sort();  // probes may read the state before the first step
 }
 
 void Integrator::move_boundaries(double t) {
@@ -92,12 +93,16 @@ void Integrator::restore_step_start() {
   t_ = t_start_;
 }
 
-StepReport Integrator::step(double dt_max) {
-  StepReport rep;
+bool Integrator::sort() {
   std::vector<std::vector<double>*> extra;
   if (!normal_x_.empty()) { extra.push_back(&normal_x_); extra.push_back(&normal_z_); }
   if (!rest_x_.empty()) { extra.push_back(&rest_x_); extra.push_back(&rest_z_); }
-  rep.resorted = grid_.sort(P_, extra);
+  return grid_.sort(P_, extra);
+}
+
+StepReport Integrator::step(double dt_max) {
+  StepReport rep;
+  rep.resorted = sort();
   evaluate();
   const double dt = std::min(time_step_limit(), dt_max);
   rep.dt = dt;

@@ -39,9 +39,14 @@ ProbeSample sample_point(const ProbeContext& c, const Particles& p, const Neighb
 double free_surface_z(const ProbeContext& c, const Particles& p, const NeighbourGrid& g, double x, double z_bed,
                       double z_top) {
   const double step = 0.25 * c.dx;
-  double z_prev = z_bed + 0.5 * c.dx;
-  double phi_prev = sample_point(c, p, g, x, z_prev).phi;
-  if (phi_prev < 0.5) return std::numeric_limits<double>::quiet_NaN();  // dry at the bed
+  // Wet if the fraction reaches 0.5 within two spacings of the bed (the first fluid row may sit up to a
+  // spacing above a sloping bed, and the kernel there reaches into the bed, where there is no fluid).
+  double z_prev = z_bed, phi_prev = 0.0;
+  for (; z_prev <= z_bed + 2.0 * c.dx; z_prev += step) {
+    phi_prev = sample_point(c, p, g, x, z_prev).phi;
+    if (phi_prev >= 0.5) break;
+  }
+  if (phi_prev < 0.5) return std::numeric_limits<double>::quiet_NaN();
   for (double zq = z_prev + step; zq <= z_top + step; zq += step) {
     const double phi = sample_point(c, p, g, x, zq).phi;
     if (phi < 0.5) return z_prev + (phi_prev - 0.5) / (phi_prev - phi) * (zq - z_prev);

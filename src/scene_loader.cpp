@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include <toml++/toml.h>
+#include <wavegen/wavemaker.hpp>
 #include <wavegen/validate.hpp>
 
 #include "sphflume/eos.hpp"
@@ -375,6 +376,9 @@ void read_numerics(Reader& r, const toml::table& root, Scene& s, std::vector<std
   n.h = h ? *h : hdx.value_or(1.3) * n.dx;
   if (n.h / n.dx < 1.0 || n.h / n.dx > 2.0)
     warnings.push_back(r.file() + ": h/dx = " + fmt_num(n.h / n.dx) + " is outside [1, 2]: expect poor kernel sums (h/dx < 1) or heavy smoothing (h/dx > 2)");
+  if (n.kernel == KernelKind::wendland_c2 && n.h / n.dx < 1.4 && n.h / n.dx >= 1.0)
+    warnings.push_back(r.file() + ": the Wendland C2 kernel at h/dx = " + fmt_num(n.h / n.dx) +
+                       " overestimates its particle sums by more than 1% (1.05% at 1.3): use h/dx >= 1.4");
   n.xsph_epsilon = r.number(sph, "sph", "xsph_epsilon", closed(0.0, 1.0), 0.5);
 
   const toml::table& eos = r.table(root, "", "eos");
@@ -623,6 +627,24 @@ void check_paddle(const Reader& r, const toml::table& root, Scene& s, std::vecto
   report_paddle_issues(r, root, ps, wavegen::validate(ps.wave, ps.spec, s.time.end), warnings);
   // 20 samples per period of the highest frequency in the signal, and at least 100 a second.
   if (ps.output_interval == 0.0) ps.output_interval = std::min(0.01, 1.0 / (20.0 * highest_frequency(ps.wave)));
+  // The paddle must not run into the beach or the far wall: its largest forward excursion stays short of the
+  // first x where the bed reaches the still-water level (or the far wall), less a kernel support.
+  const double level = s.fluid.level.value_or(s.surface_level());
+  double reach = s.tank.length;
+  for (double x = 0.0; x <= s.tank.length; x += 0.25 * s.numerics.dx)
+    if (s.tank.bed_z(x) >= level) { reach = x; break; }
+  reach -= 2.0 * s.numerics.h;
+  const wavegen::WavemakerCommand cmd(ps.wave);
+  double max_x = 0.0;
+  const double step = 1.0 / (10.0 * cmd.highest_frequency());  // 10 samples per shortest period find |X| within 5%
+  for (double t = 0.0; t <= s.time.end; t += step) max_x = std::max(max_x, cmd.displacement(t));
+  if (std::isfinite(ps.spec.stroke_limit) && ps.spec.stroke_limit >= reach)
+    throw SceneError(r.where(node_at(root, "paddle.stroke_limit")) + ": key 'paddle.stroke_limit' = " +
+                     fmt_num(ps.spec.stroke_limit) + ": the paddle would hit the beach or the far wall; allowed below " +
+                     fmt_num(reach) + " m");
+  if (max_x >= reach)
+    throw SceneError(r.where(node_at(root, "paddle.wave")) + ": key 'paddle.wave' commands the paddle to x = " +
+                     fmt_num(max_x) + " m: it would hit the beach or the far wall (allowed below " + fmt_num(reach) + " m)");
 }
 
 // [[gauge]]: name and x only for now (the target elevation of `sphflume paddle`); more keys come with probes.
@@ -650,8 +672,61 @@ void read_gauges(Reader& r, const toml::table& root, Scene& s) {
                                           r.where(it->second) + ")");
     seen[gs.name] = name_node;
     gs.x = r.number(b, at, "x", closed(0.0, s.tank.length), std::nullopt);
+    const double bed = s.tank.bed_z(gs.x);
+    if (bed >= s.tank.height)
+      r.fail(b.get("x"), at + ".x", "= " + fmt_num(gs.x) + ": the bed there (z = " + fmt_num(bed) +
+                                         ") is above the tank (height " + fmt_num(s.tank.height) + "): allowed where the bed is below the wall tops");
+    if (const toml::node* hn = r.get(b, at, "velocity_heights")) {
+      const auto* ha = hn->as_array();
+      if (!ha) r.fail(hn, at + ".velocity_heights", "= " + node_text(*hn) + ": expected an array of heights above the bed [m]");
+      for (std::size_t k = 0; k < ha->size(); ++k) {
+        const toml::node* e = ha->get(k);
+        const std::string key = at + ".velocity_heights[" + std::to_string(k) + "]";
+        if (!e->is_number()) r.fail(e, key, "= " + node_text(*e) + ": expected a number (height above the bed, m)");
+        const double zh = e->value<double>().value();
+        const double room = s.tank.height - bed;
+        if (!(zh > 0.0) || zh >= room)
+          r.fail(e, key, "= " + fmt_num(zh) + ": allowed (0, " + fmt_num(room) + ") above the bed at x = " + fmt_num(gs.x) +
+                             " (a probe below the bed or above the tank measures nothing)");
+        gs.velocity_heights.push_back(zh);
+      }
+    }
     s.gauges.push_back(gs);
   }
+}
+
+// [gauges]: sampling interval and the analysis window of the statistics (default: the second half of the run).
+void read_gauge_settings(Reader& r, const toml::table& root, Scene& s) {
+  const toml::table& t = r.table(root, "", "gauges");
+  GaugeSettings& g = s.gauge_settings;
+  g.interval = r.number(t, "gauges", "interval", open_closed(0.0, s.time.end), std::min(0.02, s.time.end));
+  g.analysis_start = r.number(t, "gauges", "analysis_start", closed(0.0, s.time.end), 0.5 * s.time.end);
+  g.analysis_end = r.number(t, "gauges", "analysis_end", closed(0.0, s.time.end), s.time.end);
+  if (!(g.analysis_end > g.analysis_start))
+    r.fail(t.get("analysis_end") ? t.get("analysis_end") : &t, "gauges.analysis_end",
+           "= " + fmt_num(g.analysis_end) + ": must exceed gauges.analysis_start = " + fmt_num(g.analysis_start));
+}
+
+// [damping]: a sponge layer, by default ending at the far wall.
+void read_damping(Reader& r, const toml::table& root, Scene& s) {
+  if (!r.has(root, "damping")) { r.table(root, "", "damping"); return; }
+  const toml::table& t = r.table(root, "", "damping");
+  DampingZone d;
+  d.x_end = r.number(t, "damping", "x_end", closed(0.0, s.tank.length), s.tank.length);
+  const auto length = r.optional_number(t, "damping", "length", positive());
+  const auto x_start = r.optional_number(t, "damping", "x_start", closed(0.0, s.tank.length));
+  if (length && x_start) r.fail(t.get("length"), "damping.length", "conflicts with damping.x_start: give one of them");
+  if (!length && !x_start) r.fail(&t, "damping.length", "is missing: give damping.length or damping.x_start");
+  if (length && *length > s.tank.length)
+    r.fail(t.get("length"), "damping.length", "= " + fmt_num(*length) + ": allowed up to the tank length " + fmt_num(s.tank.length));
+  d.x_start = x_start ? *x_start : d.x_end - *length;
+  if (d.x_start < 0.0)
+    r.fail(t.get("length"), "damping.length", "= " + fmt_num(*length) + ": the layer would start at x = " + fmt_num(d.x_start) +
+                                                  ", before the paddle; allowed up to damping.x_end = " + fmt_num(d.x_end));
+  if (!(d.x_end > d.x_start))
+    r.fail(t.get("x_start"), "damping.x_start", "= " + fmt_num(d.x_start) + ": must be below damping.x_end = " + fmt_num(d.x_end));
+  d.strength = r.number(t, "damping", "strength", positive(), 10.0);
+  s.damping = d;
 }
 
 LoadedScene load(toml::table root, const std::string& shown, const std::filesystem::path& dir,
@@ -667,6 +742,8 @@ LoadedScene load(toml::table root, const std::string& shown, const std::filesyst
   read_numerics(r, root, s, out.warnings);
   read_time(r, root, s);
   read_gauges(r, root, s);
+  read_gauge_settings(r, root, s);
+  read_damping(r, root, s);
   read_paddle(r, root, s);
   r.reject_unknown(root, "");
   check_paddle(r, root, s, out.warnings);

@@ -14,6 +14,7 @@
 
 #include "sphflume/flume.hpp"
 #include "sphflume/particle_writer.hpp"
+#include "sphflume/probes.hpp"
 #include "sphflume/stability.hpp"
 
 #ifndef SPHFLUME_BUILD_TYPE
@@ -47,10 +48,27 @@ void write_run_json(const std::string& dir, const Scene& s, const RunResult& r) 
   j["dt_max"] = r.dt_max;
   j["snapshots"] = r.snapshots;
   j["stability"] = r.stability;
+  if (!r.gauges.empty()) {
+    nlohmann::ordered_json g = nlohmann::ordered_json::object();
+    for (const auto& st : r.gauges)
+      g[st.name] = {{"x", st.x}, {"mean", st.mean}, {"std", st.std}, {"skewness", st.skewness},
+                    {"wave_height", st.wave_height}, {"wave_period", st.wave_period}, {"waves", st.waves},
+                    {"samples", st.samples}};
+    j["gauges"] = g;
+    j["gauge_window"] = {s.gauge_settings.analysis_start, s.gauge_settings.analysis_end};
+  }
   std::ofstream out(dir + "/run.json.tmp");
   out << j.dump(2) << "\n";
   out.close();
   std::filesystem::rename(dir + "/run.json.tmp", dir + "/run.json");
+}
+
+void write_stats_csv(const std::string& path, const std::vector<GaugeStatistics>& stats) {
+  std::ofstream out(path);
+  out << "gauge,x,mean,std,skewness,wave_height,wave_period,waves,samples\n";
+  for (const auto& s : stats)
+    out << s.name << ',' << s.x << ',' << s.mean << ',' << s.std << ',' << s.skewness << ',' << s.wave_height << ','
+        << s.wave_period << ',' << s.waves << ',' << s.samples << '\n';
 }
 
 std::string eta_text(double seconds) {
@@ -67,8 +85,20 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt) {
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   RunResult res;
   res.threads = omp_get_max_threads();
-  Integrator integ(scene, build_flume(scene));
+  std::unique_ptr<BoundaryMotion> paddle;
+  if (scene.paddle) {
+    if (!opt.make_paddle) throw std::runtime_error(scene.file + ": the scene has a [paddle] but the run was given no paddle motion");
+    paddle = opt.make_paddle(scene);
+  }
+  Integrator integ(scene, build_flume(scene), std::move(paddle));
+  if (scene.damping) integ.set_damping(*scene.damping);
   const Particles& P = integ.particles();
+  const ProbeContext probe{scene.numerics.kernel, scene.numerics.h, scene.numerics.dx};
+  const double swl = scene.fluid.level.value_or(scene.surface_level());
+  if (integ.paddle())
+    integ.paddle()->attach_elevation_probe([&integ, &scene, probe, swl](double x) {
+      return free_surface_z(probe, integ.particles(), integ.grid(), x, scene.tank.bed_z(x), scene.tank.height) - swl;
+    });
   res.fluid = P.count(Kind::fluid);
   res.boundary = P.size() - res.fluid;
   const TaitEos eos = scene_eos(scene);
@@ -81,6 +111,14 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt) {
   }
   double next_output = 0.0;
   if (writer) { writer->write(P, eos, 0.0); next_output = scene.output.interval; }
+  std::unique_ptr<GaugeRecorder> gauges;
+  if (!scene.gauges.empty()) {
+    std::vector<GaugeDefinition> defs;
+    for (const auto& g : scene.gauges) defs.push_back({g.name, g.x, g.velocity_heights});
+    gauges = std::make_unique<GaugeRecorder>(std::move(defs), probe, scene.tank, swl,
+                                             opt.out_dir.empty() ? std::string() : opt.out_dir + "/gauges.csv");
+  }
+  double next_gauge = 0.0;
 
   const bool tty = isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
@@ -91,7 +129,26 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt) {
   const double eps_t = 1e-12 * scene.time.end;
   while (integ.time() < scene.time.end - eps_t) {
     if (opt.stop && opt.stop->load()) { res.stability = "stopped by user"; break; }
-    const StepReport rep = integ.step(scene.time.end - integ.time());
+    // Steps land on the gauge sampling times; a remaining gap under a thousandth of the interval counts as
+    // arrived (and is labelled with the nominal time), so no step is ever cut to a sliver.
+    const double gap_tol = 1e-3 * scene.gauge_settings.interval;
+    if (gauges && integ.time() >= next_gauge - gap_tol) {
+      gauges->sample(next_gauge, P, integ.grid());
+      next_gauge += scene.gauge_settings.interval;
+    }
+    double dt_cap = scene.time.end - integ.time();
+    if (gauges) dt_cap = std::min(dt_cap, next_gauge - integ.time());
+    StepReport rep;
+    try {
+      rep = integ.step(dt_cap);
+    } catch (const std::exception& e) {  // e.g. the paddle passed a stroke or velocity limit
+      res.stability = std::string("stopped at step ") + std::to_string(integ.steps() + 1) + ", t = " +
+                      std::to_string(integ.time()) + " s: " + e.what();
+      integ.restore_step_start();
+      if (writer) writer->write(P, eos, integ.time());
+      break;
+    }
+    if (integ.has_paddle()) watch.set_left_wall(std::min(0.0, integ.paddle_state().x));
     if (auto bad = watch.check(P, rep.dt, integ.steps(), integ.time())) {
       res.stability = bad->cause;
       integ.restore_step_start();  // the last good state goes to disk, never the broken one
@@ -120,12 +177,22 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt) {
   }
   if (opt.progress && tty) std::fprintf(stderr, "\n");
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  res.steps = integ.steps() - (res.stability == "ok" || res.stability == "stopped by user" ? 0 : 1);
+  const bool failed_in_step = res.stability.rfind("stopped at step", 0) == 0;
+  res.steps = integ.steps() - (res.stability == "ok" || res.stability == "stopped by user" || failed_in_step ? 0 : 1);
   res.simulated_time = integ.time();
   res.dt_mean = res.steps > 0 ? dt_sum / static_cast<double>(res.steps) : 0.0;
   if (res.steps == 0) res.dt_min = 0.0;
   res.particle_steps_per_second = static_cast<double>(P.size()) * static_cast<double>(res.steps) /
                                   std::max(res.wall_seconds, 1e-9);
+  if (gauges) {
+    if (res.stability == "ok" && integ.time() >= next_gauge - 1e-3 * scene.gauge_settings.interval)
+      gauges->sample(next_gauge, P, integ.grid());
+    gauges->flush();
+    for (std::size_t k = 0; k < gauges->size(); ++k)
+      res.gauges.push_back(
+          gauges->statistics(k, scene.gauge_settings.analysis_start, scene.gauge_settings.analysis_end));
+    if (!opt.out_dir.empty()) write_stats_csv(opt.out_dir + "/stats.csv", res.gauges);
+  }
   if (writer) {
     if (res.stability == "stopped by user" && (writer->snapshots() == 0 || integ.time() > 0))
       writer->write(P, eos, integ.time());

@@ -42,7 +42,7 @@ std::optional<Instability> StabilityWatch::check(const Particles& p, double dt, 
                         std::isfinite(p.w[i]) && std::isfinite(p.rho[i]);
     bool bad = !finite;
     if (!bad && p.kind[i] == Kind::fluid)
-      bad = p.rho[i] < rho_lo_ || p.rho[i] > rho_hi_ || p.x[i] < -0.5 * dx || p.x[i] > L + 0.5 * dx || p.z[i] > H ||
+      bad = p.rho[i] < rho_lo_ || p.rho[i] > rho_hi_ || p.x[i] < left_ - 0.5 * dx || p.x[i] > L + 0.5 * dx || p.z[i] > H ||
             p.z[i] < bed_.at(p.x[i]) - 0.5 * dx;
     if (bad && i < first) first = i;
   }
@@ -53,7 +53,7 @@ std::optional<Instability> StabilityWatch::check(const Particles& p, double dt, 
     fault = non_finite;
   else if (p.rho[i] < rho_lo_ || p.rho[i] > rho_hi_)
     fault = density;
-  else if (p.x[i] < -0.5 * dx || p.x[i] > L + 0.5 * dx || p.z[i] > H)
+  else if (p.x[i] < left_ - 0.5 * dx || p.x[i] > L + 0.5 * dx || p.z[i] > H)
     fault = outside;
   else
     fault = in_bed;

@@ -29,6 +29,9 @@ struct Flume {
 TaitEos scene_eos(const Scene& s);
 Flume build_flume(const Scene& s);
 
+// Vertical spacing of the fluid lattice: dx adjusted so a whole number of rows fills the depth to the level.
+double fill_row_spacing(const Scene& s);
+
 // Distance from a repulsive wall at which the first fluid row of a hydrostatic lattice is in equilibrium
 // (wall force = pressure force of the truncated kernel + weight): for the bed at the scene's deepest point,
 // or for a vertical end wall.

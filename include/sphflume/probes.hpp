@@ -2,9 +2,9 @@
 // In-run measurements from the particles, as a laboratory records them.
 // - Fluid fraction phi(x, z) = sum_j V_j W(|x - x_j|, h) over fluid particles (V_j = m / rho_j): 1 inside the
 //   fluid, falling through 0.5 across the free surface.
-// - Free-surface gauge at x: the lowest height above the bed where phi, sampled upwards from the first
-//   fluid row (bed + dx/2) in steps of dx/4, falls below 0.5 (linear interpolation between samples). The
-//   first crossing from below ignores spray and droplets above the surface.
+// - Free-surface gauge at x: phi is sampled upwards from the bed in steps of dx/4; the gauge is wet where phi
+//   reaches 0.5 within 2 dx of the bed, and the surface is where it then first falls below 0.5 (linear
+//   interpolation between samples). The first crossing from below ignores spray and droplets above.
 // - Velocity probe at (x, z): the Shepard-normalised interpolation sum V_j u_j W / sum V_j W; dry (NaN) where
 //   phi < 0.5, i.e. above the free surface as the gauge defines it.
 #include <limits>

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "sphflume/damping.hpp"
 #include "sphflume/paddle_scene.hpp"
 
 namespace sphflume {
@@ -67,10 +68,18 @@ struct Stability {
   double density_band = 0.3;  // allowed rho in [rho0 (1 - band), rho0 (1 + band)]
 };
 
-// A free-surface gauge, [[gauge]]: for now only where the target elevation is wanted (`sphflume paddle`).
+// A free-surface gauge, [[gauge]], with optional velocity probes above it.
 struct GaugeScene {
   std::string name;  // unique; a CSV column suffix, so letters, digits, '_' and '-'
   double x = 0.0;    // distance from the paddle's rest position (the wall at x = 0) [m]
+  std::vector<double> velocity_heights;  // probe heights above the bed [m]
+};
+
+// [gauges]: sampling and the window of the per-gauge statistics.
+struct GaugeSettings {
+  double interval = 0.02;       // sampling interval [s]
+  double analysis_start = 0.0;  // resolved: default the second half of the run
+  double analysis_end = 0.0;    // resolved: default time.end
 };
 
 struct Scene {
@@ -85,6 +94,8 @@ struct Scene {
   Stability stability;
   std::optional<PaddleScene> paddle;  // [paddle]: absent = no wavemaker (the scene is as before)
   std::vector<GaugeScene> gauges;     // [[gauge]]
+  GaugeSettings gauge_settings;       // [gauges]
+  std::optional<DampingZone> damping; // [damping]: a sponge layer at the far end
   double max_depth() const;  // deepest fluid column at rest, for c0 and the Monaghan-Kos depth scale
   double surface_level() const;  // highest still-water / block top
 };

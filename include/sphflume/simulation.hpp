@@ -3,9 +3,11 @@
 // summary, the one place a run's figures are written.
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "sphflume/gauge_recorder.hpp"
 #include "sphflume/integrator.hpp"
 #include "sphflume/scene.hpp"
 
@@ -18,6 +20,9 @@ struct RunOptions {
   const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT) to stop cleanly after the current step
   // Called after every step with the integrator (tests and in-run probes).
   std::function<void(const Integrator&)> on_step;
+  // Builds the paddle's motion for a scene with [paddle] (the app wires wavegen here; the core knows only
+  // BoundaryMotion). Required when the scene has a paddle.
+  std::function<std::unique_ptr<BoundaryMotion>(const Scene&)> make_paddle;
 };
 
 struct RunResult {
@@ -30,6 +35,7 @@ struct RunResult {
   std::size_t fluid = 0, boundary = 0;
   int threads = 1;
   int snapshots = 0;
+  std::vector<GaugeStatistics> gauges;  // over the scene's analysis window
 };
 
 RunResult run_scene(const Scene& scene, const RunOptions& opt);

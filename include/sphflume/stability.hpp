@@ -18,11 +18,14 @@ class StabilityWatch {
  public:
   explicit StabilityWatch(const Scene& s);
   std::optional<Instability> check(const Particles& p, double dt, long step, double t) const;
+  // The offshore end of the tank: x = 0, or the moving paddle's face.
+  void set_left_wall(double x) { left_ = x; }
 
  private:
   const Scene& scene_;
   BedTable bed_;
   double rho_lo_, rho_hi_;
+  double left_ = 0.0;
 };
 
 }  // namespace sphflume

@@ -17,6 +17,7 @@
 #include "sphflume/scene_loader.hpp"
 #include "sphflume/scene_report.hpp"
 #include "sphflume/simulation.hpp"
+#include "wavegen_paddle.hpp"
 
 namespace {
 std::atomic<bool> g_stop{false};
@@ -130,24 +131,25 @@ int main(int argc, char** argv) {
     if (*spectrum) return spectrum_command(record_path, column, out_dir, segment, start);
     if (*run) {
       const auto ls = load_or_exit(scene_path, sets);
-      // Refused rather than warned: a run that looked like a wave run but kept the paddle still would be
-      // mistaken for one. The coupling is issue 4.
-      if (ls.scene.paddle)
-        throw sphflume::SceneError(ls.scene.file + ": [paddle] is not coupled to the SPH run yet: `sphflume run` "
-                                   "would keep the paddle still. `sphflume paddle` computes its motion; remove "
-                                   "[paddle] to run the tank without waves");
       if (out_dir.empty()) out_dir = "out/" + ls.scene.name;
       std::signal(SIGINT, on_sigint);
       sphflume::RunOptions opt;
       opt.out_dir = out_dir;
       opt.threads = threads;
       opt.stop = &g_stop;
+      opt.make_paddle = [](const sphflume::Scene& sc) -> std::unique_ptr<sphflume::BoundaryMotion> {
+        return std::make_unique<sphflume::app::WavegenPaddle>(*sc.paddle);
+      };
       const auto r = sphflume::run_scene(ls.scene, opt);
       std::printf("%s: %ld steps, %.4f s simulated, %.2f s wall, %.3g particle-steps/s, %zu fluid + %zu boundary "
-                  "particles, %d threads\nstability: %s\noutputs in %s (run.json, particles.h5, particles.xdmf)\n",
+                  "particles, %d threads\nstability: %s\noutputs in %s (run.json, particles.h5, particles.xdmf%s)\n",
                   ls.scene.name.c_str(), r.steps, r.simulated_time, r.wall_seconds, r.particle_steps_per_second,
                   r.fluid, r.boundary, r.threads, r.stability.c_str(),
-                  std::filesystem::absolute(out_dir).string().c_str());
+                  std::filesystem::absolute(out_dir).string().c_str(),
+                  ls.scene.gauges.empty() ? "" : ", gauges.csv, stats.csv");
+      for (const auto& g : r.gauges)
+        std::printf("gauge %-10s x = %7.3f m: H = %.4f m, T = %.3f s, mean %+.4f m, std %.4f m, skewness %+.3f (%d waves)\n",
+                    g.name.c_str(), g.x, g.wave_height, g.wave_period, g.mean, g.std, g.skewness, g.waves);
       return r.stability == "ok" ? 0 : (r.stability == "stopped by user" ? 130 : 3);
     }
   } catch (const sphflume::SceneError& e) {

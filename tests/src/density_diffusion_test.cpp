@@ -1,5 +1,7 @@
 #include "sphflume/density_diffusion.hpp"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "sphflume/eos.hpp"
@@ -25,6 +27,11 @@ TEST(Fourtakas, HydrostaticDifferenceMatchesTaitInverse) {
   EXPECT_NEAR(fourtakas_hydrostatic_drho(1000.0, g, tait_B(e), 7.0, -dz) , -expected, 0.02);
   EXPECT_NEAR(fourtakas_hydrostatic_drho(1000.0, g, tait_B(e), 7.0, dz), expected, 0.02);
   EXPECT_GT(fourtakas_hydrostatic_drho(1000.0, g, tait_B(e), 7.0, dz), 0.0);
+}
+
+TEST(Fourtakas, SeriesMatchesPow) {
+  for (double x : {-0.0099, -1e-3, -1e-6, 0.0, 2e-5, 4e-3, 0.0099, 0.02, -0.3})
+    EXPECT_NEAR(pow_one_plus_minus_one(x, 1.0 / 7.0), std::pow(1.0 + x, 1.0 / 7.0) - 1.0, 1e-15) << x;
 }
 
 }  // namespace

@@ -348,7 +348,8 @@ TEST(ExampleScenes, ShowEveryPaddleAndGaugeKeyWithAComment) {
     for (const auto& k : ls.keys) {
       const std::string key = schema_key(k);
       if (key.rfind("paddle", 0) != 0 && key.rfind("gauge", 0) != 0) continue;
-      if (key == "paddle" || key == "gauge" || key == "paddle.wave" || key == "paddle.servo" || key == "paddle.awas")
+      if (key == "paddle" || key == "gauge" || key == "gauges" || key == "paddle.wave" || key == "paddle.servo" ||
+          key == "paddle.awas")
         continue;  // tables
       all_keys.insert(key);
       EXPECT_TRUE(shown.count(key)) << ex.file << " does not show '" << key << "' with a comment";
@@ -358,8 +359,8 @@ TEST(ExampleScenes, ShowEveryPaddleAndGaugeKeyWithAComment) {
   for (const char* k : {"paddle.wave.height", "paddle.wave.Hs", "paddle.wave.gamma", "paddle.wave.seed",
                         "paddle.awas.gain", "paddle.servo.zeta", "paddle.output_interval", "gauge.x"})
     EXPECT_TRUE(all_keys.count(k)) << k;
-  // 8 [paddle] + 2 servo + 5 awas + 5 common wave + 4 regular (order shared) + 11 spectral + 2 gauge
-  EXPECT_EQ(all_keys.size(), 37u);
+  // 8 [paddle] + 2 servo + 5 awas + 5 common wave + 4 regular (order shared) + 11 spectral + 3 gauge + 3 gauges
+  EXPECT_EQ(all_keys.size(), 41u);
 }
 
 TEST(ExampleScenes, DocsListEveryKey) {
@@ -368,7 +369,9 @@ TEST(ExampleScenes, DocsListEveryKey) {
   for (const auto& ex : kExamples) {
     for (const auto& k : load_scene_file(kSource + "/cases/examples/" + ex.file).keys) {
       const std::string key = schema_key(k);
-      if (key.rfind("paddle.", 0) != 0 && key.rfind("gauge.", 0) != 0) continue;
+      if (key.rfind("paddle.", 0) != 0 && key.rfind("gauge.", 0) != 0 && key.rfind("gauges.", 0) != 0 &&
+          key.rfind("damping.", 0) != 0)
+        continue;
       if (key == "paddle.wave" || key == "paddle.servo" || key == "paddle.awas") continue;
       EXPECT_TRUE(has(doc, "`" + key + "`")) << "docs/scene_paddle.md does not list `" << key << "`";
     }

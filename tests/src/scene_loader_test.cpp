@@ -164,3 +164,71 @@ TEST(SceneLoader, HashIdentifiesTheText) {
 
 }  // namespace
 }  // namespace sphflume
+
+namespace sphflume {
+namespace {
+
+const char* kFlume = R"(name = "f"
+[tank]
+length = 10.0
+height = 0.8
+bed = [[0.0, 0.0], [4.0, 0.0], [10.0, 0.9]]
+[fluid]
+level = 0.5
+[particles]
+dx = 0.02
+[time]
+end = 10.0
+)";
+
+std::string flume_error(const std::string& extra, const std::vector<std::string>& sets = {}) {
+  try {
+    load_scene_text(std::string(kFlume) + extra, "flume.toml", sets);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(SceneFlumeKeys, GaugeWhereTheBedIsAboveTheTankIsRefused) {
+  const std::string e = flume_error("[[gauge]]\nname = \"a\"\nx = 9.9\n");
+  EXPECT_NE(e.find("flume.toml:14:5: key 'gauge[0].x' = 9.9"), std::string::npos) << e;
+  EXPECT_NE(e.find("above the tank"), std::string::npos) << e;
+}
+
+TEST(SceneFlumeKeys, ProbeBelowTheBedOrAboveTheTankIsRefused) {
+  std::string e = flume_error("[[gauge]]\nname = \"a\"\nx = 7.0\nvelocity_heights = [0.1, 0.5]\n");
+  EXPECT_NE(e.find("key 'gauge[0].velocity_heights[1]' = 0.5: allowed (0, 0.35) above the bed at x = 7"),
+            std::string::npos) << e;
+  EXPECT_NE(e.find("flume.toml:15:"), std::string::npos) << e;
+  e = flume_error("[[gauge]]\nname = \"a\"\nx = 1.0\nvelocity_heights = [-0.1]\n");
+  EXPECT_NE(e.find("'gauge[0].velocity_heights[0]' = -0.1"), std::string::npos) << e;
+}
+
+TEST(SceneFlumeKeys, DampingLongerThanTheTankIsRefused) {
+  const std::string e = flume_error("[damping]\nlength = 12.0\n");
+  EXPECT_NE(e.find("flume.toml:13:10: key 'damping.length' = 12: allowed up to the tank length 10"), std::string::npos) << e;
+  const auto ok = load_scene_text(std::string(kFlume) + "[damping]\nlength = 2.0\nstrength = 5\n", "flume.toml");
+  ASSERT_TRUE(ok.scene.damping.has_value());
+  EXPECT_DOUBLE_EQ(ok.scene.damping->x_start, 8.0);
+  EXPECT_DOUBLE_EQ(ok.scene.damping->x_end, 10.0);
+  EXPECT_DOUBLE_EQ(ok.scene.damping->strength, 5.0);
+}
+
+TEST(SceneFlumeKeys, GaugeWindowDefaultsToTheSecondHalf) {
+  const auto ls = load_scene_text(kFlume, "flume.toml");
+  EXPECT_DOUBLE_EQ(ls.scene.gauge_settings.analysis_start, 5.0);
+  EXPECT_DOUBLE_EQ(ls.scene.gauge_settings.analysis_end, 10.0);
+  EXPECT_NE(flume_error("[gauges]\nanalysis_start = 6\nanalysis_end = 4\n").find("must exceed gauges.analysis_start"),
+            std::string::npos);
+}
+
+TEST(SceneFlumeKeys, PaddleStrokeThatWouldHitTheBeachIsRefused) {
+  const std::string wave = "[paddle]\nstroke_limit = 9.0\n[paddle.wave]\nkind = \"regular\"\nheight = 0.05\nperiod = 1.5\n";
+  const std::string e = flume_error(wave);
+  EXPECT_NE(e.find("key 'paddle.stroke_limit' = 9: the paddle would hit the beach or the far wall"), std::string::npos) << e;
+  EXPECT_NE(e.find("flume.toml:13:"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace sphflume

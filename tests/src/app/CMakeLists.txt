@@ -65,8 +65,10 @@ sphflume_refusal(paddle_servo_overshoot "paddle.stroke_limit: paddle \\|X\\| = 0
   --set paddle.stroke_limit=0.03 --out ${CMAKE_CURRENT_BINARY_DIR}/overshoot)
 sphflume_refusal(paddle_needs_a_paddle "no \\[paddle\\] table" paddle ${CMAKE_SOURCE_DIR}/cases/still_water.toml
   --out ${CMAKE_CURRENT_BINARY_DIR}/no_paddle)
-sphflume_refusal(run_with_paddle "\\[paddle\\] is not coupled to the SPH run yet" run ${REGULAR}
-  --out ${CMAKE_CURRENT_BINARY_DIR}/run_refused)
+add_test(NAME app.run_with_paddle_writes_gauges
+  COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${REGULAR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_paddle -P ${CMAKE_CURRENT_SOURCE_DIR}/paddle_run.cmake)
+set_tests_properties(app.run_with_paddle_writes_gauges PROPERTIES LABELS integration)
 sphflume_refusal(spectrum_uneven "uneven.csv:7: t = 0.5 follows t = 0.3 \\(line 6\\)"
   spectrum ${CMAKE_CURRENT_SOURCE_DIR}/data/uneven.csv --column eta --out ${CMAKE_CURRENT_BINARY_DIR}/uneven)
 set(fixture FIXTURES_REQUIRED paddle_csv)

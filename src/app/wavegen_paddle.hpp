@@ -1,0 +1,29 @@
+#pragma once
+// The paddle's BoundaryMotion for `sphflume run`: wavegen's CVODE-integrated piston, advanced step by step.
+// With active absorption, the elevation it needs comes from the SPH tank, measured `gauge_offset` in front of
+// the paddle's current face by the same free-surface definition the gauges use.
+#include <limits>
+
+#include <wavegen/paddle_ode.hpp>
+
+#include "sphflume/boundary_motion.hpp"
+#include "sphflume/paddle_scene.hpp"
+
+namespace sphflume::app {
+
+class WavegenPaddle : public BoundaryMotion {
+ public:
+  explicit WavegenPaddle(const PaddleScene& ps);
+  MotionState advance_to(double t) override;
+  void attach_elevation_probe(ElevationProbe probe) override { probe_ = std::move(probe); }
+  wavegen::CvodeStats stats() const { return ode_.stats(); }
+
+ private:
+  wavegen::PaddleIntegrator ode_;
+  ElevationProbe probe_;
+  bool awas_;
+  double gauge_offset_;
+  double x_ = 0.0;  // the paddle's displacement at the last call
+};
+
+}  // namespace sphflume::app

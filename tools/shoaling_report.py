@@ -1,0 +1,55 @@
+#!/usr/bin/python3
+"""Wave height along the flume against linear shoaling theory, from the run.json of sphflume runs.
+
+Linear shoaling (conservation of the energy flux E c_g, normal incidence, no dissipation):
+H(x) = H_0 sqrt(c_g0 / c_g(x)), c_g from the linear dispersion relation (the same theory wavegen uses).
+
+usage: shoaling_report.py --period 2 --depth0 0.7 --height0 0.11 --depths s76=0.7,s55=0.31,... RUN_DIR [RUN_DIR ...]
+Prints a markdown table: per run and gauge, H_sph, H_theory, ratio, mean, std, skewness; and wall time.
+"""
+import argparse
+import json
+import math
+import os
+
+
+def wavenumber(omega, d, g=9.81):
+    k = omega * omega / g / math.sqrt(math.tanh(omega * omega * d / g))  # explicit start (Eckart-like)
+    for _ in range(50):
+        f = g * k * math.tanh(k * d) - omega * omega
+        df = g * math.tanh(k * d) + g * k * d / math.cosh(k * d) ** 2
+        k -= f / df
+    return k
+
+
+def group_speed(period, d, g=9.81):
+    omega = 2 * math.pi / period
+    k = wavenumber(omega, d, g)
+    return 0.5 * (1 + 2 * k * d / math.sinh(2 * k * d)) * omega / k
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--period", type=float, required=True)
+    ap.add_argument("--depth0", type=float, required=True)
+    ap.add_argument("--height0", type=float, required=True)
+    ap.add_argument("--depths", required=True, help="gauge=depth,... (the still-water depth at each gauge)")
+    ap.add_argument("runs", nargs="+")
+    a = ap.parse_args()
+    depths = dict((k, float(v)) for k, v in (item.split("=") for item in a.depths.split(",")))
+    cg0 = group_speed(a.period, a.depth0)
+    print("| run | wall [s] | particle-steps/s | gauge | d [m] | H_sph [m] | H_theory [m] | H/H_theory | mean [m] | std [m] | skewness |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for run in a.runs:
+        with open(os.path.join(run, "run.json")) as f:
+            j = json.load(f)
+        for name, g in j.get("gauges", {}).items():
+            d = depths.get(name)
+            theory = a.height0 * math.sqrt(cg0 / group_speed(a.period, d)) if d else float("nan")
+            print(f"| {j['scene']} | {j['wall_seconds']:.0f} | {j['particle_steps_per_second']:.3g} | {name} | {d} | "
+                  f"{g['wave_height']:.4f} | {theory:.4f} | {g['wave_height'] / theory:.3f} | {g['mean']:+.4f} | "
+                  f"{g['std']:.4f} | {g['skewness']:+.3f} |")
+
+
+if __name__ == "__main__":
+    main()
