@@ -47,9 +47,9 @@ double hydrostatic_density(const Scene& s, const TaitEos& eos, double surface, d
 
 }  // namespace
 
-// Rows of the fluid lattice: from the lowest bed point up, with a spacing that puts a whole number of rows
-// between it and the still-water level, so the water stands exactly at the level (a square lattice of dx
-// leaves it up to dx/2 low: 1.8 cm for d = 0.70 m, dx = 0.022). The change from dx is at most dx^2/(2 d).
+// Rows of the fluid lattice below a still-water level: dx adjusted so that a whole number of rows fills the
+// deepest water column, so the flat part of the tank holds exactly its depth (a square lattice of dx leaves
+// it up to dx/2 low: 1.8 cm for d = 0.70 m, dx = 0.022). The change from dx is at most dx^2/(2 d).
 double fill_row_spacing(const Scene& s) {
   const double dx = s.numerics.dx;
   if (!s.fluid.level) return dx;
@@ -62,28 +62,55 @@ double fill_row_spacing(const Scene& s) {
 
 namespace {
 
-void add_fluid(const Scene& s, const TaitEos& eos, Particles& p) {
-  const double dx = s.numerics.dx, dz = fill_row_spacing(s), tol = 1e-9 * dx;
+// Below a still-water level each column of width dx holds round(depth / dz) particles in rows hanging from
+// the level, so that its volume matches the water column above the bed to within dz/2 with no bias (cells
+// that must lie wholly above a sloping bed leave it dz/2 low on average: 1.1 cm on the paper's slope, which
+// the water then loses from its level). The lowest particle keeps at least dz/4 from the bed.
+void add_level_fill(const Scene& s, const TaitEos& eos, Particles& p) {
+  const double dx = s.numerics.dx, dz = fill_row_spacing(s), level = *s.fluid.level;
+  const int ni = static_cast<int>(std::floor(s.tank.length / dx + 1e-9));
+  for (int i = 0; i < ni; ++i) {
+    const double x = (i + 0.5) * dx;
+    const double bed = s.tank.bed_z(x);
+    const double top = std::min(level, s.tank.height);
+    const int n = static_cast<int>(std::lround(std::max(top - bed, 0.0) / dz));
+    for (int j = 0; j < n; ++j) {
+      double z = top - (j + 0.5) * dz;
+      if (j == n - 1) z = std::max(z, bed + 0.25 * dz);
+      p.add(x, z, hydrostatic_density(s, eos, level, z), Kind::fluid);
+    }
+  }
+}
+
+// Blocks (a dam-break column): lattice cells of dx wholly inside the block and above the bed, and not
+// below a still-water level that already filled them.
+void add_block_fill(const Scene& s, const TaitEos& eos, Particles& p) {
+  const double dx = s.numerics.dx, tol = 1e-9 * dx;
   const int ni = static_cast<int>(std::floor(s.tank.length / dx + 1e-9));
   double zlo = 1e300;
   for (const auto& b : s.tank.bed) zlo = std::min(zlo, b.z);
-  const int nj = static_cast<int>(std::ceil((s.tank.height - zlo) / dz)) + 1;
+  const int nj = static_cast<int>(std::ceil((s.tank.height - zlo) / dx)) + 1;
   for (int i = 0; i < ni; ++i) {
     const double x = (i + 0.5) * dx;
     const double bed = s.tank.bed_z(x);
     for (int j = 0; j <= nj; ++j) {
-      const double z = zlo + (j + 0.5) * dz;
-      if (z - 0.5 * dz < bed - tol || z + 0.5 * dz > s.tank.height + tol) continue;
+      const double z = zlo + (j + 0.5) * dx;
+      if (z - 0.5 * dx < bed - tol || z + 0.5 * dx > s.tank.height + tol) continue;
+      if (s.fluid.level && z - 0.5 * dx < *s.fluid.level - tol) continue;
       double surface = -1e300;
-      if (s.fluid.level && z + 0.5 * dz <= *s.fluid.level + tol) surface = *s.fluid.level;
       for (const auto& b : s.fluid.blocks)
-        if (x - 0.5 * dx >= b.x_min - tol && x + 0.5 * dx <= b.x_max + tol && z - 0.5 * dz >= b.z_min - tol &&
-            z + 0.5 * dz <= b.z_max + tol)
+        if (x - 0.5 * dx >= b.x_min - tol && x + 0.5 * dx <= b.x_max + tol && z - 0.5 * dx >= b.z_min - tol &&
+            z + 0.5 * dx <= b.z_max + tol)
           surface = std::max(surface, b.z_max);
       if (surface == -1e300) continue;
       p.add(x, z, hydrostatic_density(s, eos, surface, z), Kind::fluid);
     }
   }
+}
+
+void add_fluid(const Scene& s, const TaitEos& eos, Particles& p) {
+  if (s.fluid.level) add_level_fill(s, eos, p);
+  if (!s.fluid.blocks.empty()) add_block_fill(s, eos, p);
 }
 
 // The tank outline as one polyline walked with the fluid on its left: down the left wall, along the bed,

@@ -32,13 +32,15 @@ TEST(Flume, FluidFillsBelowLevelAboveBedWithHydrostaticDensity) {
   double area = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != Kind::fluid) continue;
-    area += s.numerics.dx * s.numerics.dx;
+    area += s.numerics.dx * fill_row_spacing(s);
     EXPECT_LT(p.z[i], 0.3);
-    EXPECT_GE(p.z[i] - 0.5 * s.numerics.dx, s.tank.bed_z(p.x[i]) - 1e-9);
+    EXPECT_GE(p.z[i], s.tank.bed_z(p.x[i]) + 0.25 * fill_row_spacing(s) - 1e-9);
     EXPECT_NEAR(tait_pressure(f.eos, p.rho[i]), 1000.0 * 9.81 * (0.3 - p.z[i]), 1e-6);
   }
-  // wetted area: 0.5*0.3 + trapezoid 0.5 * (0.3 + 0.2)/2 = 0.275 m^2, within the lattice's staircase error
-  EXPECT_NEAR(area, 0.275, 0.01);
+  // wetted area: 0.5*0.3 + trapezoid 0.5 * (0.3 + 0.2)/2 = 0.275 m^2: each column holds its depth to within
+  // dz/2 with no bias, so the total is within a few particles' area (a wholly-above-bed staircase fill
+  // would be short by about 25 columns x dz/2 x dx = 0.005 m^2)
+  EXPECT_NEAR(area, 0.275, 0.0012);
   EXPECT_DOUBLE_EQ(p.mass, 1000.0 * 0.02 * 0.02);
 }
 

@@ -74,3 +74,6 @@ sphflume_refusal(spectrum_uneven "uneven.csv:7: t = 0.5 follows t = 0.3 \\(line 
 set(fixture FIXTURES_REQUIRED paddle_csv)
 sphflume_refusal(spectrum_missing_column "target.csv: no column 'eta_g9'; the header has: t, eta_paddle, eta_g1"
   spectrum ${PADDLE_OUT}/target.csv --column eta_g9)
+
+sphflume_add_gtest(app_integration_tests SOURCES paddle_coupling_test.cpp LIBS sphflume_app)
+gtest_discover_tests(app_integration_tests TEST_PREFIX app. PROPERTIES LABELS integration TIMEOUT 600)
