@@ -100,6 +100,24 @@ bool Integrator::sort() {
   return grid_.sort(P_, extra);
 }
 
+// phi = phi(step start) + tau * rate for the fluid, and the density of dynamic boundary particles.
+void Integrator::advance_from_step_start(double tau) {
+  const bool dynamic = scene_.numerics.boundary == BoundaryModelKind::dynamic;
+  const std::size_t n = P_.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P_.kind[i] == Kind::fluid) {
+      P_.x[i] = P_.x0[i] + tau * P_.xu[i];
+      P_.z[i] = P_.z0[i] + tau * P_.xw[i];
+      P_.u[i] = P_.u0[i] + tau * P_.ax[i];
+      P_.w[i] = P_.w0[i] + tau * P_.az[i];
+      P_.rho[i] = P_.rho0[i] + tau * P_.drho[i];
+    } else if (dynamic) {
+      P_.rho[i] = P_.rho0[i] + tau * P_.drho[i];
+    }
+  }
+}
+
 StepReport Integrator::step(double dt_max) {
   StepReport rep;
   rep.resorted = sort();
@@ -113,36 +131,14 @@ StepReport Integrator::step(double dt_max) {
   const double half = 0.5 * dt;
 
   // predictor: half step with the rates at t
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (P_.kind[i] == Kind::fluid) {
-      P_.x[i] = P_.x0[i] + half * P_.xu[i];
-      P_.z[i] = P_.z0[i] + half * P_.xw[i];
-      P_.u[i] = P_.u0[i] + half * P_.ax[i];
-      P_.w[i] = P_.w0[i] + half * P_.az[i];
-      P_.rho[i] = P_.rho0[i] + half * P_.drho[i];
-    } else if (dynamic) {
-      P_.rho[i] = P_.rho0[i] + half * P_.drho[i];
-    }
-  }
+  advance_from_step_start(half);
   if (dynamic) clamp_boundary_density();
   move_boundaries(t_ + half);
   evaluate();
 
   if (scene_.time.integrator == IntegratorKind::predictor_corrector) {
     // corrector and extrapolation phi^{n+1} = 2 phi^{n+1/2} - phi^n, i.e. phi^n + dt * rate(n+1/2)
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      if (P_.kind[i] == Kind::fluid) {
-        P_.x[i] = P_.x0[i] + dt * P_.xu[i];
-        P_.z[i] = P_.z0[i] + dt * P_.xw[i];
-        P_.u[i] = P_.u0[i] + dt * P_.ax[i];
-        P_.w[i] = P_.w0[i] + dt * P_.az[i];
-        P_.rho[i] = P_.rho0[i] + dt * P_.drho[i];
-      } else if (dynamic) {
-        P_.rho[i] = P_.rho0[i] + dt * P_.drho[i];
-      }
-    }
+    advance_from_step_start(dt);
   } else {
     // symplectic corrector: kick with the half-step forces, drift the second half with the new velocity
     // (plus the XSPH correction of the half step); density by the exact solution of d rho/dt = -rho div u.

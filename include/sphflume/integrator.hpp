@@ -45,6 +45,7 @@ class Integrator {
 
  private:
   void evaluate();
+  void advance_from_step_start(double tau);
   bool sort();  // cell-sort the particles and their per-particle wall data
   void move_boundaries(double t);
   void clamp_boundary_density();
