@@ -20,6 +20,7 @@ Integrator::Integrator(const Scene& scene, Flume flume, std::unique_ptr<Boundary
   rates_ = select_rates(nm.kernel, nm.boundary, nm.diffusion);
   prm_.h = nm.h;
   prm_.alpha = nm.alpha;
+  prm_.alpha_wall = nm.alpha_wall;
   prm_.xsph_epsilon = nm.xsph_epsilon;
   prm_.gravity = scene.fluid.gravity;
   prm_.delta = nm.diffusion == DiffusionKind::none ? 0.0 : nm.delta;

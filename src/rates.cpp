@@ -94,7 +94,8 @@ struct PairLoop {
     P.drho[i] += dcont;
     P.drho[j] += dcont;
     const double pi_ij = udotr < 0.0
-                             ? monaghan_pi(prm.alpha, 0.5 * (tait_sound_speed(eos, rhoi) + tait_sound_speed(eos, rhoj)),
+                             ? monaghan_pi(fi && fj ? prm.alpha : prm.alpha_wall,
+                                           0.5 * (tait_sound_speed(eos, rhoi) + tait_sound_speed(eos, rhoj)),
                                            mu, inv_rho_mean)
                              : 0.0;
     const double fpair = -m * (P.pr[i] + P.pr[j] + pi_ij) * F;

@@ -418,6 +418,7 @@ void read_numerics(Reader& r, const toml::table& root, Scene& s, std::vector<std
                                                 BoundaryArrangement::lattice);
   n.boundary_layers = r.integer(bnd, "boundary", "layers", 1, 6, n.boundary == BoundaryModelKind::dynamic ? 2 : 1);
   n.wall_viscosity = r.number(bnd, "boundary", "wall_viscosity", non_negative(), 2e-4);
+  n.alpha_wall = r.number(bnd, "boundary", "alpha", closed(0.0, 1.0), n.alpha);
 }
 
 void read_time(Reader& r, const toml::table& root, Scene& s) {

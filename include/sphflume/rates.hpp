@@ -13,6 +13,7 @@ namespace sphflume {
 struct RateParams {
   double h = 0.0;
   double alpha = 0.0;
+  double alpha_wall = 0.0;  // for fluid-wall pairs
   double xsph_epsilon = 0.0;
   double gravity = 9.81;
   double delta = 0.0;      // density diffusion coefficient

@@ -42,6 +42,7 @@ struct Numerics {
   double gamma = 7.0;
   double c0 = 0.0;            // resolved sound speed
   double alpha = 0.01;
+  double alpha_wall = 0.01;     // artificial viscosity of fluid-wall pairs (the dynamic boundary's bed friction)
   double xsph_epsilon = 0.5;
   DiffusionKind diffusion = DiffusionKind::none;
   double delta = 0.1;
