@@ -3,6 +3,7 @@
 file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND ${SPHFLUME} run ${SCENE} --out ${OUT} --set particles.dx=0.04 --set time.end=1.0
                 --set output.particles=false --set gauge[0].velocity_heights=[0.1,0.3]
+                --set gauges.analysis_start=0.5 --set gauges.analysis_end=1.0
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "sphflume run exited ${rc}: ${out} ${err}")
