@@ -67,13 +67,5 @@ inline StillWaterResult run_still_water(const std::vector<std::string>& sets) {
   return out;
 }
 
-inline void expect_still(const StillWaterResult& r, double sqrt_gd, double dx) {
-  EXPECT_EQ(r.stability, "ok");
-  EXPECT_LT(r.worst_pressure_error, 0.02);
-  EXPECT_LT(r.max_speed, 0.01 * sqrt_gd);
-  EXPECT_LT(r.surface_spread, 0.5 * dx);
-  EXPECT_FALSE(r.leaked);
-  EXPECT_EQ(r.fluid_end, r.fluid_start);
-}
 
 }  // namespace sphflume::testing
