@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "scene_error_of.hpp"
+
 #include "sphflume/scene_loader.hpp"
 
 namespace sphflume {
@@ -30,12 +32,7 @@ end = 10.0
 )";
 
 std::string error_of(const std::string& text, const std::vector<std::string>& sets = {}) {
-  try {
-    load_scene_text(text, "scene.toml", sets);
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "no error";
+  return testing::scene_error_of(text, "scene.toml", sets);
 }
 
 bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "scene_error_of.hpp"
+
 namespace sphflume {
 namespace {
 
@@ -21,12 +23,7 @@ end = 1.0
 )";
 
 std::string error_of(const std::string& text, const std::vector<std::string>& sets = {}) {
-  try {
-    load_scene_text(text, "scene.toml", sets);
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "no error";
+  return testing::scene_error_of(text, "scene.toml", sets);
 }
 
 TEST(SceneLoader, MinimalSceneResolvesDefaults) {
@@ -182,12 +179,7 @@ end = 10.0
 )";
 
 std::string flume_error(const std::string& extra, const std::vector<std::string>& sets = {}) {
-  try {
-    load_scene_text(std::string(kFlume) + extra, "flume.toml", sets);
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "no error";
+  return testing::scene_error_of(std::string(kFlume) + extra, "flume.toml", sets);
 }
 
 TEST(SceneFlumeKeys, GaugeWhereTheBedIsAboveTheTankIsRefused) {

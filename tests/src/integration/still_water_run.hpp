@@ -68,4 +68,21 @@ inline StillWaterResult run_still_water(const std::vector<std::string>& sets) {
 }
 
 
+// The still-water bar of issue 2: pressure within 2% in every bin, max speed under 1% of sqrt(g d), surface
+// flat within dx/2, stable, nothing lost or leaked (0.5 m deep, dx = 0.02).
+inline ::testing::AssertionResult meets_still_water_bar(const StillWaterResult& r) {
+  const double limit_speed = 0.01 * std::sqrt(9.81 * 0.5), limit_flat = 0.5 * 0.02;
+  if (r.stability != "ok") return ::testing::AssertionFailure() << "stability: " << r.stability;
+  if (!(r.worst_pressure_error < 0.02))
+    return ::testing::AssertionFailure() << "worst pressure bin off by " << r.worst_pressure_error << " (bar 0.02)";
+  if (!(r.max_speed < limit_speed))
+    return ::testing::AssertionFailure() << "max speed " << r.max_speed << " m/s (bar " << limit_speed << ")";
+  if (!(r.surface_spread < limit_flat))
+    return ::testing::AssertionFailure() << "surface spread " << r.surface_spread << " m (bar " << limit_flat << ")";
+  if (r.leaked) return ::testing::AssertionFailure() << "a particle leaked through the bed or a wall";
+  if (r.fluid_end != r.fluid_start)
+    return ::testing::AssertionFailure() << r.fluid_start - r.fluid_end << " fluid particles lost";
+  return ::testing::AssertionSuccess();
+}
+
 }  // namespace sphflume::testing
