@@ -28,6 +28,7 @@ add_library(sphflume_app STATIC
   app/paddle_run.cpp
   app/record_analysis.cpp
   app/wavegen_paddle.cpp
+  app/transfer_study.cpp
 )
 target_include_directories(sphflume_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sphflume_app PUBLIC sphflume_core wavegen PRIVATE nlohmann_json::nlohmann_json)
@@ -35,5 +36,6 @@ target_compile_options(sphflume_app PRIVATE ${SPHFLUME_WARNINGS})
 
 add_executable(sphflume app/main.cpp)
 target_link_libraries(sphflume PRIVATE sphflume_app CLI11::CLI11)
+target_compile_definitions(sphflume PRIVATE SPHFLUME_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 target_compile_options(sphflume PRIVATE ${SPHFLUME_WARNINGS})
 set_target_properties(sphflume PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -131,7 +131,7 @@ std::string scene_report(const Scene& s, const Flume& f) {
   }
   o << "modules          kernel, eos, artificial viscosity, xsph, " << (s.numerics.diffusion != DiffusionKind::none ? "density diffusion, " : "")
     << "boundary, integrator, stability watch"
-    << (s.paddle ? ", paddle (motion only: not yet coupled to the SPH run)" : "") << "\n";
+    << (s.paddle ? ", paddle" : "") << (s.damping ? ", damping zone" : "") << (s.gauges.empty() ? "" : ", gauges") << "\n";
   return o.str();
 }
 

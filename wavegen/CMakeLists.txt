@@ -13,7 +13,8 @@ add_library(wavegen STATIC
   src/paddle_ode.cpp
   src/spectral_analysis.cpp
   src/record_statistics.cpp
-  src/target_elevation.cpp)
+  src/target_elevation.cpp
+  src/harmonic_analysis.cpp)
 add_library(sphflume::wavegen ALIAS wavegen)
 target_include_directories(wavegen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(wavegen PUBLIC cxx_std_20)
@@ -23,5 +24,5 @@ target_compile_options(wavegen PRIVATE ${SPHFLUME_WARNINGS})
 target_link_libraries(wavegen
   PUBLIC  SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
   PRIVATE SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
-          SUNDIALS::sunnonlinsolfixedpoint_shared PkgConfig::FFTW3)
+          SUNDIALS::sunnonlinsolfixedpoint_shared PkgConfig::FFTW3 Eigen3::Eigen)
 set_target_properties(wavegen PROPERTIES POSITION_INDEPENDENT_CODE ON)

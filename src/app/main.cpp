@@ -1,8 +1,10 @@
 // sphflume: the command-line program. `check` validates and prints a scene; `run` runs it; `paddle` computes
-// the scene's paddle motion without SPH; `spectrum` analyses a record.
+// the scene's paddle motion without SPH; `spectrum` analyses a record; `transfer` measures the paddle's
+// transfer function in SPH.
 // Exit codes: 0 ok, 1 unexpected failure, 2 bad input (scene, option, record file), 3 a run that went
 // unstable or a paddle that left its limits, 130 stopped by the user.
 #include <atomic>
+#include <cstdlib>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +15,7 @@
 #include "app/csv_table.hpp"
 #include "app/paddle_run.hpp"
 #include "app/record_analysis.hpp"
+#include "app/transfer_study.hpp"
 #include "sphflume/flume.hpp"
 #include "sphflume/scene_loader.hpp"
 #include "sphflume/scene_report.hpp"
@@ -85,6 +88,86 @@ int spectrum_command(const std::string& file, const std::string& column, std::st
   std::cerr << "spectrum in " << std::filesystem::absolute(out).string() << "\n";
   return 0;
 }
+
+std::unique_ptr<sphflume::BoundaryMotion> make_wavegen_paddle(const sphflume::Scene& sc) {
+  return std::make_unique<sphflume::app::WavegenPaddle>(*sc.paddle);
+}
+
+// "FROM:TO:N" -> periods at the scene's depth.
+std::vector<double> parse_kd_range(const sphflume::Scene& s, const std::string& spec) {
+  double a = 0, b = 0;
+  int n = 0;
+  char tail = 0;
+  if (std::sscanf(spec.c_str(), "%lf:%lf:%d%c", &a, &b, &n, &tail) != 3 || !(a > 0) || !(b >= a) || n < 1)
+    throw sphflume::SceneError("option --kd = '" + spec + "': allowed FROM:TO:N with 0 < FROM <= TO and N >= 1");
+  return sphflume::app::periods_for_kd(s, a, b, n);
+}
+
+// The plot needs Debian's python3 with matplotlib; the CSV is written whatever happens to the plot.
+void plot_transfer(const std::filesystem::path& csv) {
+  const char* py = std::getenv("SPHFLUME_PYTHON");
+  const std::string python = py ? py : (std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3");
+  const std::string cmd = python + " '" SPHFLUME_TOOLS_DIR "/transfer_plot.py' '" + csv.string() + "' '" +
+                          (csv.parent_path() / "transfer.png").string() + "'";
+  if (std::system(cmd.c_str()) != 0)
+    std::cerr << "warning: the plot failed (" << cmd << "); transfer.csv is complete\n";
+}
+
+int transfer_command(const std::string& scene_path, const std::vector<std::string>& sets, std::string out_dir,
+                     sphflume::app::TransferOptions opt, const std::string& kd_range, int threads) {
+  const auto ls = load_or_exit(scene_path, sets);
+  if (!kd_range.empty()) {
+    const auto more = parse_kd_range(ls.scene, kd_range);
+    opt.periods.insert(opt.periods.end(), more.begin(), more.end());
+  }
+  if (opt.periods.empty()) throw sphflume::SceneError("sphflume transfer: give --periods LIST or --kd FROM:TO:N");
+  if (out_dir.empty()) out_dir = "out/" + ls.scene.name + "_transfer";
+  std::filesystem::create_directories(out_dir);
+  std::vector<sphflume::app::TransferCase> cases;
+  for (double T : opt.periods)
+    for (int order = 1; order <= (opt.second_harmonic ? 2 : 1); ++order)
+      cases.push_back(sphflume::app::plan_transfer_case(ls.scene, T, order, opt));
+  std::signal(SIGINT, on_sigint);
+  std::vector<sphflume::app::TransferPoint> points;
+  const auto csv = std::filesystem::path(out_dir) / "transfer.csv";
+  for (const auto& c : cases) {
+    std::fprintf(stderr, "transfer: T = %g s, kd = %.3f, H = %.4g m, S = %.4g m, order %d, gauges %.3g..%.3g m, "
+                 "tank %.3g m, window [%.3g, %.3g] s\n", c.period, c.kd, c.height, c.stroke, c.order,
+                 c.gauge_x.front(), c.gauge_x.back(), c.scene.tank.length, c.t0, c.t1);
+    sphflume::RunOptions ro;
+    ro.out_dir = (std::filesystem::path(out_dir) / c.scene.name).string();
+    ro.threads = threads;
+    ro.stop = &g_stop;
+    ro.make_paddle = make_wavegen_paddle;
+    const auto r = sphflume::run_scene(c.scene, ro);
+    if (r.stability != "ok") {
+      std::cerr << "error: T = " << c.period << " s: " << r.stability << " (outputs in " << ro.out_dir << ")\n";
+      return r.stability == "stopped by user" ? 130 : 3;
+    }
+    auto p = sphflume::app::analyse_transfer_run(c, sphflume::app::read_csv(ro.out_dir + "/gauges.csv"));
+    p.wall_seconds = r.wall_seconds;
+    p.particle_steps_per_second = r.particle_steps_per_second;
+    p.stability = r.stability;
+    points.push_back(p);
+    sphflume::app::write_transfer_csv(cases, points, csv.string());  // each finished period is kept
+    std::printf("T = %g s kd = %.3f order %d: H_sph = %.4g m, H_theory = %.4g m, ratio %.3f (at the paddle %.3f), "
+                "decay %.4f 1/m, second harmonic bound %.3g m free %.3g m (Stokes %.3g m), %.0f s wall, %.3g "
+                "particle-steps/s\n", c.period, c.kd, c.order, p.h_sph, c.h_theory, p.ratio,
+                p.h_at_paddle / c.h_theory, p.decay_per_m, p.bound_sph, p.free_sph, p.bound_theory, p.wall_seconds,
+                p.particle_steps_per_second);
+    std::fflush(stdout);
+  }
+  if (opt.second_harmonic)
+    for (std::size_t i = 0; i + 1 < points.size(); i += 2)
+      if (points[i].free_sph > 0)
+        std::printf("T = %g s: free second harmonic %.3g m (order 1) -> %.3g m (order 2): %.0f%% smaller\n",
+                    cases[i].period, points[i].free_sph, points[i + 1].free_sph,
+                    100.0 * (1.0 - points[i + 1].free_sph / points[i].free_sph));
+  plot_transfer(csv);
+  std::printf("outputs in %s (transfer.csv, transfer.png, one run directory per period)\n",
+              std::filesystem::absolute(out_dir).string().c_str());
+  return 0;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -120,6 +203,22 @@ int main(int argc, char** argv) {
   spectrum->add_option("--start", start, "skip the record before first time + START [s] (e.g. the ramp)")
       ->check(CLI::NonNegativeNumber);
 
+  sphflume::app::TransferOptions topt;
+  std::string kd_range;
+  auto* transfer = app.add_subcommand("transfer", "paddle transfer function in SPH: transfer.csv, transfer.png");
+  transfer->add_option("scene", scene_path, "scene file (.toml): flat bed, [paddle], the numerics to test")->required();
+  transfer->add_option("--periods", topt.periods, "wave periods [s], comma separated")->delimiter(',');
+  transfer->add_option("--kd", kd_range, "FROM:TO:N: N periods evenly spaced in kd at the paddle's depth");
+  transfer->add_option("--steepness", topt.steepness, "target H/L (default: the scene's paddle.wave.height)")
+      ->check(CLI::Range(1e-6, 0.14));
+  transfer->add_option("--periods-analysed", topt.analysis_periods, "analysis window in periods (default 6)")
+      ->check(CLI::Range(2.0, 1000.0));
+  transfer->add_flag("--second-harmonic", topt.second_harmonic,
+                     "also run second-order generation and split bound and free second harmonics along a longer row");
+  transfer->add_option("--out", out_dir, "output directory (default out/<scene name>_transfer)");
+  transfer->add_option("--set", sets, "override a scene key: key.path=value (repeatable)");
+  transfer->add_option("--threads", threads, "OpenMP threads (default: all)")->check(CLI::PositiveNumber);
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*check) {
@@ -129,6 +228,7 @@ int main(int argc, char** argv) {
     }
     if (*paddle) return paddle_command(scene_path, sets, out_dir);
     if (*spectrum) return spectrum_command(record_path, column, out_dir, segment, start);
+    if (*transfer) return transfer_command(scene_path, sets, out_dir, topt, kd_range, threads);
     if (*run) {
       const auto ls = load_or_exit(scene_path, sets);
       if (out_dir.empty()) out_dir = "out/" + ls.scene.name;
@@ -137,9 +237,7 @@ int main(int argc, char** argv) {
       opt.out_dir = out_dir;
       opt.threads = threads;
       opt.stop = &g_stop;
-      opt.make_paddle = [](const sphflume::Scene& sc) -> std::unique_ptr<sphflume::BoundaryMotion> {
-        return std::make_unique<sphflume::app::WavegenPaddle>(*sc.paddle);
-      };
+      opt.make_paddle = make_wavegen_paddle;
       const auto r = sphflume::run_scene(ls.scene, opt);
       std::printf("%s: %ld steps, %.4f s simulated, %.2f s wall, %.3g particle-steps/s, %zu fluid + %zu boundary "
                   "particles, %d threads\nstability: %s\noutputs in %s (run.json, particles.h5, particles.xdmf%s)\n",

@@ -13,5 +13,6 @@ sphflume_add_gtest(wavegen_tests
     spectral_analysis_test.cpp
     record_statistics_test.cpp
     target_elevation_test.cpp
+    harmonic_analysis_test.cpp
   LIBS wavegen)
 gtest_discover_tests(wavegen_tests PROPERTIES LABELS unit)

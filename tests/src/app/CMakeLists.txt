@@ -18,7 +18,7 @@ add_test(NAME app.ctrl_c_stops_cleanly
 set_tests_properties(app.ctrl_c_stops_cleanly PROPERTIES LABELS integration)
 
 # ---- issue 3: the paddle and spectrum commands --------------------------------------------------------
-sphflume_add_gtest(app_unit_tests SOURCES app_commands_test.cpp LIBS sphflume_app nlohmann_json::nlohmann_json)
+sphflume_add_gtest(app_unit_tests SOURCES app_commands_test.cpp transfer_study_test.cpp LIBS sphflume_app nlohmann_json::nlohmann_json)
 gtest_discover_tests(app_unit_tests TEST_PREFIX app. PROPERTIES LABELS unit)
 
 set(EXAMPLES ${CMAKE_SOURCE_DIR}/cases/examples)

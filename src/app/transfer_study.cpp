@@ -1,0 +1,179 @@
+#include "app/transfer_study.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <numbers>
+#include <string>
+
+#include <wavegen/dispersion.hpp>
+#include <wavegen/harmonic_analysis.hpp>
+#include <wavegen/transfer_function.hpp>
+
+#include "sphflume/scene_loader.hpp"
+
+namespace sphflume::app {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+std::string fmt(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+// Depth at the paddle, with the checks that make the study's flat tank meaningful.
+double flat_depth(const Scene& s) {
+  if (!s.paddle) throw SceneError(s.file + ": no [paddle] table: `sphflume transfer` needs a piston paddle");
+  if (!s.fluid.level) throw SceneError(s.file + ": key 'fluid.level' missing: `sphflume transfer` fills a tank to it");
+  for (const BedPoint& b : s.tank.bed)
+    if (std::abs(b.z - s.tank.bed.front().z) > 1e-9)
+      throw SceneError(s.file + ": key 'tank.bed' has z = " + fmt(b.z) + " at x = " + fmt(b.x) +
+                       ": `sphflume transfer` needs a flat bed (all z equal)");
+  return *s.fluid.level - s.tank.bed.front().z;
+}
+
+}  // namespace
+
+std::vector<double> periods_for_kd(const Scene& base, double kd_from, double kd_to, int n) {
+  const double d = flat_depth(base), g = base.fluid.gravity;
+  std::vector<double> t;
+  for (int i = 0; i < n; ++i) {
+    const double kd = n == 1 ? kd_from : kd_from + (kd_to - kd_from) * i / (n - 1);
+    t.push_back(2.0 * pi / wavegen::angular_frequency(kd / d, d, g));
+  }
+  return t;
+}
+
+TransferCase plan_transfer_case(const Scene& base, double period, int order, const TransferOptions& opt) {
+  TransferCase c;
+  c.depth = flat_depth(base);
+  const double d = c.depth, g = base.fluid.gravity;
+  c.period = period;
+  c.order = order;
+  c.omega = 2.0 * pi / period;
+  c.k = wavegen::wavenumber(c.omega, d, g);
+  c.kd = c.k * d;
+  c.wavelength = 2.0 * pi / c.k;
+  const auto* given = std::get_if<wavegen::RegularWave>(&base.paddle->wave.wave);
+  c.height = opt.steepness > 0.0 ? opt.steepness * c.wavelength : (given ? given->height : 0.0);
+  if (!(c.height > 0.0))
+    throw SceneError(base.file + ": `sphflume transfer` needs a wave height: a regular paddle.wave.height or --steepness");
+  c.stroke = c.height / wavegen::piston_height_to_stroke(c.kd);
+  c.h_theory = c.height;
+  c.ursell = c.height * c.wavelength * c.wavelength / (d * d * d);
+
+  const double x0 = 2.0 * d;
+  double span = 0.5 * c.wavelength;
+  int n = 8;
+  if (opt.second_harmonic) {
+    const double k2 = wavegen::wavenumber(2.0 * c.omega, d, g);
+    span = std::max(span, 0.5 * 2.0 * pi / std::abs(k2 - 2.0 * c.k));
+    n = 16;
+  }
+  for (int j = 0; j < n; ++j) c.gauge_x.push_back(x0 + span * j / (opt.second_harmonic ? n - 1 : n));
+  const double row_end = c.gauge_x.back();
+  const double sponge = 2.0 * c.wavelength, gap = 0.25 * c.wavelength;
+
+  Scene& s = c.scene;
+  s = base;
+  s.name = base.name + "_T" + fmt(period) + (order == 2 ? "_order2" : "");
+  s.tank.length = row_end + gap + sponge;
+  const double zb = base.tank.bed.front().z;
+  s.tank.bed = {{0.0, zb}, {s.tank.length, zb}};
+  DampingZone z;
+  z.x_start = row_end + gap;
+  z.x_end = s.tank.length;
+  z.strength = base.damping ? base.damping->strength : 10.0;
+  s.damping = z;
+  wavegen::WaveInput& w = s.paddle->wave;
+  w.wave = wavegen::RegularWave{c.height, period, order, 0.0};
+  if (!(w.ramp_duration > 0.0)) w.ramp_duration = 2.0 * period;
+  s.gauges.clear();
+  for (std::size_t j = 0; j < c.gauge_x.size(); ++j) {
+    char name[32];
+    std::snprintf(name, sizeof name, "r%02zu", j);
+    s.gauges.push_back({name, c.gauge_x[j], {}});
+  }
+  const double cg = wavegen::group_speed(period, d, g);
+  c.t0 = w.ramp_duration + row_end / cg + 3.0 * period;
+  c.t1 = c.t0 + opt.analysis_periods * period;
+  s.time.end = c.t1;
+  s.gauge_settings.interval = std::min(base.gauge_settings.interval, period / 40.0);
+  s.gauge_settings.analysis_start = c.t0;
+  s.gauge_settings.analysis_end = c.t1;
+  s.output.particles = false;
+  s.output.interval = c.t1;
+  return c;
+}
+
+TransferPoint analyse_transfer_run(const TransferCase& c, const CsvTable& gauges) {
+  const auto& t = gauges.values.front();
+  std::vector<std::size_t> rows;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= c.t0 - 1e-9 && t[i] <= c.t1 + 1e-9) rows.push_back(i);
+  TransferPoint p;
+  std::vector<double> tw, logh;
+  for (std::size_t i : rows) tw.push_back(t[i]);
+  std::vector<std::complex<double>> a2;
+  double sum_h = 0.0;
+  for (std::size_t j = 0; j < c.scene.gauges.size(); ++j) {
+    const std::string col = "eta_" + c.scene.gauges[j].name;
+    const auto& e = gauges.values[gauges.column(col)];
+    std::vector<double> x;
+    for (std::size_t i : rows) {
+      if (!std::isfinite(e[i]))
+        throw CsvError(gauges.file + ":" + std::to_string(gauges.lines[i]) + ": column '" + col +
+                       "' is dry (NaN) inside the analysis window: the transfer row must stay wet");
+      x.push_back(e[i]);
+    }
+    const auto fit = wavegen::fit_harmonics(tw, x, c.omega, 3);
+    const double h = 2.0 * std::abs(fit.amplitude[0]);
+    sum_h += h;
+    logh.push_back(std::log(h));
+    a2.push_back(fit.amplitude[1]);
+  }
+  const std::size_t n = c.gauge_x.size();
+  p.h_sph = sum_h / static_cast<double>(n);
+  p.ratio = p.h_sph / c.h_theory;
+  // Straight line through ln H(x): the decay rate and the height extrapolated back to the paddle.
+  double mx = 0, my = 0;
+  for (std::size_t j = 0; j < n; ++j) mx += c.gauge_x[j] / n, my += logh[j] / n;
+  double sxy = 0, sxx = 0;
+  for (std::size_t j = 0; j < n; ++j) sxy += (c.gauge_x[j] - mx) * (logh[j] - my), sxx += (c.gauge_x[j] - mx) * (c.gauge_x[j] - mx);
+  const double slope = sxy / sxx;
+  p.decay_per_m = -slope;
+  p.h_at_paddle = std::exp(my - slope * mx);
+  p.bound_theory = wavegen::stokes_second_harmonic_amplitude(p.h_sph / 2.0, c.k, c.depth);
+  const double span = c.gauge_x.back() - c.gauge_x.front();
+  const double k2 = wavegen::wavenumber(2.0 * c.omega, c.depth, c.scene.fluid.gravity);
+  if (span >= 0.1 * 2.0 * pi / std::abs(k2 - 2.0 * c.k)) {
+    const auto split = wavegen::split_second_harmonic(c.gauge_x, a2, c.k, k2);
+    p.bound_sph = std::abs(split.bound);
+    p.free_sph = std::abs(split.free);
+  }
+  return p;
+}
+
+void write_transfer_csv(const std::vector<TransferCase>& cases, const std::vector<TransferPoint>& points,
+                        const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + path);
+  std::fprintf(f, "# sphflume transfer: H_sph = mean over the gauge row of twice the first-harmonic amplitude; "
+                  "H_theory = S (H/S)_Biesel; H_paddle = the row's exponential fit at x = 0\n");
+  std::fprintf(f, "period,kd,S,H_sph,H_theory,ratio,order,ursell,row_start,row_end,H_paddle,ratio_paddle,"
+                  "decay_per_m,bound2_sph,free2_sph,bound2_stokes,wall_s,particle_steps_per_s,stability\n");
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto& c = cases[i];
+    const auto& p = points[i];
+    std::fprintf(f, "%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%.4g,%.4g,%.4g,%.6g,%.6g,%.5g,%.5g,%.5g,%.5g,%.1f,%.3g,%s\n",
+                 c.period, c.kd, c.stroke, p.h_sph, c.h_theory, p.ratio, c.order, c.ursell, c.gauge_x.front(),
+                 c.gauge_x.back(), p.h_at_paddle, p.h_at_paddle / c.h_theory, p.decay_per_m, p.bound_sph, p.free_sph,
+                 p.bound_theory, p.wall_seconds, p.particle_steps_per_second, p.stability.c_str());
+  }
+  std::fclose(f);
+}
+
+}  // namespace sphflume::app

@@ -1,0 +1,63 @@
+#pragma once
+// `sphflume transfer`: the piston paddle's transfer function measured in SPH. For each period the scene's
+// numerics run a flat-bed tank with a sponge at the far end; a row of gauges beyond the evanescent near
+// field gives the first harmonic of the generated wave, compared with Biesel's H/S, and (optionally) the
+// bound and free second harmonics with first- and second-order generation.
+#include <string>
+#include <vector>
+
+#include "app/csv_table.hpp"
+#include "sphflume/scene.hpp"
+
+namespace sphflume::app {
+
+struct TransferOptions {
+  std::vector<double> periods;      // [s]
+  double steepness = 0.0;           // target H / L; 0 = the scene's paddle.wave.height
+  double analysis_periods = 6.0;    // length of the analysis window, in periods
+  bool second_harmonic = false;     // also run second-order generation and split the second harmonic
+};
+
+// One SPH run of the study, planned from the scene (pure: no files, no SPH).
+struct TransferCase {
+  double period = 0, omega = 0, k = 0, kd = 0, depth = 0, wavelength = 0;
+  int order = 1;
+  double height = 0;     // target H [m]
+  double stroke = 0;     // first-order piston stroke S = H / (H/S)_Biesel [m]
+  double h_theory = 0;   // S (H/S)_Biesel = H
+  double ursell = 0;     // H L^2 / d^3
+  std::vector<double> gauge_x;  // the row [m]
+  double t0 = 0, t1 = 0;        // analysis window [s]
+  Scene scene;                  // the tank, paddle, sponge, gauges and duration of this run
+};
+
+// The row starts 2 d from the paddle (the first evanescent mode has decayed to under e^-pi there) and spans
+// half a wavelength in 8 gauges (one period of a partial reflection's envelope), or, for the second-harmonic
+// split, 16 gauges over at least half the beat length 2 pi / (k(2w) - 2k). The sponge (scene's strength, or
+// 10 1/s) covers the last 2 L; the window opens once the ramp and the wave front have passed the row plus
+// 3 periods. Throws SceneError naming the key for a scene without [paddle], without fluid.level, or with a
+// bed that is not flat.
+TransferCase plan_transfer_case(const Scene& base, double period, int order, const TransferOptions& opt);
+
+// Periods [s] for `n` values of kd evenly spaced over [kd_from, kd_to] at the scene's paddle depth.
+std::vector<double> periods_for_kd(const Scene& base, double kd_from, double kd_to, int n);
+
+struct TransferPoint {
+  double h_sph = 0;          // mean over the row of twice the first-harmonic amplitude [m]
+  double ratio = 0;          // h_sph / h_theory
+  double h_at_paddle = 0;    // exp fit of the first-harmonic height along the row, extrapolated to x = 0 [m]
+  double decay_per_m = 0;    // -d ln H / dx along the row [1/m]
+  double bound_sph = 0, free_sph = 0;  // second-harmonic split (amplitudes) [m]; 0 without the split
+  double bound_theory = 0;   // Stokes second-order amplitude of the measured first harmonic [m]
+  double wall_seconds = 0, particle_steps_per_second = 0;
+  std::string stability = "ok";
+};
+
+// Analyses a run's gauges.csv over the case's window. Throws CsvError naming the gauge for a dry sample.
+TransferPoint analyse_transfer_run(const TransferCase& c, const CsvTable& gauges);
+
+// transfer.csv: period,kd,S,H_sph,H_theory,ratio then the extras (order, H at the paddle, decay, cost).
+void write_transfer_csv(const std::vector<TransferCase>& cases, const std::vector<TransferPoint>& points,
+                        const std::string& path);
+
+}  // namespace sphflume::app

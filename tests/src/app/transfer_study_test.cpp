@@ -1,0 +1,161 @@
+// The transfer study's plan (tank, row, window) and its analysis of a gauge record, on synthetic records.
+#include "app/transfer_study.hpp"
+
+#include <cmath>
+#include <complex>
+#include <numbers>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <wavegen/dispersion.hpp>
+#include <wavegen/transfer_function.hpp>
+
+#include "sphflume/scene_loader.hpp"
+
+namespace sphflume::app {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+const char* kFlat = R"(
+name = "flat"
+[tank]
+length = 10.0
+height = 0.8
+bed = [[0.0, 0.0], [10.0, 0.0]]
+[fluid]
+level = 0.5
+[particles]
+dx = 0.05
+[time]
+end = 1.0
+[paddle]
+[paddle.wave]
+kind = "regular"
+height = 0.04
+period = 1.5
+)";
+
+Scene flat_scene() { return load_scene_text(kFlat, "flat.toml").scene; }
+
+std::string plan_error(const Scene& s) {
+  try {
+    plan_transfer_case(s, 1.5, 1, {});
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(PlanTransferCase, PlacesTheRowBeyondTheNearFieldAndTheSpongeBeyondTheRow) {
+  const Scene s = flat_scene();
+  TransferOptions opt;
+  const TransferCase c = plan_transfer_case(s, 1.5, 1, opt);
+  const double k = wavegen::wavenumber(2 * pi / 1.5, 0.5, s.fluid.gravity);
+  EXPECT_NEAR(c.k, k, 1e-12);
+  EXPECT_NEAR(c.kd, k * 0.5, 1e-12);
+  EXPECT_NEAR(c.stroke, 0.04 / wavegen::piston_height_to_stroke(k * 0.5), 1e-12);
+  ASSERT_EQ(c.gauge_x.size(), 8u);
+  EXPECT_NEAR(c.gauge_x.front(), 1.0, 1e-12);                           // 2 d
+  EXPECT_NEAR(c.gauge_x[1] - c.gauge_x[0], c.wavelength / 16.0, 1e-12);  // half a wavelength in 8 steps
+  ASSERT_TRUE(c.scene.damping);
+  EXPECT_GT(c.scene.damping->x_start, c.gauge_x.back());
+  EXPECT_NEAR(c.scene.damping->x_end - c.scene.damping->x_start, 2.0 * c.wavelength, 1e-12);
+  EXPECT_NEAR(c.scene.tank.length, c.scene.damping->x_end, 1e-12);
+  EXPECT_EQ(c.scene.tank.bed.back().x, c.scene.tank.length);
+  // The window opens after the ramp and the front have crossed the row.
+  const double cg = wavegen::group_speed(1.5, 0.5, s.fluid.gravity);
+  EXPECT_GT(c.t0, c.scene.paddle->wave.ramp_duration + c.gauge_x.back() / cg);
+  EXPECT_NEAR(c.t1 - c.t0, 6 * 1.5, 1e-12);
+  EXPECT_EQ(c.scene.time.end, c.t1);
+  EXPECT_FALSE(c.scene.output.particles);
+}
+
+TEST(PlanTransferCase, SteepnessSetsTheHeightAndTheSecondHarmonicRowSpansHalfABeat) {
+  TransferOptions opt;
+  opt.steepness = 0.01;
+  opt.second_harmonic = true;
+  const TransferCase c = plan_transfer_case(flat_scene(), 2.0, 2, opt);
+  EXPECT_NEAR(c.height, 0.01 * c.wavelength, 1e-12);
+  const double k2 = wavegen::wavenumber(2 * c.omega, 0.5, 9.81);
+  ASSERT_EQ(c.gauge_x.size(), 16u);
+  EXPECT_NEAR(c.gauge_x.back() - c.gauge_x.front(), std::max(c.wavelength / 2, pi / std::abs(k2 - 2 * c.k)), 1e-9);
+  EXPECT_EQ(std::get<wavegen::RegularWave>(c.scene.paddle->wave.wave).order, 2);
+}
+
+TEST(PlanTransferCase, RefusesASlopingBedOrNoPaddle) {
+  Scene s = flat_scene();
+  s.tank.bed = {{0.0, 0.0}, {10.0, 0.2}};
+  EXPECT_NE(plan_error(s).find("tank.bed"), std::string::npos) << plan_error(s);
+  s = flat_scene();
+  s.paddle.reset();
+  EXPECT_NE(plan_error(s).find("[paddle]"), std::string::npos) << plan_error(s);
+}
+
+TEST(PeriodsForKd, InvertsTheDispersionRelation) {
+  const auto t = periods_for_kd(flat_scene(), 0.5, 2.5, 3);
+  ASSERT_EQ(t.size(), 3u);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(wavegen::wavenumber(2 * pi / t[i], 0.5, 9.81) * 0.5, 0.5 + i, 1e-9);
+}
+
+// A gauge record of a decaying wave with a bound and a free second harmonic, as gauges.csv would hold it.
+CsvTable synthetic_record(const TransferCase& c, double h0, double decay, double bound, double free) {
+  CsvTable t;
+  t.file = "gauges.csv";
+  t.columns.push_back("t");
+  t.values.emplace_back();
+  const double k2 = wavegen::wavenumber(2 * c.omega, c.depth, 9.81);
+  for (double x : c.gauge_x) {
+    t.columns.push_back("eta_r");
+    t.values.emplace_back();
+    (void)x;
+  }
+  for (std::size_t j = 0; j < c.scene.gauges.size(); ++j) t.columns[j + 1] = "eta_" + c.scene.gauges[j].name;
+  using C = std::complex<double>;
+  for (int i = 0; i * 0.01 <= c.t1 + 1e-9; ++i) {
+    const double tt = i * 0.01;
+    t.values[0].push_back(tt);
+    t.lines.push_back(i + 2);
+    for (std::size_t j = 0; j < c.gauge_x.size(); ++j) {
+      const double x = c.gauge_x[j];
+      const C e1 = 0.5 * h0 * std::exp(-decay * x) * std::exp(C(0, c.omega * tt - c.k * x));
+      const C e2 = bound * std::exp(C(0, 2 * c.omega * tt - 2 * c.k * x)) + free * std::exp(C(0, 2 * c.omega * tt - k2 * x));
+      t.values[j + 1].push_back(std::real(e1 + e2));
+    }
+  }
+  return t;
+}
+
+TEST(AnalyseTransferRun, MeasuresHeightDecayAndTheTwoSecondHarmonics) {
+  TransferOptions opt;
+  opt.second_harmonic = true;
+  const TransferCase c = plan_transfer_case(flat_scene(), 2.0, 1, opt);
+  const double h0 = 0.05, decay = 0.02;
+  const TransferPoint p = analyse_transfer_run(c, synthetic_record(c, h0, decay, 0.002, 0.0008));
+  double mean = 0;
+  for (double x : c.gauge_x) mean += h0 * std::exp(-decay * x) / c.gauge_x.size();
+  EXPECT_NEAR(p.h_sph, mean, 1e-6);
+  EXPECT_NEAR(p.decay_per_m, decay, 1e-6);
+  EXPECT_NEAR(p.h_at_paddle, h0, 1e-6);
+  EXPECT_NEAR(p.bound_sph, 0.002, 1e-6);
+  EXPECT_NEAR(p.free_sph, 0.0008, 1e-6);
+  EXPECT_NEAR(p.ratio, p.h_sph / c.h_theory, 1e-12);
+}
+
+TEST(AnalyseTransferRun, ADryGaugeInTheWindowNamesItsColumnAndLine) {
+  const TransferCase c = plan_transfer_case(flat_scene(), 1.5, 1, {});
+  CsvTable t = synthetic_record(c, 0.04, 0.0, 0.0, 0.0);
+  const std::size_t i = t.rows() - 3;
+  t.values[3][i] = NAN;
+  try {
+    analyse_transfer_run(c, t);
+    FAIL() << "no error";
+  } catch (const CsvError& e) {
+    EXPECT_NE(std::string(e.what()).find("eta_r02"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(":" + std::to_string(t.lines[i])), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace sphflume::app

@@ -1,0 +1,35 @@
+#pragma once
+// Harmonics of a regular-wave record by least squares, and the split of a row of gauges' second harmonic
+// into its bound and free parts: the measurements of the paddle transfer-function study.
+#include <complex>
+#include <vector>
+
+namespace sphflume::wavegen {
+
+// x(t) ~ mean + Re(sum_n A_n e^{i n omega t}), n = 1..harmonics, fitted by least squares over the samples.
+struct HarmonicFit {
+  double mean = 0.0;
+  std::vector<std::complex<double>> amplitude;  // A_n at index n - 1; |A_n| is the n-th harmonic's amplitude
+  double residual_rms = 0.0;                    // rms of what the harmonics leave unexplained
+};
+// Throws std::invalid_argument for fewer samples than unknowns, non-finite samples or omega <= 0.
+HarmonicFit fit_harmonics(const std::vector<double>& t, const std::vector<double>& x, double omega, int harmonics);
+
+// A row of gauges at x_j with complex second-harmonic amplitudes A2_j (as fitted above, e^{+i 2 omega t}):
+// A2(x) = B e^{-i 2 k1 x} + F e^{-i k2 x}, the bound wave travelling with the primary (2 k1) and the free
+// one at its own wavenumber k2 = k(2 omega), as in the two-wave separation of Mansard & Funke (1980).
+struct SecondHarmonicSplit {
+  std::complex<double> bound;  // B [m], at x = 0
+  std::complex<double> free;   // F [m], at x = 0
+  double residual_rms = 0.0;   // rms misfit over the gauges [m]
+};
+// Throws std::invalid_argument for fewer than 3 gauges or a row too short to tell the two waves apart
+// (span shorter than a tenth of the beat length 2 pi / |k2 - 2 k1|).
+SecondHarmonicSplit split_second_harmonic(const std::vector<double>& x, const std::vector<std::complex<double>>& a2,
+                                          double k1, double k2);
+
+// Second-order Stokes bound harmonic amplitude of a regular wave of amplitude a:
+// a2 = k a^2 cosh kd (2 + cosh 2kd) / (4 sinh^3 kd) (Stokes 1847; Dean & Dalrymple 1991, eq. 11.28).
+double stokes_second_harmonic_amplitude(double a, double k, double depth);
+
+}  // namespace sphflume::wavegen
