@@ -90,7 +90,7 @@ TransferCase plan_transfer_case(const Scene& base, double period, int order, con
   s.damping = z;
   wavegen::WaveInput& w = s.paddle->wave;
   w.wave = wavegen::RegularWave{c.height, period, order, 0.0};
-  if (!(w.ramp_duration > 0.0)) w.ramp_duration = 2.0 * period;
+  w.ramp_duration = 2.0 * period;  // per period: a fixed ramp would be long for short waves
   s.gauges.clear();
   for (std::size_t j = 0; j < c.gauge_x.size(); ++j) {
     char name[32];

@@ -34,7 +34,7 @@ struct TransferCase {
 // The row starts 2 d from the paddle (the first evanescent mode has decayed to under e^-pi there) and spans
 // half a wavelength in 8 gauges (one period of a partial reflection's envelope), or, for the second-harmonic
 // split, 16 gauges over at least half the beat length 2 pi / (k(2w) - 2k). The sponge (scene's strength, or
-// 10 1/s) covers the last 2 L; the window opens once the ramp and the wave front have passed the row plus
+// 10 1/s) covers the last 2 L; the ramp is 2 periods; the window opens once the ramp and the wave front have passed the row plus
 // 3 periods. Throws SceneError naming the key for a scene without [paddle], without fluid.level, or with a
 // bed that is not flat.
 TransferCase plan_transfer_case(const Scene& base, double period, int order, const TransferOptions& opt);

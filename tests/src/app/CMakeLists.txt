@@ -77,3 +77,14 @@ sphflume_refusal(spectrum_missing_column "target.csv: no column 'eta_g9'; the he
 
 sphflume_add_gtest(app_integration_tests SOURCES paddle_coupling_test.cpp LIBS sphflume_app)
 gtest_discover_tests(app_integration_tests TEST_PREFIX app. PROPERTIES LABELS integration TIMEOUT 600)
+
+# ---- issue 4: the transfer study ------------------------------------------------------------------------
+add_test(NAME app.transfer_writes_csv_and_plot
+  COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/transfer_flat.toml
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/transfer -P ${CMAKE_CURRENT_SOURCE_DIR}/transfer_run.cmake)
+set_tests_properties(app.transfer_writes_csv_and_plot PROPERTIES LABELS integration TIMEOUT 600)
+unset(fixture)
+sphflume_refusal(transfer_sloping_bed "key 'tank.bed' has z = .*needs a flat bed"
+  transfer ${CMAKE_SOURCE_DIR}/cases/regular_slope_test1_coarse.toml --periods 2 --out ${CMAKE_CURRENT_BINARY_DIR}/refused_t)
+sphflume_refusal(transfer_bad_kd "option --kd = '2:1:3': allowed FROM:TO:N"
+  transfer ${CMAKE_SOURCE_DIR}/cases/transfer_flat.toml --kd 2:1:3 --out ${CMAKE_CURRENT_BINARY_DIR}/refused_t)

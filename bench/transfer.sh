@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# The paddle transfer-function study (issue 4): Biesel sweep over kd 0.5-2.5 and the second-order check,
+# on cases/transfer_flat.toml (or SCENE), then the report lines of both.
+# usage: bench/transfer.sh [BUILD_DIR] [OUT_DIR] [--set key=value ...]
+# Long: about 15 minutes for the sweep and 15 for the second-harmonic pair on 2 cores at dx = 0.025.
+set -euo pipefail
+build=${1:-build}
+out=${2:-out/transfer_bench}
+shift 2 2>/dev/null || true
+here=$(cd "$(dirname "$0")/.." && pwd)
+scene=$here/cases/transfer_flat.toml
+mkdir -p "$out"
+"$build/sphflume" transfer "$scene" --kd 0.5:2.5:5 --out "$out/sweep" "$@" 2> "$out/sweep.log" | tee "$out/sweep.txt"
+# kd = 0.7 at d = 0.5 m: T = 2.18 s, H = 0.08 m, Ursell number H L^2 / d^3 = 12.9 (> 10)
+"$build/sphflume" transfer "$scene" --kd 0.7:0.7:1 --second-harmonic --out "$out/second" "$@" 2> "$out/second.log" \
+  | tee "$out/second.txt"

@@ -1,0 +1,28 @@
+# `sphflume transfer` on one short, coarse period must exit 0, write transfer.csv with the issue's leading
+# columns and one row whose SPH height is a physical fraction of Biesel's, and (with matplotlib) transfer.png.
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${SPHFLUME} transfer ${SCENE} --periods 1.0 --periods-analysed 3 --out ${OUT}
+                        --set particles.dx=0.05 --threads 1
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "sphflume transfer exited ${rc}: ${out} ${err}")
+endif()
+file(STRINGS ${OUT}/transfer.csv rows REGEX "^[^#]")
+list(LENGTH rows n)
+if(NOT n EQUAL 2)
+  message(FATAL_ERROR "transfer.csv: ${n} lines, expected the header and one period: ${rows}")
+endif()
+list(GET rows 0 header)
+if(NOT header MATCHES "^period,kd,S,H_sph,H_theory,ratio,")
+  message(FATAL_ERROR "transfer.csv header: ${header}")
+endif()
+list(GET rows 1 row)
+string(REPLACE "," ";" v "${row}")
+list(GET v 5 ratio)
+if(NOT (ratio GREATER 0.5 AND ratio LESS 1.2))
+  message(FATAL_ERROR "H_sph / H_theory = ${ratio} at T = 1 s, dx = 0.05: outside (0.5, 1.2): ${row}")
+endif()
+if(NOT EXISTS ${OUT}/transfer.png AND EXISTS /usr/lib/python3/dist-packages/matplotlib)
+  message(FATAL_ERROR "no transfer.png although matplotlib is installed: ${err}")
+endif()
+message(STATUS "${out}")

@@ -1,0 +1,75 @@
+#!/usr/bin/python3
+"""Wave height and setup along the slope against Hansen & Svendsen (1979), from a sphflume run.
+
+usage: hansen_svendsen_report.py [--toe 2.0] [--data FILE] [--png OUT.png] RUN_DIR
+RUN_DIR holds the run.json of cases/hansen_svendsen_031041.toml (its gauges' statistics). The data's x is
+measured from the toe of the slope (../shared/data/hansen_svendsen_1979/SOURCE.md); the tank's is from the
+paddle, so x_data = x_tank - toe. SPH values are interpolated linearly between gauges to the data's x.
+Prints the RMS error of H and of the mean water level, each normalised by the offshore (first) measured H,
+over the data points the gauges cover, and the largest measured and SPH heights with their positions.
+"""
+import argparse
+import json
+import math
+import os
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+DEFAULT_DATA = os.path.join(HERE, "..", "..", "shared", "data", "hansen_svendsen_1979", "ht_setup_031041.txt")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--toe", type=float, default=2.0, help="x of the toe of the slope in the tank [m]")
+    ap.add_argument("--data", default=DEFAULT_DATA)
+    ap.add_argument("--png", default=None)
+    ap.add_argument("run")
+    a = ap.parse_args()
+    data = np.loadtxt(a.data)
+    xd, hd, sd = data[:, 0], data[:, 1], data[:, 2]
+    with open(os.path.join(a.run, "run.json")) as f:
+        j = json.load(f)
+    g = sorted(j["gauges"].values(), key=lambda v: v["x"])
+    xs = np.array([v["x"] for v in g]) - a.toe
+    hs = np.array([v["wave_height"] for v in g])
+    ms = np.array([v["mean"] for v in g])
+    inside = (xd >= xs.min()) & (xd <= xs.max())
+    h_i = np.interp(xd[inside], xs, hs)
+    m_i = np.interp(xd[inside], xs, ms)
+    h0 = hd[0]
+    rms_h = math.sqrt(np.mean((h_i - hd[inside]) ** 2)) / h0
+    rms_s = math.sqrt(np.mean((m_i - sd[inside]) ** 2)) / h0
+    kb, ks = int(np.argmax(hd)), int(np.argmax(hs))
+    print(f"run {j['scene']}: {j['wall_seconds']:.0f} s wall, {j['particle_steps_per_second']:.3g} particle-steps/s, "
+          f"{j['particles']['fluid']} fluid particles")
+    print(f"points compared: {int(inside.sum())} of {len(xd)} (x from the toe {xd[inside].min():.2f} to {xd[inside].max():.2f} m)")
+    print(f"RMS(H) / H0 = {rms_h:.3f}   RMS(setup) / H0 = {rms_s:.4f}   (H0 = {h0:.4f} m, measured at x = {xd[0]:.2f} m)")
+    print(f"largest H: measured {hd[kb]:.4f} m at x = {xd[kb]:.2f} m; SPH {hs[ks]:.4f} m at x = {xs[ks]:.2f} m")
+    print("| x from toe [m] | H data [m] | H SPH [m] | setup data [mm] | setup SPH [mm] |")
+    print("|---|---|---|---|---|")
+    for x, h, s, hh, mm in zip(xd[inside], hd[inside], sd[inside], h_i, m_i):
+        print(f"| {x:.2f} | {h:.4f} | {hh:.4f} | {1000 * s:+.2f} | {1000 * mm:+.2f} |")
+    if a.png:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+        ax1.plot(xd, hd, "ro", ms=4, label="Hansen & Svendsen (1979) 031041")
+        ax1.plot(xs, hs, "b.-", label=f"sphflume {j['scene']}")
+        ax1.set_ylabel("H [m]")
+        ax1.legend(fontsize=8)
+        ax1.grid(alpha=0.3)
+        ax2.plot(xd, 1000 * sd, "ro", ms=4)
+        ax2.plot(xs, 1000 * ms, "b.-")
+        ax2.set_ylabel("mean water level [mm]")
+        ax2.set_xlabel("x from the toe of the slope [m]")
+        ax2.grid(alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(a.png, dpi=120)
+
+
+if __name__ == "__main__":
+    main()
