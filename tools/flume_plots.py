@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 """Plots of sphflume gauge records: eta(t), u(t), w(t) per section, and std and skewness along the flume.
 
-usage: flume_plots.py --out DIR [--from T0] [--to T1] RUN_DIR [RUN_DIR ...]
+usage: flume_plots.py --out DIR [--from T0] [--to T1] [--labels A,B,...] RUN_DIR [RUN_DIR ...]
 Each RUN_DIR holds gauges.csv and run.json of a run with [[gauge]]s (the runs are drawn side by side, named
-by their scene). Writes DIR/timeseries_<scene>.png (one row per gauge: eta, and u and w of its probes) and
+by their scene or by --labels). Writes DIR/timeseries_<scene>.png (one row per gauge: eta, and u and w of its probes) and
 DIR/std_skewness.png (std and skewness of eta against x, from run.json's analysis window).
 """
 import argparse
@@ -54,21 +54,26 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--from", dest="t0", type=float, default=None, help="default: the run's analysis window")
     ap.add_argument("--to", dest="t1", type=float, default=None)
+    ap.add_argument("--labels", default=None, help="comma-separated names for the runs (default: their scenes)")
     ap.add_argument("runs", nargs="+")
     a = ap.parse_args()
+    labels = a.labels.split(",") if a.labels else [None] * len(a.runs)
+    if len(labels) != len(a.runs):
+        ap.error(f"--labels names {len(labels)} runs, {len(a.runs)} given")
     os.makedirs(a.out, exist_ok=True)
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
-    for run in a.runs:
+    for run, label in zip(a.runs, labels):
         with open(os.path.join(run, "run.json")) as f:
             j = json.load(f)
+        label = label or j["scene"]
         win = j.get("gauge_window", [0.0, 1e9])  # [start, end] of the analysis window
         t0 = a.t0 if a.t0 is not None else win[0]
         t1 = a.t1 if a.t1 is not None else win[1]
-        timeseries(run, read_gauges(os.path.join(run, "gauges.csv")), j["scene"], t0, t1, a.out)
+        timeseries(run, read_gauges(os.path.join(run, "gauges.csv")), label, t0, t1, a.out)
         g = sorted(j["gauges"].values(), key=lambda v: v["x"])
         x = [v["x"] for v in g]
-        ax1.plot(x, [v["std"] for v in g], "o-", label=j["scene"])
-        ax2.plot(x, [v["skewness"] for v in g], "o-", label=j["scene"])
+        ax1.plot(x, [v["std"] for v in g], "o-", label=label)
+        ax2.plot(x, [v["skewness"] for v in g], "o-", label=label)
     ax1.set_ylabel("std of eta [m]")
     ax2.set_ylabel("skewness of eta")
     ax2.set_xlabel("x from the paddle [m]")

@@ -88,3 +88,6 @@ sphflume_refusal(transfer_sloping_bed "key 'tank.bed' has z = .*needs a flat bed
   transfer ${CMAKE_SOURCE_DIR}/cases/regular_slope_test1_coarse.toml --periods 2 --out ${CMAKE_CURRENT_BINARY_DIR}/refused_t)
 sphflume_refusal(transfer_bad_kd "option --kd = '2:1:3': allowed FROM:TO:N"
   transfer ${CMAKE_SOURCE_DIR}/cases/transfer_flat.toml --kd 2:1:3 --out ${CMAKE_CURRENT_BINARY_DIR}/refused_t)
+
+sphflume_add_gtest(app_validation_tests SOURCES validation/regular_slope_validation_test.cpp LIBS sphflume_app)
+gtest_discover_tests(app_validation_tests TEST_PREFIX app. PROPERTIES LABELS validation TIMEOUT 3600)
