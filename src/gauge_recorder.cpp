@@ -52,7 +52,7 @@ void GaugeRecorder::flush() {
   if (csv_) std::fflush(csv_);
 }
 
-GaugeStatistics GaugeRecorder::statistics(std::size_t k, double t0, double t1) const {
+GaugeStatistics GaugeRecorder::statistics(std::size_t k, double t0, double t1, double period) const {
   GaugeStatistics s;
   s.name = gauges_[k].name;
   s.x = gauges_[k].x;
@@ -73,6 +73,7 @@ GaugeStatistics GaugeRecorder::statistics(std::size_t k, double t0, double t1) c
   s.wave_height = z.Hmean;
   s.wave_period = z.Tz;
   s.waves = z.n_waves;
+  if (period > 0.0) s.period_height = wavegen::period_height(record, dt, period).H;
   return s;
 }
 

@@ -53,7 +53,7 @@ void write_run_json(const std::string& dir, const Scene& s, const RunResult& r) 
     for (const auto& st : r.gauges)
       g[st.name] = {{"x", st.x}, {"mean", st.mean}, {"std", st.std}, {"skewness", st.skewness},
                     {"wave_height", st.wave_height}, {"wave_period", st.wave_period}, {"waves", st.waves},
-                    {"samples", st.samples}};
+                    {"samples", st.samples}, {"period_height", st.period_height}};
     j["gauges"] = g;
     j["gauge_window"] = {s.gauge_settings.analysis_start, s.gauge_settings.analysis_end};
   }
@@ -65,10 +65,10 @@ void write_run_json(const std::string& dir, const Scene& s, const RunResult& r) 
 
 void write_stats_csv(const std::string& path, const std::vector<GaugeStatistics>& stats) {
   std::ofstream out(path);
-  out << "gauge,x,mean,std,skewness,wave_height,wave_period,waves,samples\n";
+  out << "gauge,x,mean,std,skewness,wave_height,wave_period,waves,samples,period_height\n";
   for (const auto& s : stats)
     out << s.name << ',' << s.x << ',' << s.mean << ',' << s.std << ',' << s.skewness << ',' << s.wave_height << ','
-        << s.wave_period << ',' << s.waves << ',' << s.samples << '\n';
+        << s.wave_period << ',' << s.waves << ',' << s.samples << ',' << s.period_height << '\n';
 }
 
 std::string eta_text(double seconds) {
@@ -188,9 +188,10 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt) {
     if (res.stability == "ok" && integ.time() >= next_gauge - 1e-3 * scene.gauge_settings.interval)
       gauges->sample(next_gauge, P, integ.grid());
     gauges->flush();
+    const auto* regular = scene.paddle ? std::get_if<wavegen::RegularWave>(&scene.paddle->wave.wave) : nullptr;
     for (std::size_t k = 0; k < gauges->size(); ++k)
-      res.gauges.push_back(
-          gauges->statistics(k, scene.gauge_settings.analysis_start, scene.gauge_settings.analysis_end));
+      res.gauges.push_back(gauges->statistics(k, scene.gauge_settings.analysis_start,
+                                              scene.gauge_settings.analysis_end, regular ? regular->period : 0.0));
     if (!opt.out_dir.empty()) write_stats_csv(opt.out_dir + "/stats.csv", res.gauges);
   }
   if (writer) {

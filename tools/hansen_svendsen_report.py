@@ -1,10 +1,12 @@
 #!/usr/bin/python3
 """Wave height and setup along the slope against Hansen & Svendsen (1979), from a sphflume run.
 
-usage: hansen_svendsen_report.py [--toe 2.0] [--data FILE] [--png OUT.png] RUN_DIR
+usage: hansen_svendsen_report.py [--toe 2.0] [--data FILE] [--png OUT.png] [--height period|zero_crossing] RUN_DIR
 RUN_DIR holds the run.json of cases/hansen_svendsen_031041.toml (its gauges' statistics). The data's x is
 measured from the toe of the slope (../shared/data/hansen_svendsen_1979/SOURCE.md); the tank's is from the
-paddle, so x_data = x_tank - toe. SPH values are interpolated linearly between gauges to the data's x.
+paddle, so x_data = x_tank - toe. SPH values are interpolated linearly between gauges to the data's x. --height period (the default) uses the mean max - min
+over whole wave periods (run.json's period_height, or computed from gauges.csv over the analysis window for
+runs that predate it); zero_crossing the mean zero-down-crossing height.
 Prints the RMS error of H and of the mean water level, each normalised by the offshore (first) measured H,
 over the data points the gauges cover, and the largest measured and SPH heights with their positions.
 """
@@ -19,11 +21,31 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT_DATA = os.path.join(HERE, "..", "..", "shared", "data", "hansen_svendsen_1979", "ht_setup_031041.txt")
 
 
+def period_heights_from_csv(run, names, window, period):
+    """Mean max - min over whole periods of each gauge's eta inside the analysis window."""
+    with open(os.path.join(run, "gauges.csv")) as f:
+        lines = [line for line in f if not line.startswith("#")]
+    header = lines[0].strip().split(",")
+    data = np.array([[float(v) for v in line.split(",")] for line in lines[1:]])
+    t = data[:, 0]
+    sel = (t >= window[0]) & (t <= window[1])
+    n = int(round(period / (t[1] - t[0])))
+    out = []
+    for name in names:
+        e = data[sel, header.index("eta_" + name)]
+        e = e[np.isfinite(e)]
+        w = [e[b:b + n].max() - e[b:b + n].min() for b in range(0, len(e) - n + 1, n)]
+        out.append(np.mean(w) if w else np.nan)
+    return np.array(out)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--toe", type=float, default=2.0, help="x of the toe of the slope in the tank [m]")
     ap.add_argument("--data", default=DEFAULT_DATA)
     ap.add_argument("--png", default=None)
+    ap.add_argument("--height", choices=["period", "zero_crossing"], default="period")
+    ap.add_argument("--period", type=float, default=3.33, help="wave period [s] for --height period")
     ap.add_argument("run")
     a = ap.parse_args()
     data = np.loadtxt(a.data)
@@ -32,7 +54,13 @@ def main():
         j = json.load(f)
     g = sorted(j["gauges"].values(), key=lambda v: v["x"])
     xs = np.array([v["x"] for v in g]) - a.toe
-    hs = np.array([v["wave_height"] for v in g])
+    if a.height == "zero_crossing":
+        hs = np.array([v["wave_height"] for v in g])
+    elif all("period_height" in v for v in g):
+        hs = np.array([v["period_height"] for v in g])
+    else:
+        hs = period_heights_from_csv(a.run, [n for n, _ in sorted(j["gauges"].items(), key=lambda kv: kv[1]["x"])],
+                                     j["gauge_window"], a.period)
     ms = np.array([v["mean"] for v in g])
     inside = (xd >= xs.min()) & (xd <= xs.max())
     h_i = np.interp(xd[inside], xs, hs)
@@ -44,6 +72,7 @@ def main():
     print(f"run {j['scene']}: {j['wall_seconds']:.0f} s wall, {j['particle_steps_per_second']:.3g} particle-steps/s, "
           f"{j['particles']['fluid']} fluid particles")
     print(f"points compared: {int(inside.sum())} of {len(xd)} (x from the toe {xd[inside].min():.2f} to {xd[inside].max():.2f} m)")
+    print(f"wave height: {a.height}")
     print(f"RMS(H) / H0 = {rms_h:.3f}   RMS(setup) / H0 = {rms_s:.4f}   (H0 = {h0:.4f} m, measured at x = {xd[0]:.2f} m)")
     print(f"largest H: measured {hd[kb]:.4f} m at x = {xd[kb]:.2f} m; SPH {hs[ks]:.4f} m at x = {xs[ks]:.2f} m")
     print("| x from toe [m] | H data [m] | H SPH [m] | setup data [mm] | setup SPH [mm] |")

@@ -28,6 +28,7 @@ struct GaugeStatistics {
   double skewness = 0.0;
   double wave_height = 0.0;  // mean zero-crossing (down-crossing) wave height [m]
   double wave_period = 0.0;  // mean zero-crossing period [s]
+  double period_height = 0.0;  // regular waves: mean max - min over whole wave periods [m]; 0 without a period
   int waves = 0;
   std::size_t samples = 0;
 };
@@ -48,8 +49,8 @@ class GaugeRecorder {
   const GaugeDefinition& gauge(std::size_t k) const { return gauges_[k]; }
   const std::vector<double>& times() const { return t_; }
   const std::vector<double>& eta(std::size_t k) const { return eta_[k]; }  // relative to still water; NaN dry
-  // Statistics over [t0, t1]; dry samples are left out.
-  GaugeStatistics statistics(std::size_t k, double t0, double t1) const;
+  // Statistics over [t0, t1]; dry samples are left out. `period` > 0 (a regular wave's) adds period_height.
+  GaugeStatistics statistics(std::size_t k, double t0, double t1, double period = 0.0) const;
 
  private:
   std::vector<GaugeDefinition> gauges_;

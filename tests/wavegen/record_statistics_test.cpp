@@ -58,3 +58,28 @@ TEST(Moments, UniformAndSineDistributions) {
   EXPECT_NEAR(ms.skewness, 0.0, 1e-9);
   EXPECT_NEAR(ms.kurtosis, 1.5, 1e-12);
 }
+
+TEST(PeriodHeight, IgnoresTroughWigglesThatFoolTheZeroCrossingHeight) {
+  // A peaked wave (a 0.035 m crest over a long, flat trough) with a ripple that crosses the mean level in
+  // the trough: zero crossings see extra small waves.
+  const double T = 2.0, dt = 0.01, pi = 3.14159265358979323846;
+  std::vector<double> x;
+  for (int i = 0; i < 1000; ++i) {
+    const double ph = 2 * pi * i * dt / T;
+    x.push_back(0.035 * std::pow(std::cos(ph / 2), 40) + 0.006 * std::sin(4 * ph));
+  }
+  const auto p = period_height(x, dt, T);
+  EXPECT_EQ(p.periods, 5);
+  double lo = 1e9, hi = -1e9;
+  for (double v : x) lo = std::min(lo, v), hi = std::max(hi, v);
+  EXPECT_NEAR(p.H, hi - lo, 1e-4);  // every period holds the same wave
+  const auto z = zero_crossing(x, dt);
+  EXPECT_GT(z.n_waves, 10);         // the ripple adds crossings ...
+  EXPECT_LT(z.Hmean, 0.5 * p.H);    // ... and the small waves pull the mean zero-crossing height down
+}
+
+TEST(PeriodHeight, ShortRecordGivesNoPeriodAndBadInputThrows) {
+  EXPECT_EQ(period_height({0.0, 1.0, 0.0}, 0.1, 2.0).periods, 0);
+  EXPECT_THROW(period_height({0.0, 1.0}, 0.0, 2.0), std::invalid_argument);
+  EXPECT_THROW(period_height({0.0, 1.0}, 0.1, -1.0), std::invalid_argument);
+}

@@ -50,6 +50,23 @@ ZeroCrossingStats zero_crossing(const std::vector<double>& x, double dt, Crossin
   return s;
 }
 
+PeriodHeightStats period_height(const std::vector<double>& x, double dt, double period) {
+  if (!(dt > 0.0) || !(period > 0.0))
+    throw std::invalid_argument("period_height: dt and period must be > 0");
+  const std::size_t w = static_cast<std::size_t>(std::llround(period / dt));
+  PeriodHeightStats s;
+  if (w == 0) return s;
+  double sum = 0.0;
+  for (std::size_t b = 0; b + w <= x.size(); b += w) {
+    const auto [lo, hi] = std::minmax_element(x.begin() + static_cast<std::ptrdiff_t>(b),
+                                              x.begin() + static_cast<std::ptrdiff_t>(b + w));
+    sum += *hi - *lo;
+    ++s.periods;
+  }
+  if (s.periods) s.H = sum / s.periods;
+  return s;
+}
+
 MomentStats moments(const std::vector<double>& x) {
   if (x.empty()) throw std::invalid_argument("moments: empty record");
   const double n = static_cast<double>(x.size());

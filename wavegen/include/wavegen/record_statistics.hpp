@@ -17,6 +17,16 @@ struct ZeroCrossingStats {
 // interpolation, H = max - min within the wave (IAHR 1989).
 ZeroCrossingStats zero_crossing(const std::vector<double>& x, double dt, Crossing crossing = Crossing::down);
 
+// Height of a regular wave of known period T: the mean over the record's whole periods (consecutive windows of
+// round(T / dt) samples from the start) of max - min within each window. Unlike the zero-crossing height it
+// is not lowered by secondary crests in the troughs (cnoidal and surf-zone waves) that add crossings.
+// 0 for a record shorter than one period. Throws std::invalid_argument for T <= 0 or dt <= 0.
+struct PeriodHeightStats {
+  double H = 0;     // [m]
+  int periods = 0;  // windows used
+};
+PeriodHeightStats period_height(const std::vector<double>& x, double dt, double period);
+
 struct MomentStats {
   double mean = 0;
   double std = 0;       // population (1/n) standard deviation
