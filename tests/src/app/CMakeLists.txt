@@ -3,6 +3,12 @@ add_test(NAME app.check_still_water COMMAND sphflume check ${CMAKE_SOURCE_DIR}/c
 set_tests_properties(app.check_still_water PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "particles +fluid 1250")
 add_test(NAME app.check_dam_break COMMAND sphflume check ${CMAKE_SOURCE_DIR}/cases/dam_break.toml)
 set_tests_properties(app.check_dam_break PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "fluid 1711")
+# Every shipped flume case loads and resolves its paddle (a case that no longer parses is caught here).
+foreach(c regular_slope_test1 regular_slope_test2 regular_slope_test3 regular_slope_test1_coarse regular_slope
+          hansen_svendsen_031041 transfer_flat awas_check)
+  add_test(NAME app.check_case_${c} COMMAND sphflume check ${CMAKE_SOURCE_DIR}/cases/${c}.toml)
+  set_tests_properties(app.check_case_${c} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "paddle +piston at x = 0")
+endforeach()
 add_test(NAME app.bad_set_is_refused COMMAND sphflume check ${CMAKE_SOURCE_DIR}/cases/still_water.toml --set particles.dx=-1)
 set_tests_properties(app.bad_set_is_refused PROPERTIES LABELS unit WILL_FAIL TRUE)
 add_test(NAME app.bad_set_message COMMAND sphflume check ${CMAKE_SOURCE_DIR}/cases/still_water.toml --set particles.dx=-1)
