@@ -11,6 +11,8 @@ import sys
 
 import numpy as np
 
+from gauges_csv import read_gauges
+
 WINDOWS = [(6.0, 11.0), (12.0, 20.0), (22.0, 30.0)]
 
 
@@ -18,13 +20,10 @@ def main(runs):
     if not runs:
         sys.exit(__doc__)
     for run in runs:
-        with open(f"{run}/gauges.csv") as f:
-            lines = [line for line in f if not line.startswith("#")]
-        header = lines[0].strip().split(",")
-        data = np.array([[float(v) for v in line.split(",")] for line in lines[1:]])
-        t = data[:, 0]
-        for name in (h[4:] for h in header if h.startswith("eta_")):
-            e = data[:, header.index("eta_" + name)]
+        cols = read_gauges(run)
+        t = cols["t"]
+        for name in (c[4:] for c in cols if c.startswith("eta_")):
+            e = cols["eta_" + name]
             s = [np.std(e[(t >= a) & (t < b)]) for a, b in WINDOWS]
             print(f"{run} {name}: std {s[0]:.4f} / {s[1]:.4f} / {s[2]:.4f} m over 6-11 / 12-20 / 22-30 s, "
                   f"change {100 * (s[2] / s[1] - 1):+.0f}%")

@@ -7,7 +7,6 @@ by their scene or by --labels). Writes DIR/timeseries_<scene>.png (one row per g
 DIR/std_skewness.png (std and skewness of eta against x, from run.json's analysis window).
 """
 import argparse
-import csv
 import json
 import os
 
@@ -15,14 +14,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-
-def read_gauges(path):
-    with open(path) as f:
-        rows = list(csv.reader(line for line in f if not line.startswith("#")))
-    header, body = rows[0], np.array([[float(v) for v in r] for r in rows[1:]])
-    return {name: body[:, i] for i, name in enumerate(header)}
+from gauges_csv import read_gauges  # noqa: E402
 
 
 def timeseries(run, cols, scene, t0, t1, out):
@@ -69,7 +61,7 @@ def main():
         win = j.get("gauge_window", [0.0, 1e9])  # [start, end] of the analysis window
         t0 = a.t0 if a.t0 is not None else win[0]
         t1 = a.t1 if a.t1 is not None else win[1]
-        timeseries(run, read_gauges(os.path.join(run, "gauges.csv")), label, t0, t1, a.out)
+        timeseries(run, read_gauges(run), label, t0, t1, a.out)
         g = sorted(j["gauges"].values(), key=lambda v: v["x"])
         x = [v["x"] for v in g]
         ax1.plot(x, [v["std"] for v in g], "o-", label=label)

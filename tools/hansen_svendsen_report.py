@@ -17,22 +17,21 @@ import os
 
 import numpy as np
 
+from gauges_csv import read_gauges
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT_DATA = os.path.join(HERE, "..", "..", "shared", "data", "hansen_svendsen_1979", "ht_setup_031041.txt")
 
 
 def period_heights_from_csv(run, names, window, period):
     """Mean max - min over whole periods of each gauge's eta inside the analysis window."""
-    with open(os.path.join(run, "gauges.csv")) as f:
-        lines = [line for line in f if not line.startswith("#")]
-    header = lines[0].strip().split(",")
-    data = np.array([[float(v) for v in line.split(",")] for line in lines[1:]])
-    t = data[:, 0]
+    cols = read_gauges(run)
+    t = cols["t"]
     sel = (t >= window[0]) & (t <= window[1])
     n = int(round(period / (t[1] - t[0])))
     out = []
     for name in names:
-        e = data[sel, header.index("eta_" + name)]
+        e = cols["eta_" + name][sel]
         e = e[np.isfinite(e)]
         w = [e[b:b + n].max() - e[b:b + n].min() for b in range(0, len(e) - n + 1, n)]
         out.append(np.mean(w) if w else np.nan)

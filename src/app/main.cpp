@@ -152,8 +152,8 @@ int transfer_command(const std::string& scene_path, const std::vector<std::strin
     sphflume::app::write_transfer_csv(cases, points, csv.string());  // each finished period is kept
     std::printf("T = %g s kd = %.3f order %d: H_sph = %.4g m, H_theory = %.4g m, ratio %.3f (at the paddle %.3f), "
                 "decay %.4f 1/m, second harmonic bound %.3g m free %.3g m (Stokes %.3g m), %.0f s wall, %.3g "
-                "particle-steps/s\n", c.period, c.kd, c.order, p.h_sph, c.h_theory, p.ratio,
-                p.h_at_paddle / c.h_theory, p.decay_per_m, p.bound_sph, p.free_sph, p.bound_theory, p.wall_seconds,
+                "particle-steps/s\n", c.period, c.kd, c.order, p.h_sph, c.height, p.ratio,
+                p.h_at_paddle / c.height, p.decay_per_m, p.bound_sph, p.free_sph, p.bound_theory, p.wall_seconds,
                 p.particle_steps_per_second);
     std::fflush(stdout);
   }

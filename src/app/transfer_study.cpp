@@ -57,20 +57,19 @@ TransferCase plan_transfer_case(const Scene& base, double period, int order, con
   c.k = wavegen::wavenumber(c.omega, d, g);
   c.kd = c.k * d;
   c.wavelength = 2.0 * pi / c.k;
+  c.k2 = wavegen::wavenumber(2.0 * c.omega, d, g);
   const auto* given = std::get_if<wavegen::RegularWave>(&base.paddle->wave.wave);
   c.height = opt.steepness > 0.0 ? opt.steepness * c.wavelength : (given ? given->height : 0.0);
   if (!(c.height > 0.0))
     throw SceneError(base.file + ": `sphflume transfer` needs a wave height: a regular paddle.wave.height or --steepness");
   c.stroke = c.height / wavegen::piston_height_to_stroke(c.kd);
-  c.h_theory = c.height;
   c.ursell = c.height * c.wavelength * c.wavelength / (d * d * d);
 
   const double x0 = 2.0 * d;
   double span = 0.5 * c.wavelength;
   int n = 8;
   if (opt.second_harmonic) {
-    const double k2 = wavegen::wavenumber(2.0 * c.omega, d, g);
-    span = std::max(span, 0.5 * 2.0 * pi / std::abs(k2 - 2.0 * c.k));
+    span = std::max(span, 0.5 * wavegen::second_harmonic_beat_length(c.k, c.k2));
     n = 16;
   }
   for (int j = 0; j < n; ++j) c.gauge_x.push_back(x0 + span * j / (opt.second_harmonic ? n - 1 : n));
@@ -137,7 +136,7 @@ TransferPoint analyse_transfer_run(const TransferCase& c, const CsvTable& gauges
   }
   const std::size_t n = c.gauge_x.size();
   p.h_sph = sum_h / static_cast<double>(n);
-  p.ratio = p.h_sph / c.h_theory;
+  p.ratio = p.h_sph / c.height;
   // Straight line through ln H(x): the decay rate and the height extrapolated back to the paddle.
   double mx = 0, my = 0;
   for (std::size_t j = 0; j < n; ++j) mx += c.gauge_x[j] / n, my += logh[j] / n;
@@ -148,9 +147,8 @@ TransferPoint analyse_transfer_run(const TransferCase& c, const CsvTable& gauges
   p.h_at_paddle = std::exp(my - slope * mx);
   p.bound_theory = wavegen::stokes_second_harmonic_amplitude(p.h_sph / 2.0, c.k, c.depth);
   const double span = c.gauge_x.back() - c.gauge_x.front();
-  const double k2 = wavegen::wavenumber(2.0 * c.omega, c.depth, c.scene.fluid.gravity);
-  if (span >= 0.1 * 2.0 * pi / std::abs(k2 - 2.0 * c.k)) {
-    const auto split = wavegen::split_second_harmonic(c.gauge_x, a2, c.k, k2);
+  if (span >= wavegen::min_split_span_in_beats * wavegen::second_harmonic_beat_length(c.k, c.k2)) {
+    const auto split = wavegen::split_second_harmonic(c.gauge_x, a2, c.k, c.k2);
     p.bound_sph = std::abs(split.bound);
     p.free_sph = std::abs(split.free);
   }
@@ -169,8 +167,8 @@ void write_transfer_csv(const std::vector<TransferCase>& cases, const std::vecto
     const auto& c = cases[i];
     const auto& p = points[i];
     std::fprintf(f, "%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%.4g,%.4g,%.4g,%.6g,%.6g,%.5g,%.5g,%.5g,%.5g,%.1f,%.3g,%s\n",
-                 c.period, c.kd, c.stroke, p.h_sph, c.h_theory, p.ratio, c.order, c.ursell, c.gauge_x.front(),
-                 c.gauge_x.back(), p.h_at_paddle, p.h_at_paddle / c.h_theory, p.decay_per_m, p.bound_sph, p.free_sph,
+                 c.period, c.kd, c.stroke, p.h_sph, c.height, p.ratio, c.order, c.ursell, c.gauge_x.front(),
+                 c.gauge_x.back(), p.h_at_paddle, p.h_at_paddle / c.height, p.decay_per_m, p.bound_sph, p.free_sph,
                  p.bound_theory, p.wall_seconds, p.particle_steps_per_second, p.stability.c_str());
   }
   std::fclose(f);

@@ -21,10 +21,10 @@ struct TransferOptions {
 // One SPH run of the study, planned from the scene (pure: no files, no SPH).
 struct TransferCase {
   double period = 0, omega = 0, k = 0, kd = 0, depth = 0, wavelength = 0;
+  double k2 = 0;         // wavenumber of a free wave at 2 omega [rad/m]
   int order = 1;
-  double height = 0;     // target H [m]
+  double height = 0;     // target H [m], which is also Biesel's S (H/S) for the stroke below
   double stroke = 0;     // first-order piston stroke S = H / (H/S)_Biesel [m]
-  double h_theory = 0;   // S (H/S)_Biesel = H
   double ursell = 0;     // H L^2 / d^3
   std::vector<double> gauge_x;  // the row [m]
   double t0 = 0, t1 = 0;        // analysis window [s]
@@ -44,7 +44,7 @@ std::vector<double> periods_for_kd(const Scene& base, double kd_from, double kd_
 
 struct TransferPoint {
   double h_sph = 0;          // mean over the row of twice the first-harmonic amplitude [m]
-  double ratio = 0;          // h_sph / h_theory
+  double ratio = 0;          // h_sph / height
   double h_at_paddle = 0;    // exp fit of the first-harmonic height along the row, extrapolated to x = 0 [m]
   double decay_per_m = 0;    // -d ln H / dx along the row [1/m]
   double bound_sph = 0, free_sph = 0;  // second-harmonic split (amplitudes) [m]; 0 without the split

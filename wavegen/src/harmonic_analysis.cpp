@@ -36,14 +36,16 @@ HarmonicFit fit_harmonics(const std::vector<double>& t, const std::vector<double
   return f;
 }
 
+double second_harmonic_beat_length(double k1, double k2) { return 2.0 * std::numbers::pi / std::abs(k2 - 2.0 * k1); }
+
 SecondHarmonicSplit split_second_harmonic(const std::vector<double>& x, const std::vector<std::complex<double>>& a2,
                                           double k1, double k2) {
   if (x.size() != a2.size()) throw std::invalid_argument("split_second_harmonic: x and a2 differ in length");
   if (x.size() < 3) throw std::invalid_argument("split_second_harmonic: needs at least 3 gauges");
   double lo = x.front(), hi = x.front();
   for (double xi : x) lo = std::min(lo, xi), hi = std::max(hi, xi);
-  const double beat = 2.0 * std::numbers::pi / std::abs(k2 - 2.0 * k1);
-  if (hi - lo < 0.1 * beat)
+  const double beat = second_harmonic_beat_length(k1, k2);
+  if (hi - lo < min_split_span_in_beats * beat)
     throw std::invalid_argument("split_second_harmonic: the gauges span " + std::to_string(hi - lo) +
                                 " m, under a tenth of the beat length " + std::to_string(beat) + " m");
   using C = std::complex<double>;

@@ -106,12 +106,10 @@ CsvTable synthetic_record(const TransferCase& c, double h0, double decay, double
   t.columns.push_back("t");
   t.values.emplace_back();
   const double k2 = wavegen::wavenumber(2 * c.omega, c.depth, 9.81);
-  for (double x : c.gauge_x) {
-    t.columns.push_back("eta_r");
+  for (const auto& g : c.scene.gauges) {
+    t.columns.push_back("eta_" + g.name);
     t.values.emplace_back();
-    (void)x;
   }
-  for (std::size_t j = 0; j < c.scene.gauges.size(); ++j) t.columns[j + 1] = "eta_" + c.scene.gauges[j].name;
   using C = std::complex<double>;
   for (int i = 0; i * 0.01 <= c.t1 + 1e-9; ++i) {
     const double tt = i * 0.01;
@@ -140,7 +138,7 @@ TEST(AnalyseTransferRun, MeasuresHeightDecayAndTheTwoSecondHarmonics) {
   EXPECT_NEAR(p.h_at_paddle, h0, 1e-6);
   EXPECT_NEAR(p.bound_sph, 0.002, 1e-6);
   EXPECT_NEAR(p.free_sph, 0.0008, 1e-6);
-  EXPECT_NEAR(p.ratio, p.h_sph / c.h_theory, 1e-12);
+  EXPECT_NEAR(p.ratio, p.h_sph / c.height, 1e-12);
 }
 
 TEST(AnalyseTransferRun, ADryGaugeInTheWindowNamesItsColumnAndLine) {

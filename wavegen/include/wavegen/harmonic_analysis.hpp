@@ -23,8 +23,15 @@ struct SecondHarmonicSplit {
   std::complex<double> free;   // F [m], at x = 0
   double residual_rms = 0.0;   // rms misfit over the gauges [m]
 };
+// Beat length of the bound and free second harmonics, 2 pi / |k2 - 2 k1| [m]: the spatial period of
+// their interference along the flume.
+double second_harmonic_beat_length(double k1, double k2);
+
+// The shortest row that tells the two apart: a tenth of the beat length.
+inline constexpr double min_split_span_in_beats = 0.1;
+
 // Throws std::invalid_argument for fewer than 3 gauges or a row too short to tell the two waves apart
-// (span shorter than a tenth of the beat length 2 pi / |k2 - 2 k1|).
+// (span shorter than min_split_span_in_beats beat lengths).
 SecondHarmonicSplit split_second_harmonic(const std::vector<double>& x, const std::vector<std::complex<double>>& a2,
                                           double k1, double k2);
 
