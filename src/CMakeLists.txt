@@ -9,6 +9,7 @@ add_library(sphflume_core STATIC
   particle_writer.cpp
   simulation.cpp
   scene_report.cpp
+  shifting.cpp
   probes.cpp
   gauge_recorder.cpp
 )

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <set>
 #include <unordered_map>
 #include <utility>
@@ -68,6 +69,10 @@ namespace {
 // the water then loses from its level). The lowest particle keeps at least dz/4 from the bed.
 void add_level_fill(const Scene& s, const TaitEos& eos, Particles& p) {
   const double dx = s.numerics.dx, dz = fill_row_spacing(s), level = *s.fluid.level;
+  // particles.jitter: each particle displaced by up to +-jitter/2 of the spacing in x and z (a fixed seed,
+  // so runs repeat), kept dz/4 from the bed and from the level
+  std::mt19937 rng(20261214);
+  std::uniform_real_distribution<double> offset(-0.5 * s.numerics.jitter, 0.5 * s.numerics.jitter);
   const int ni = static_cast<int>(std::floor(s.tank.length / dx + 1e-9));
   for (int i = 0; i < ni; ++i) {
     const double x = (i + 0.5) * dx;
@@ -77,7 +82,13 @@ void add_level_fill(const Scene& s, const TaitEos& eos, Particles& p) {
     for (int j = 0; j < n; ++j) {
       double z = top - (j + 0.5) * dz;
       if (j == n - 1) z = std::max(z, bed + 0.25 * dz);
-      p.add(x, z, hydrostatic_density(s, eos, level, z), Kind::fluid);
+      double xj = x;
+      if (s.numerics.jitter > 0.0) {
+        xj = std::clamp(x + offset(rng) * dx, 0.25 * dx, s.tank.length - 0.25 * dx);
+        const double lo = s.tank.bed_z(xj) + 0.25 * dz, hi = top - 0.25 * dz, zj = z + offset(rng) * dz;
+        if (lo < hi) z = std::clamp(zj, lo, hi);
+      }
+      p.add(xj, z, hydrostatic_density(s, eos, level, z), Kind::fluid);
     }
   }
 }

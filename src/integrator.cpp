@@ -29,6 +29,11 @@ Integrator::Integrator(const Scene& scene, Flume flume, std::unique_ptr<Boundary
   prm_.wall_viscosity = nm.wall_viscosity;
   prm_.still_water_level = scene.surface_level();
   prm_.still_water_depth = std::max(scene.max_depth(), nm.dx);
+  if (nm.shifting) {
+    shifter_.emplace(ShiftParams{nm.h, nm.dx, nm.shift_coefficient, nm.shift_surface_threshold, nm.kernel});
+    rates_with_shift_sums_ = select_rates(nm.kernel, nm.boundary, nm.diffusion, true);
+    prm_.shift = shifter_->sums(P_.size());
+  }
   if (paddle_) {
     rest_x_ = P_.x;
     rest_z_ = P_.z;
@@ -59,10 +64,10 @@ void Integrator::clamp_boundary_density() {
     if (P_.kind[i] != Kind::fluid && P_.rho[i] < rho0) P_.rho[i] = rho0;
 }
 
-void Integrator::evaluate() {
+void Integrator::evaluate(bool with_shift_sums) {
   prm_.normal_x = normal_x_.empty() ? nullptr : normal_x_.data();
   prm_.normal_z = normal_z_.empty() ? nullptr : normal_z_.data();
-  rates_(P_, grid_, prm_);
+  (with_shift_sums ? rates_with_shift_sums_ : rates_)(P_, grid_, prm_);
 }
 
 double Integrator::time_step_limit() const {
@@ -81,7 +86,7 @@ double Integrator::time_step_limit() const {
 }
 
 std::size_t Integrator::bytes() const {
-  std::size_t b = grid_.bytes();
+  std::size_t b = grid_.bytes() + (shifter_ ? shifter_->bytes() : 0);
   for (const auto* v : {&P_.x, &P_.z, &P_.u, &P_.w, &P_.rho, &P_.x0, &P_.z0, &P_.u0, &P_.w0, &P_.rho0, &P_.ax, &P_.az,
                         &P_.drho, &P_.xu, &P_.xw, &P_.p, &P_.pr, &normal_x_, &normal_z_, &rest_x_, &rest_z_})
     b += v->capacity() * sizeof(double);
@@ -130,12 +135,15 @@ StepReport Integrator::step(double dt_max) {
   const bool dynamic = scene_.numerics.boundary == BoundaryModelKind::dynamic;
   const std::size_t n = P_.size();
   const double half = 0.5 * dt;
+  // Shifting (every `shift_every` steps): its sums come with the half-step rates, the shift follows the
+  // corrector and covers the time since the last one.
+  const bool shift_now = shifter_ && (steps_ + 1) % scene_.numerics.shift_every == 0;
 
   // predictor: half step with the rates at t
   advance_from_step_start(half);
   if (dynamic) clamp_boundary_density();
   move_boundaries(t_ + half);
-  evaluate();
+  evaluate(shift_now);
 
   if (scene_.time.integrator == IntegratorKind::predictor_corrector) {
     // corrector and extrapolation phi^{n+1} = 2 phi^{n+1/2} - phi^n, i.e. phi^n + dt * rate(n+1/2)
@@ -159,6 +167,13 @@ StepReport Integrator::step(double dt_max) {
     }
   }
   if (dynamic) clamp_boundary_density();
+  if (shifter_) {
+    unshifted_time_ += dt;
+    if (shift_now) {
+      shifter_->apply(P_, grid_, unshifted_time_);
+      unshifted_time_ = 0.0;
+    }
+  }
   if (damping_) {
     const DampingZone d = *damping_;
 #pragma omp parallel for schedule(static)

@@ -1,42 +1,24 @@
-// The pair loop. Each pair is visited once (half stencil: the rest of its own cell, the cell above, and the
-// three cells of the next column) and both particles are updated. Threads work on blocks of cell columns in
-// two colours: a block writes only to its own columns and the first column of the next block, which has the
-// other colour, so no two threads write to one particle and no atomics are needed. The block partition
-// depends only on the particle distribution and the thread count, so results are deterministic for a given
-// thread count.
+// The SPH rates: one sweep over the pairs (sphflume/pair_sweep.hpp) with the physics of a pair below.
 #include "sphflume/rates.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
-#include <omp.h>
-
 #include "sphflume/boundary_force.hpp"
 #include "sphflume/density_diffusion.hpp"
 #include "sphflume/kernels.hpp"
+#include "sphflume/pair_sweep.hpp"
+#include "sphflume/shifting.hpp"
 #include "sphflume/viscosity.hpp"
 #include "sphflume/xsph.hpp"
 
 namespace sphflume {
 namespace {
 
-// Column blocks with about equal particle counts: 2 per thread, so that each colour has one per thread.
-std::vector<int> column_blocks(const NeighbourGrid& g, int threads) {
-  const int nb = std::min(2 * threads, g.ncx);
-  std::vector<int> edges{0};
-  if (nb <= 1) { edges.push_back(g.ncx); return edges; }
-  const double total = g.cell_start.back();
-  for (int cx = 1; cx < g.ncx && static_cast<int>(edges.size()) < nb; ++cx) {
-    const double before = g.cell_start[static_cast<std::size_t>(cx) * g.ncz];
-    if (before >= total * static_cast<double>(edges.size()) / nb) edges.push_back(cx);
-  }
-  edges.push_back(g.ncx);
-  if ((edges.size() - 1) % 2) edges.insert(edges.end() - 1, g.ncx);  // an even count; the extra block is empty
-  return edges;
-}
-
-template <class K, BoundaryModelKind BM, DiffusionKind DD>
+// SH: also accumulate the particle-shifting sums (concentration gradient, divergence of position) for the
+// fluid, in the same pass, from the same kernel values.
+template <class K, BoundaryModelKind BM, DiffusionKind DD, bool SH>
 struct PairLoop {
   Particles& P;
   const NeighbourGrid& g;
@@ -65,6 +47,23 @@ struct PairLoop {
     const double visc = m * 4.0 * prm.wall_viscosity / (P.rho[f] + eos.rho0) * F * r2 / (r2 + eta2);
     P.ax[f] += force * nx + visc * du;
     P.az[f] += force * nz + visc * dw;
+  }
+
+  // grad_i W_ij = F r_ij; grad C_i = sum_j V_j w_ij grad_i W_ij, div r_i = -sum_j V_j r_ij . grad_i W_ij
+  void shifting_pair(std::size_t i, std::size_t j, bool fi, bool fj, double dx, double dz, double r2, double W, double F) {
+    const double t = shifting_tensile_weight(W, prm.shift.W_dx) * F;
+    if (fi) {
+      const double vj = m / P.rho[j];
+      prm.shift.grad_x[i] += static_cast<float>(vj * t * dx);
+      prm.shift.grad_z[i] += static_cast<float>(vj * t * dz);
+      prm.shift.div[i] -= static_cast<float>(vj * F * r2);
+    }
+    if (fj) {
+      const double vi = m / P.rho[i];
+      prm.shift.grad_x[j] -= static_cast<float>(vi * t * dx);
+      prm.shift.grad_z[j] -= static_cast<float>(vi * t * dz);
+      prm.shift.div[j] -= static_cast<float>(vi * F * r2);
+    }
   }
 
   // One pair, r_ij = r_i - r_j, both within the support.
@@ -98,6 +97,7 @@ struct PairLoop {
                                            0.5 * (tait_sound_speed(eos, rhoi) + tait_sound_speed(eos, rhoj)),
                                            mu, inv_rho_mean)
                              : 0.0;
+    if constexpr (SH) shifting_pair(i, j, fi, fj, dx, dz, r2, W, F);
     const double fpair = -m * (P.pr[i] + P.pr[j] + pi_ij) * F;
     if (fi) { P.ax[i] += fpair * dx; P.az[i] += fpair * dz; }
     if (fj) { P.ax[j] -= fpair * dx; P.az[j] -= fpair * dz; }
@@ -118,36 +118,9 @@ struct PairLoop {
     }
   }
 
-  void range(std::size_t i, std::uint32_t begin, std::uint32_t end) {
-    const double xi = P.x[i], zi = P.z[i];
-    for (std::uint32_t j = begin; j < end; ++j) {
-      const double dx = xi - P.x[j], dz = zi - P.z[j];
-      const double r2 = dx * dx + dz * dz;
-      if (r2 < support2 && r2 > 0.0) pair(i, j, dx, dz, r2);
-    }
-  }
-
-  void column(int cx) {
-    const int ncz = g.ncz;
-    for (int cz = 0; cz < ncz; ++cz) {
-      const std::size_t c = static_cast<std::size_t>(cx) * ncz + cz;
-      const std::uint32_t own_end = g.cell_start[c + (cz + 1 < ncz ? 2 : 1)];  // this cell and the one above
-      std::uint32_t right_begin = 0, right_end = 0;
-      if (cx + 1 < g.ncx) {
-        const std::size_t r0 = static_cast<std::size_t>(cx + 1) * ncz + (cz > 0 ? cz - 1 : 0);
-        const std::size_t r1 = static_cast<std::size_t>(cx + 1) * ncz + (cz + 1 < ncz ? cz + 1 : ncz - 1);
-        right_begin = g.cell_start[r0];
-        right_end = g.cell_start[r1 + 1];
-      }
-      for (std::uint32_t i = g.cell_start[c]; i < g.cell_start[c + 1]; ++i) {
-        range(i, i + 1, own_end);
-        range(i, right_begin, right_end);
-      }
-    }
-  }
 };
 
-template <class K, BoundaryModelKind BM, DiffusionKind DD>
+template <class K, BoundaryModelKind BM, DiffusionKind DD, bool SH>
 void rates_impl(Particles& P, const NeighbourGrid& g, const RateParams& prm) {
   const std::size_t n = P.size();
   const TaitEos eos = prm.eos;
@@ -158,15 +131,10 @@ void rates_impl(Particles& P, const NeighbourGrid& g, const RateParams& prm) {
     P.pr[i] = p / (P.rho[i] * P.rho[i]);
     P.ax[i] = P.az[i] = P.drho[i] = P.xu[i] = P.xw[i] = 0.0;
     P.max_mu[i] = 0.0f;
+    if constexpr (SH) prm.shift.grad_x[i] = prm.shift.grad_z[i] = prm.shift.div[i] = 0.0f;
   }
-  PairLoop<K, BM, DD> loop(P, g, prm);
-  const std::vector<int> edges = column_blocks(g, omp_get_max_threads());
-  const int nblocks = static_cast<int>(edges.size()) - 1;
-  for (int colour = 0; colour < 2; ++colour) {
-#pragma omp parallel for schedule(dynamic, 1)
-    for (int b = colour; b < nblocks; b += 2)
-      for (int cx = edges[b]; cx < edges[b + 1]; ++cx) loop.column(cx);
-  }
+  PairLoop<K, BM, DD, SH> loop(P, g, prm);
+  sweep_pairs(P, g, loop.support2, loop);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] == Kind::fluid) {
@@ -182,25 +150,28 @@ void rates_impl(Particles& P, const NeighbourGrid& g, const RateParams& prm) {
   }
 }
 
-template <class K, BoundaryModelKind BM>
+template <class K, BoundaryModelKind BM, bool SH>
 RatesFn pick_diffusion(DiffusionKind d) {
   switch (d) {
-    case DiffusionKind::molteni_colagrossi_2009: return &rates_impl<K, BM, DiffusionKind::molteni_colagrossi_2009>;
-    case DiffusionKind::fourtakas_2019: return &rates_impl<K, BM, DiffusionKind::fourtakas_2019>;
-    default: return &rates_impl<K, BM, DiffusionKind::none>;
+    case DiffusionKind::molteni_colagrossi_2009: return &rates_impl<K, BM, DiffusionKind::molteni_colagrossi_2009, SH>;
+    case DiffusionKind::fourtakas_2019: return &rates_impl<K, BM, DiffusionKind::fourtakas_2019, SH>;
+    default: return &rates_impl<K, BM, DiffusionKind::none, SH>;
   }
 }
 
+// Shifting needs the walls in the concentration: dynamic boundary particles only (the loader refuses the rest).
 template <class K>
-RatesFn pick_boundary(BoundaryModelKind b, DiffusionKind d) {
-  return b == BoundaryModelKind::repulsive ? pick_diffusion<K, BoundaryModelKind::repulsive>(d)
-                                           : pick_diffusion<K, BoundaryModelKind::dynamic>(d);
+RatesFn pick_boundary(BoundaryModelKind b, DiffusionKind d, bool shifting) {
+  if (b == BoundaryModelKind::repulsive) return shifting ? nullptr : pick_diffusion<K, BoundaryModelKind::repulsive, false>(d);
+  return shifting ? pick_diffusion<K, BoundaryModelKind::dynamic, true>(d)
+                  : pick_diffusion<K, BoundaryModelKind::dynamic, false>(d);
 }
 
 }  // namespace
 
-RatesFn select_rates(KernelKind k, BoundaryModelKind b, DiffusionKind d) {
-  return k == KernelKind::wendland_c2 ? pick_boundary<WendlandC2>(b, d) : pick_boundary<CubicSpline>(b, d);
+RatesFn select_rates(KernelKind k, BoundaryModelKind b, DiffusionKind d, bool shifting) {
+  return k == KernelKind::wendland_c2 ? pick_boundary<WendlandC2>(b, d, shifting)
+                                      : pick_boundary<CubicSpline>(b, d, shifting);
 }
 
 }  // namespace sphflume

@@ -365,6 +365,7 @@ void read_numerics(Reader& r, const toml::table& root, Scene& s, std::vector<std
   const toml::table& part = r.table(root, "", "particles");
   const double min_extent = std::min(s.tank.length, s.tank.height);
   n.dx = r.number(part, "particles", "dx", open_closed(0.0, min_extent / 4.0), std::nullopt);
+  n.jitter = r.number(part, "particles", "jitter", closed(0.0, 0.5), 0.0);
 
   const toml::table& sph = r.table(root, "", "sph");
   n.kernel = r.choice<KernelKind>(sph, "sph", "kernel",
@@ -408,6 +409,16 @@ void read_numerics(Reader& r, const toml::table& root, Scene& s, std::vector<std
     r.table(root, "", "density_diffusion");
   }
 
+  if (r.has(root, "shifting")) {
+    const toml::table& sh = r.table(root, "", "shifting");
+    n.shifting = true;
+    n.shift_coefficient = r.number(sh, "shifting", "coefficient", open_closed(0.0, 10.0), 2.0);
+    n.shift_surface_threshold = r.number(sh, "shifting", "surface_threshold", open_closed(0.0, 2.0), 1.5);
+    n.shift_every = r.integer(sh, "shifting", "every", 1, 100, 1);
+  } else {
+    r.table(root, "", "shifting");
+  }
+
   const toml::table& bnd = r.table(root, "", "boundary");
   n.boundary = r.choice<BoundaryModelKind>(bnd, "boundary", "model",
                                            {{"dynamic", BoundaryModelKind::dynamic}, {"repulsive", BoundaryModelKind::repulsive}},
@@ -419,6 +430,9 @@ void read_numerics(Reader& r, const toml::table& root, Scene& s, std::vector<std
   n.boundary_layers = r.integer(bnd, "boundary", "layers", 1, 6, n.boundary == BoundaryModelKind::dynamic ? 2 : 1);
   n.wall_viscosity = r.number(bnd, "boundary", "wall_viscosity", non_negative(), 2e-4);
   n.alpha_wall = r.number(bnd, "boundary", "alpha", closed(0.0, 1.0), n.alpha);
+  if (n.shifting && n.boundary != BoundaryModelKind::dynamic)
+    r.fail(bnd.get("model") ? bnd.get("model") : &bnd, "boundary.model",
+           "= \"repulsive\": [shifting] needs the dynamic boundary, whose particles count in the concentration that it levels");
 }
 
 void read_time(Reader& r, const toml::table& root, Scene& s) {

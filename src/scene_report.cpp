@@ -110,6 +110,12 @@ std::string scene_report(const Scene& s, const Flume& f) {
     << "xsph             epsilon = " << s.numerics.xsph_epsilon << "\n"
     << "density diff.    " << name(s.numerics.diffusion);
   if (s.numerics.diffusion != DiffusionKind::none) o << ", delta = " << s.numerics.delta;
+  o << "\nshifting         ";
+  if (s.numerics.shifting)
+    o << "Lind et al. (2012), D = A h |u| dt with A = " << s.numerics.shift_coefficient << ", free surface below div r = "
+      << s.numerics.shift_surface_threshold << ", every " << s.numerics.shift_every << " steps";
+  else
+    o << "none";
   o << "\nboundary         " << name(s.numerics.boundary);
   if (s.numerics.boundary == BoundaryModelKind::dynamic) o << ", " << s.numerics.boundary_layers << " layers";
   else o << ", wall viscosity " << s.numerics.wall_viscosity << " m^2/s";
@@ -130,6 +136,7 @@ std::string scene_report(const Scene& s, const Flume& f) {
     o << "\n";
   }
   o << "modules          kernel, eos, artificial viscosity, xsph, " << (s.numerics.diffusion != DiffusionKind::none ? "density diffusion, " : "")
+    << (s.numerics.shifting ? "particle shifting, " : "")
     << "boundary, integrator, stability watch"
     << (s.paddle ? ", paddle" : "") << (s.damping ? ", damping zone" : "") << (s.gauges.empty() ? "" : ", gauges") << "\n";
   return o.str();

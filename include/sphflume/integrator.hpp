@@ -12,6 +12,7 @@
 #include "sphflume/neighbour_grid.hpp"
 #include "sphflume/rates.hpp"
 #include "sphflume/scene.hpp"
+#include "sphflume/shifting.hpp"
 
 namespace sphflume {
 
@@ -44,7 +45,7 @@ class Integrator {
   double time_step_limit() const;
 
  private:
-  void evaluate();
+  void evaluate(bool with_shift_sums = false);
   void advance_from_step_start(double tau);
   bool sort();  // cell-sort the particles and their per-particle wall data
   void move_boundaries(double t);
@@ -56,10 +57,13 @@ class Integrator {
   std::vector<double> rest_x_, rest_z_;  // paddle rest positions (only with a paddle)
   NeighbourGrid grid_;
   RatesFn rates_ = nullptr;
+  RatesFn rates_with_shift_sums_ = nullptr;
   RateParams prm_;
   std::unique_ptr<BoundaryMotion> paddle_;
   MotionState paddle_state_;
   std::optional<DampingZone> damping_;
+  std::optional<ParticleShifter> shifter_;
+  double unshifted_time_ = 0.0;  // simulated time since the last shift: its amount
   double t_ = 0.0, t_start_ = 0.0;
   long steps_ = 0;
 };

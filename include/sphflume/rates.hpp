@@ -10,6 +10,14 @@
 
 namespace sphflume {
 
+// Where the pass that also gathers the particle-shifting sums writes them (one float per particle each).
+struct ShiftSums {
+  float* grad_x = nullptr;
+  float* grad_z = nullptr;
+  float* div = nullptr;
+  double W_dx = 1.0;  // the kernel at the particle spacing, for the close-pair weight
+};
+
 struct RateParams {
   double h = 0.0;
   double alpha = 0.0;
@@ -25,10 +33,12 @@ struct RateParams {
   double wall_viscosity = 0.0;
   double still_water_level = 0.0;  // z of the still-water surface, for eps(z) of Monaghan & Kos
   double still_water_depth = 1.0;
+  ShiftSums shift;  // used by the instantiation with shifting only
 };
 
 using RatesFn = void (*)(Particles&, const NeighbourGrid&, const RateParams&);
 
-RatesFn select_rates(KernelKind k, BoundaryModelKind b, DiffusionKind d);
+// With `shifting` the pass also fills RateParams::shift (dynamic boundaries only; nullptr for repulsive).
+RatesFn select_rates(KernelKind k, BoundaryModelKind b, DiffusionKind d, bool shifting = false);
 
 }  // namespace sphflume

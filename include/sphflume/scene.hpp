@@ -37,6 +37,7 @@ struct Fluid {
 
 struct Numerics {
   double dx = 0.02;
+  double jitter = 0.0;        // random displacement of the level fill, a fraction of dx (robustness tests)
   KernelKind kernel = KernelKind::cubic_spline;
   double h = 0.0;             // resolved smoothing length
   double gamma = 7.0;
@@ -50,6 +51,11 @@ struct Numerics {
   int boundary_layers = 2;
   BoundaryArrangement arrangement = BoundaryArrangement::lattice;
   double wall_viscosity = 2e-4;  // repulsive model: kinematic viscosity of the wall friction [m^2/s]
+  // [shifting] (present = on): Fickian particle shifting, sphflume/shifting.hpp
+  bool shifting = false;
+  double shift_coefficient = 2.0;        // A in D = A h |u| dt
+  double shift_surface_threshold = 1.5;  // divergence of position below which a particle is on the surface
+  int shift_every = 1;                   // steps between shifts (each shift uses the time since the last)
 };
 
 struct TimeControl {

@@ -44,6 +44,38 @@ TEST(Flume, FluidFillsBelowLevelAboveBedWithHydrostaticDensity) {
   EXPECT_DOUBLE_EQ(p.mass, 1000.0 * 0.02 * 0.02);
 }
 
+TEST(Flume, JitterDisplacesTheFillWithinItsBoundsAndRepeats) {
+  const Flume lattice = build_flume(tank_scene());
+  const Scene js = load_scene_text(R"(
+[tank]
+length = 1.0
+height = 0.6
+bed = [[0.0, 0.0], [0.5, 0.0], [1.0, 0.1]]
+[fluid]
+level = 0.3
+[particles]
+dx = 0.02
+jitter = 0.3
+[time]
+end = 0.1
+)", "f.toml").scene;
+  const Flume a = build_flume(js), b = build_flume(js);
+  ASSERT_EQ(a.particles.size(), lattice.particles.size());
+  const double dz = fill_row_spacing(js);
+  double moved = 0.0;
+  for (std::size_t i = 0; i < a.particles.size(); ++i) {
+    EXPECT_EQ(a.particles.x[i], b.particles.x[i]);  // a fixed seed: the same fill every time
+    if (a.particles.kind[i] != Kind::fluid) continue;
+    const double ddx = std::abs(a.particles.x[i] - lattice.particles.x[i]);
+    const double ddz = std::abs(a.particles.z[i] - lattice.particles.z[i]);
+    EXPECT_LE(ddx, 0.15 * 0.02 + 1e-12);
+    EXPECT_GE(a.particles.z[i], js.tank.bed_z(a.particles.x[i]) + 0.25 * dz - 1e-9);
+    EXPECT_LE(a.particles.z[i], 0.3 - 0.25 * dz + 1e-9);
+    moved = std::max(moved, std::max(ddx, ddz));
+  }
+  EXPECT_GT(moved, 0.1 * 0.02);
+}
+
 double distance_to_segment(double px, double pz, double ax, double az, double bx, double bz) {
   const double tx = bx - ax, tz = bz - az;
   const double s = std::clamp(((px - ax) * tx + (pz - az) * tz) / (tx * tx + tz * tz), 0.0, 1.0);

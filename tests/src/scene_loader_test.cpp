@@ -80,6 +80,21 @@ TEST(SceneLoader, OutOfRangeNamesAllowedRange) {
   EXPECT_NE(e.find("'particles.dx' = -0.02: allowed (0, 0.2]"), std::string::npos) << e;
 }
 
+TEST(SceneLoader, ShiftingIsOnWhenItsTableIsPresent) {
+  EXPECT_FALSE(load_scene_text(kMinimal, "scene.toml").scene.numerics.shifting);
+  const auto ls = load_scene_text(std::string(kMinimal) + "[shifting]\nevery = 4\n", "scene.toml");
+  EXPECT_TRUE(ls.scene.numerics.shifting);
+  EXPECT_EQ(ls.scene.numerics.shift_every, 4);
+  EXPECT_DOUBLE_EQ(ls.scene.numerics.shift_coefficient, 2.0);
+  EXPECT_DOUBLE_EQ(ls.scene.numerics.shift_surface_threshold, 1.5);
+  const std::string e = error_of(std::string(kMinimal) + "[shifting]\ncoefficient = 0\n");
+  EXPECT_NE(e.find("scene.toml:12:15"), std::string::npos) << e;
+  EXPECT_NE(e.find("'shifting.coefficient' = 0: allowed (0, 10]"), std::string::npos) << e;
+  EXPECT_NE(error_of(std::string(kMinimal) + "[shifting]\nevery = 0\n").find("'shifting.every' = 0"), std::string::npos);
+  const std::string rep = error_of(std::string(kMinimal) + "[shifting]\n[boundary]\nmodel = \"repulsive\"\n");
+  EXPECT_NE(rep.find("'boundary.model' = \"repulsive\": [shifting] needs the dynamic boundary"), std::string::npos) << rep;
+}
+
 TEST(SceneLoader, BadChoiceListsAllowedValues) {
   const std::string e = error_of(std::string(kMinimal) + "[boundary]\nmodel = \"ghost\"\n");
   EXPECT_NE(e.find("scene.toml:12:9"), std::string::npos) << e;

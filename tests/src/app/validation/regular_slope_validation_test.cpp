@@ -1,6 +1,8 @@
 // Validation (ctest -L validation, about 10 minutes on 2 cores): sphflume's preset for the paper's
 // regular-wave flume (cases/regular_slope.toml) against the target: wave heights at sections 76,
-// 55 and 49 within 10% of linear shoaling (H = H0 sqrt(cg0 / cg), CASES.md depths), and no instability.
+// 55 and 49 within 10% of linear shoaling (H = H0 sqrt(cg0 / cg), CASES.md depths), breaking starting
+// between sections 49 and 47 (the break point, the largest period height along sections 51-44, at 49, 48
+// or 47), and no instability.
 // Reported in docs/validation/regular_slope.md.
 #include <cmath>
 #include <cstdio>
@@ -43,6 +45,15 @@ TEST(RegularSlopePreset, HeightsWithin10PercentOfLinearShoalingAtSections76To49)
     ++compared;
   }
   EXPECT_EQ(compared, 3);
+  std::string break_point;
+  double largest = 0.0;
+  for (const auto& g : r.gauges) {
+    const int section = std::stoi(g.name.substr(1));
+    if (section > 51 || section < 44) continue;
+    std::printf("%s: period height %.4f m\n", g.name.c_str(), g.period_height);
+    if (g.period_height > largest) { largest = g.period_height; break_point = g.name; }
+  }
+  EXPECT_TRUE(break_point == "s49" || break_point == "s48" || break_point == "s47") << "break point " << break_point;
 }
 
 }  // namespace

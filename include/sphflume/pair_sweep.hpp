@@ -1,0 +1,72 @@
+#pragma once
+// Every pair of particles within the kernel support, each visited once and both particles updated by the
+// visitor (half stencil: the rest of its own cell, the cell above, and the three cells of the next column).
+// Threads work on blocks of cell columns in two colours: a block writes only to its own columns and the
+// first column of the next block, which has the other colour, so no two threads write to one particle and
+// no atomics are needed. The block partition depends only on the particle distribution and the thread count,
+// so results are deterministic for a given thread count.
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include <omp.h>
+
+#include "sphflume/neighbour_grid.hpp"
+#include "sphflume/particles.hpp"
+
+namespace sphflume {
+
+// Column blocks with about equal particle counts: 2 per thread, so that each colour has one per thread.
+inline std::vector<int> column_blocks(const NeighbourGrid& g, int threads) {
+  const int nb = std::min(2 * threads, g.ncx);
+  std::vector<int> edges{0};
+  if (nb <= 1) { edges.push_back(g.ncx); return edges; }
+  const double total = g.cell_start.back();
+  for (int cx = 1; cx < g.ncx && static_cast<int>(edges.size()) < nb; ++cx) {
+    const double before = g.cell_start[static_cast<std::size_t>(cx) * g.ncz];
+    if (before >= total * static_cast<double>(edges.size()) / nb) edges.push_back(cx);
+  }
+  edges.push_back(g.ncx);
+  if ((edges.size() - 1) % 2) edges.insert(edges.end() - 1, g.ncx);  // an even count; the extra block is empty
+  return edges;
+}
+
+// Calls v.pair(i, j, dx, dz, r2) with r_ij = r_i - r_j for every pair closer than sqrt(support2).
+template <class Visitor>
+void sweep_pairs(const Particles& P, const NeighbourGrid& g, double support2, Visitor& v) {
+  auto range = [&](std::size_t i, std::uint32_t begin, std::uint32_t end) {
+    const double xi = P.x[i], zi = P.z[i];
+    for (std::uint32_t j = begin; j < end; ++j) {
+      const double dx = xi - P.x[j], dz = zi - P.z[j];
+      const double r2 = dx * dx + dz * dz;
+      if (r2 < support2 && r2 > 0.0) v.pair(i, j, dx, dz, r2);
+    }
+  };
+  auto column = [&](int cx) {
+    const int ncz = g.ncz;
+    for (int cz = 0; cz < ncz; ++cz) {
+      const std::size_t c = static_cast<std::size_t>(cx) * ncz + cz;
+      const std::uint32_t own_end = g.cell_start[c + (cz + 1 < ncz ? 2 : 1)];  // this cell and the one above
+      std::uint32_t right_begin = 0, right_end = 0;
+      if (cx + 1 < g.ncx) {
+        const std::size_t r0 = static_cast<std::size_t>(cx + 1) * ncz + (cz > 0 ? cz - 1 : 0);
+        const std::size_t r1 = static_cast<std::size_t>(cx + 1) * ncz + (cz + 1 < ncz ? cz + 1 : ncz - 1);
+        right_begin = g.cell_start[r0];
+        right_end = g.cell_start[r1 + 1];
+      }
+      for (std::uint32_t i = g.cell_start[c]; i < g.cell_start[c + 1]; ++i) {
+        range(i, i + 1, own_end);
+        range(i, right_begin, right_end);
+      }
+    }
+  };
+  const std::vector<int> edges = column_blocks(g, omp_get_max_threads());
+  const int nblocks = static_cast<int>(edges.size()) - 1;
+  for (int colour = 0; colour < 2; ++colour) {
+#pragma omp parallel for schedule(dynamic, 1)
+    for (int b = colour; b < nblocks; b += 2)
+      for (int cx = edges[b]; cx < edges[b + 1]; ++cx) column(cx);
+  }
+}
+
+}  // namespace sphflume

@@ -1,0 +1,68 @@
+// The shift of each fluid particle from the sums of the rates pass; the fluid particles next to the free
+// surface take the outward normal -grad C / |grad C| of their surface neighbours (a serial walk over the
+// surface particles, a small fraction of all) and shift only along it.
+#include "sphflume/shifting.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sphflume/kernels.hpp"
+
+namespace sphflume {
+namespace {
+
+template <class K>
+void spread_surface_normals(const Particles& P, const NeighbourGrid& g, const ShiftParams& prm,
+                            const std::vector<float>& gx, const std::vector<float>& gz, const std::vector<float>& div,
+                            std::vector<float>& nx, std::vector<float>& nz) {
+  const double support2 = K::support * K::support * prm.h * prm.h;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != Kind::fluid || div[i] >= prm.surface_threshold) continue;
+    const float gl = std::hypot(gx[i], gz[i]);
+    if (gl == 0.0f) continue;
+    const double ox = -gx[i] / gl, oz = -gz[i] / gl;
+    NeighbourGrid::Range r[3];
+    g.stencil(static_cast<int>(g.cell_of[i]) / g.ncz, static_cast<int>(g.cell_of[i]) % g.ncz, r);
+    for (const auto& rg : r)
+      for (std::uint32_t j = rg.begin; j < rg.end; ++j) {
+        if (P.kind[j] != Kind::fluid || div[j] < prm.surface_threshold) continue;
+        const double r2 = (P.x[i] - P.x[j]) * (P.x[i] - P.x[j]) + (P.z[i] - P.z[j]) * (P.z[i] - P.z[j]);
+        if (r2 >= support2) continue;
+        const double W = K::W(std::sqrt(r2), prm.h);
+        nx[j] += static_cast<float>(W * ox);
+        nz[j] += static_cast<float>(W * oz);
+      }
+  }
+}
+
+}  // namespace
+
+ShiftSums ParticleShifter::sums(std::size_t n) {
+  for (auto* v : {&gx_, &gz_, &div_, &nx_, &nz_}) v->resize(n);
+  const double W_dx = prm_.kernel == KernelKind::wendland_c2 ? WendlandC2::W(prm_.dx, prm_.h) : CubicSpline::W(prm_.dx, prm_.h);
+  return ShiftSums{gx_.data(), gz_.data(), div_.data(), W_dx};
+}
+
+void ParticleShifter::apply(Particles& P, const NeighbourGrid& g, double dt) {
+  const std::size_t n = P.size();
+  std::fill(nx_.begin(), nx_.end(), 0.0f);
+  std::fill(nz_.begin(), nz_.end(), 0.0f);
+  if (prm_.kernel == KernelKind::wendland_c2)
+    spread_surface_normals<WendlandC2>(P, g, prm_, gx_, gz_, div_, nx_, nz_);
+  else
+    spread_surface_normals<CubicSpline>(P, g, prm_, gx_, gz_, div_, nx_, nz_);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.kind[i] != Kind::fluid) continue;
+    const double D = shifting_diffusivity(prm_.coefficient, prm_.h, std::hypot(P.u[i], P.w[i]), dt);
+    double sx = -D * gx_[i], sz = -D * gz_[i];
+    double mx = nx_[i], mz = nz_[i];
+    if (div_[i] < prm_.surface_threshold) { mx = -gx_[i]; mz = -gz_[i]; }  // a surface particle: its own normal
+    const double ml = std::hypot(mx, mz);
+    if (ml > 0.0) remove_normal_part(sx, sz, mx / ml, mz / ml);
+    P.x[i] += sx;
+    P.z[i] += sz;
+  }
+}
+
+}  // namespace sphflume
