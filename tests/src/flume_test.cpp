@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -10,7 +12,7 @@
 namespace sphflume {
 namespace {
 
-Scene tank_scene(const std::string& extra = "") {
+Scene tank_scene(const std::string& extra = "", const std::vector<std::string>& sets = {}) {
   return load_scene_text(R"(
 [tank]
 length = 1.0
@@ -22,7 +24,7 @@ level = 0.3
 dx = 0.02
 [time]
 end = 0.1
-)" + extra, "f.toml").scene;
+)" + extra, "f.toml", sets).scene;
 }
 
 TEST(Flume, FluidFillsBelowLevelAboveBedWithHydrostaticDensity) {
@@ -46,19 +48,7 @@ TEST(Flume, FluidFillsBelowLevelAboveBedWithHydrostaticDensity) {
 
 TEST(Flume, JitterDisplacesTheFillWithinItsBoundsAndRepeats) {
   const Flume lattice = build_flume(tank_scene());
-  const Scene js = load_scene_text(R"(
-[tank]
-length = 1.0
-height = 0.6
-bed = [[0.0, 0.0], [0.5, 0.0], [1.0, 0.1]]
-[fluid]
-level = 0.3
-[particles]
-dx = 0.02
-jitter = 0.3
-[time]
-end = 0.1
-)", "f.toml").scene;
+  const Scene js = tank_scene("", {"particles.jitter=0.3"});
   const Flume a = build_flume(js), b = build_flume(js);
   ASSERT_EQ(a.particles.size(), lattice.particles.size());
   const double dz = fill_row_spacing(js);
