@@ -57,7 +57,8 @@ void ParticleShifter::apply(Particles& P, const NeighbourGrid& g, double dt) {
     const double D = shifting_diffusivity(prm_.coefficient, prm_.h, std::hypot(P.u[i], P.w[i]), dt);
     double sx = -D * gx_[i], sz = -D * gz_[i];
     double mx = nx_[i], mz = nz_[i];
-    if (div_[i] < prm_.surface_threshold) { mx = -gx_[i]; mz = -gz_[i]; }  // a surface particle: its own normal
+    // a surface particle takes its own normal, along which its whole shift lies: it does not move
+    if (div_[i] < prm_.surface_threshold) { mx = -gx_[i]; mz = -gz_[i]; }
     const double ml = std::hypot(mx, mz);
     if (ml > 0.0) remove_normal_part(sx, sz, mx / ml, mz / ml);
     P.x[i] += sx;

@@ -1,6 +1,6 @@
 #pragma once
 // Particle shifting: a small displacement of each fluid particle down the gradient of the particle
-// concentration, applied once per step, that keeps the particle distribution uniform. A disordered
+// concentration, applied every few steps, that keeps the particle distribution uniform. A disordered
 // distribution scatters a propagating wave into particle noise (docs/validation/regular_slope.md: a flat
 // tank filled with jittered particles loses a wave eight times faster, whatever the artificial viscosity).
 // Fickian form of Lind et al. (2012), J. Comput. Phys. 231, with the velocity-scaled diffusion coefficient
