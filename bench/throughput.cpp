@@ -2,6 +2,8 @@
 // x = 1.82 m, d = 0.70 m, dx = 0.022, h = 0.0305, dynamic boundaries, predictor-corrector) run for a fixed
 // number of steps at 1 and 2 threads. Prints particles, steps, wall seconds, particle-steps/s and pair
 // interactions/s, and writes them as JSON. Each predictor-corrector step (two rate evaluations) counts once.
+// With more than 250 steps it also prints each window of 250 steps (rate, re-sorts, largest fluid speed): a
+// short run overstates the sustained rate on this machine (docs/validation/performance.md).
 // Usage: throughput [steps] [out.json]
 #include <chrono>
 #include <cmath>
@@ -71,10 +73,35 @@ int main(int argc, char** argv) {
     sphflume::Integrator it(s, sphflume::build_flume(s));
     for (int k = 0; k < 20; ++k) it.step();  // warm-up: sorted, caches hot
     const double pairs = count_pairs(it, s.numerics.h);
-    const auto t0 = std::chrono::steady_clock::now();
-    for (long k = 0; k < steps; ++k) it.step();
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double n = static_cast<double>(it.particles().size());
+    // Windows of `window` steps: whether the rate holds over a long run, and whether the resting water has
+    // started to move (re-sorts, largest fluid speed) while it does.
+    const long window = 250;
+    nlohmann::json windows = nlohmann::json::array();
+    const auto t0 = std::chrono::steady_clock::now();
+    auto tw = t0;
+    long resorts = 0;
+    for (long k = 0; k < steps; ++k) {
+      resorts += it.step().resorted;
+      if ((k + 1) % window == 0 || k + 1 == steps) {
+        const auto now = std::chrono::steady_clock::now();
+        const long done = (k % window) + 1;
+        const double rate = n * static_cast<double>(done) / std::chrono::duration<double>(now - tw).count();
+        double vmax = 0.0;
+        for (std::size_t i = 0; i < it.particles().size(); ++i)
+          if (it.particles().kind[i] == sphflume::Kind::fluid)
+            vmax = std::max(vmax, std::hypot(it.particles().u[i], it.particles().w[i]));
+        const double wpairs = count_pairs(it, s.numerics.h);
+        windows.push_back({{"steps", done}, {"particle_steps_per_second", rate}, {"resorts", resorts},
+                           {"max_fluid_speed", vmax}, {"pairs", wpairs}});
+        if (steps > window)
+          std::printf("  threads %d, steps %ld-%ld: %.4g particle-steps/s, %ld re-sorts, max fluid speed %.3g m/s, "
+                      "%.0f pairs\n", threads, k + 1 - done, k + 1, rate, resorts, vmax, wpairs);
+        tw = std::chrono::steady_clock::now();  // the diagnostics above are not timed
+        resorts = 0;
+      }
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double ps = n * static_cast<double>(steps) / wall;
     const double pair_rate = 2.0 * pairs * static_cast<double>(steps) / wall;
     const double bytes = static_cast<double>(it.bytes()) / n;
@@ -83,7 +110,7 @@ int main(int argc, char** argv) {
                 threads, n, steps, wall, ps, pair_rate, bytes);
     j["runs"].push_back({{"threads", threads}, {"particles", n}, {"steps", steps}, {"wall_seconds", wall},
                          {"particle_steps_per_second", ps}, {"pair_interactions_per_second", pair_rate},
-                         {"bytes_per_particle", bytes}});
+                         {"bytes_per_particle", bytes}, {"windows", windows}});
   }
   j["particle_steps_per_second"] = j["runs"].back()["particle_steps_per_second"];
   j["speedup_2_over_1"] = j["runs"][1]["particle_steps_per_second"].get<double>() /
