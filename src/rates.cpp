@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 
 #include "sphflume/boundary_force.hpp"
 #include "sphflume/density_diffusion.hpp"
@@ -21,13 +20,12 @@ namespace {
 template <class K, BoundaryModelKind BM, DiffusionKind DD, bool SH>
 struct PairLoop {
   Particles& P;
-  const NeighbourGrid& g;
   const RateParams& prm;
   double h, h2, support2, inv_h, eta2, m, B, delta_h_c0;
   TaitEos eos;
 
-  PairLoop(Particles& p, const NeighbourGrid& grid, const RateParams& r)
-      : P(p), g(grid), prm(r), h(r.h), h2(r.h * r.h), support2(K::support * K::support * r.h * r.h), inv_h(1.0 / r.h),
+  PairLoop(Particles& p, const RateParams& r)
+      : P(p), prm(r), h(r.h), h2(r.h * r.h), support2(K::support * K::support * r.h * r.h), inv_h(1.0 / r.h),
         eta2(0.01 * r.h * r.h), m(p.mass), B(tait_B(r.eos)), delta_h_c0(r.delta * r.h * r.eos.c0), eos(r.eos) {}
 
   // Fluid f and wall particle b of the repulsive model (Monaghan & Kos 1999): a force on f only.
@@ -50,16 +48,17 @@ struct PairLoop {
   }
 
   // grad_i W_ij = F r_ij; grad C_i = sum_j V_j w_ij grad_i W_ij, div r_i = -sum_j V_j r_ij . grad_i W_ij
-  void shifting_pair(std::size_t i, std::size_t j, bool fi, bool fj, double dx, double dz, double r2, double W, double F) {
+  void shifting_pair(std::size_t i, std::size_t j, bool fi, bool fj, double rhoi, double rhoj, double dx, double dz,
+                     double r2, double W, double F) {
     const double t = shifting_tensile_weight(W, prm.shift.W_dx) * F;
     if (fi) {
-      const double vj = m / P.rho[j];
+      const double vj = m / rhoj;
       prm.shift.grad_x[i] += static_cast<float>(vj * t * dx);
       prm.shift.grad_z[i] += static_cast<float>(vj * t * dz);
       prm.shift.div[i] -= static_cast<float>(vj * F * r2);
     }
     if (fj) {
-      const double vi = m / P.rho[i];
+      const double vi = m / rhoi;
       prm.shift.grad_x[j] -= static_cast<float>(vi * t * dx);
       prm.shift.grad_z[j] -= static_cast<float>(vi * t * dz);
       prm.shift.div[j] -= static_cast<float>(vi * F * r2);
@@ -97,7 +96,7 @@ struct PairLoop {
                                            0.5 * (tait_sound_speed(eos, rhoi) + tait_sound_speed(eos, rhoj)),
                                            mu, inv_rho_mean)
                              : 0.0;
-    if constexpr (SH) shifting_pair(i, j, fi, fj, dx, dz, r2, W, F);
+    if constexpr (SH) shifting_pair(i, j, fi, fj, rhoi, rhoj, dx, dz, r2, W, F);
     const double fpair = -m * (P.pr[i] + P.pr[j] + pi_ij) * F;
     if (fi) { P.ax[i] += fpair * dx; P.az[i] += fpair * dz; }
     if (fj) { P.ax[j] -= fpair * dx; P.az[j] -= fpair * dz; }
@@ -117,7 +116,6 @@ struct PairLoop {
       }
     }
   }
-
 };
 
 template <class K, BoundaryModelKind BM, DiffusionKind DD, bool SH>
@@ -133,7 +131,7 @@ void rates_impl(Particles& P, const NeighbourGrid& g, const RateParams& prm) {
     P.max_mu[i] = 0.0f;
     if constexpr (SH) prm.shift.grad_x[i] = prm.shift.grad_z[i] = prm.shift.div[i] = 0.0f;
   }
-  PairLoop<K, BM, DD, SH> loop(P, g, prm);
+  PairLoop<K, BM, DD, SH> loop(P, prm);
   sweep_pairs(P, g, loop.support2, loop);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
