@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 #include <omp.h>
@@ -63,12 +64,15 @@ double count_pairs(const sphflume::Integrator& it, double h) {
 int main(int argc, char** argv) {
   const long steps = argc > 1 ? std::stol(argv[1]) : 400;
   const std::string out = argc > 2 ? argv[2] : "throughput.json";
+  // an optional third argument runs one thread count only (A/B comparisons of two builds, one after the other)
+  std::vector<int> thread_counts{1, 2};
+  if (argc > 3) thread_counts = {std::stoi(argv[3])};
   const auto ls = sphflume::load_scene_text(kScene, "throughput");
   const sphflume::Scene& s = ls.scene;
   nlohmann::ordered_json j;
   j["scene"] = s.name;
   j["runs"] = nlohmann::json::array();
-  for (int threads : {1, 2}) {
+  for (int threads : thread_counts) {
     omp_set_num_threads(threads);
     sphflume::Integrator it(s, sphflume::build_flume(s));
     for (int k = 0; k < 20; ++k) it.step();  // warm-up: sorted, caches hot
@@ -113,8 +117,9 @@ int main(int argc, char** argv) {
                          {"bytes_per_particle", bytes}, {"windows", windows}});
   }
   j["particle_steps_per_second"] = j["runs"].back()["particle_steps_per_second"];
-  j["speedup_2_over_1"] = j["runs"][1]["particle_steps_per_second"].get<double>() /
-                          j["runs"][0]["particle_steps_per_second"].get<double>();
+  if (j["runs"].size() == 2)
+    j["speedup_2_over_1"] = j["runs"][1]["particle_steps_per_second"].get<double>() /
+                            j["runs"][0]["particle_steps_per_second"].get<double>();
   std::ofstream(out) << j.dump(2) << "\n";
   std::printf("wrote %s\n", out.c_str());
   return 0;

@@ -88,7 +88,7 @@ double Integrator::time_step_limit() const {
 std::size_t Integrator::bytes() const {
   std::size_t b = grid_.bytes() + (shifter_ ? shifter_->bytes() : 0);
   for (const auto* v : {&P_.x, &P_.z, &P_.u, &P_.w, &P_.rho, &P_.x0, &P_.z0, &P_.u0, &P_.w0, &P_.rho0, &P_.ax, &P_.az,
-                        &P_.drho, &P_.xu, &P_.xw, &P_.p, &P_.pr, &normal_x_, &normal_z_, &rest_x_, &rest_z_})
+                        &P_.drho, &P_.xu, &P_.xw, &P_.p, &P_.pr, &P_.c, &normal_x_, &normal_z_, &rest_x_, &rest_z_})
     b += v->capacity() * sizeof(double);
   b += P_.max_mu.capacity() * sizeof(float) + P_.kind.capacity() * sizeof(Kind) + P_.id.capacity() * sizeof(std::int32_t);
   return b;

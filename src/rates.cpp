@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "sphflume/boundary_force.hpp"
+#include "sphflume/branchless.hpp"
 #include "sphflume/density_diffusion.hpp"
 #include "sphflume/kernels.hpp"
 #include "sphflume/pair_sweep.hpp"
@@ -17,102 +18,147 @@ namespace {
 
 // SH: also accumulate the particle-shifting sums (concentration gradient, divergence of position) for the
 // fluid, in the same pass, from the same kernel values.
+// The loop holds raw array pointers and its constants by value: sweep_pairs gives each thread a copy, so the
+// constants stay in registers. Particle i's operands and sums live in an Acc for the whole run of its pairs.
 template <class K, BoundaryModelKind BM, DiffusionKind DD, bool SH>
 struct PairLoop {
-  Particles& P;
-  const RateParams& prm;
-  double h, h2, support2, inv_h, eta2, m, B, delta_h_c0;
+  const double *u, *w, *z, *rho, *pr, *c;
+  const Kind* kind;
+  double *ax, *az, *drho, *xu, *xw;
+  float* max_mu;
+  ShiftSums shift;
+  const double *normal_x, *normal_z;
+  double h, h2, inv_h, eta2, kernel_a, kernel_b, m, B, delta_h_c0, alpha, alpha_wall, gravity;
+  double wall_spacing, wall_viscosity, still_water_level, still_water_depth;
   TaitEos eos;
 
-  PairLoop(Particles& p, const RateParams& r)
-      : P(p), prm(r), h(r.h), h2(r.h * r.h), support2(K::support * K::support * r.h * r.h), inv_h(1.0 / r.h),
-        eta2(0.01 * r.h * r.h), m(p.mass), B(tait_B(r.eos)), delta_h_c0(r.delta * r.h * r.eos.c0), eos(r.eos) {}
+  PairLoop(Particles& P, const RateParams& r)
+      : u(P.u.data()), w(P.w.data()), z(P.z.data()), rho(P.rho.data()), pr(P.pr.data()), c(P.c.data()), kind(P.kind.data()),
+        ax(P.ax.data()), az(P.az.data()), drho(P.drho.data()), xu(P.xu.data()), xw(P.xw.data()),
+        max_mu(P.max_mu.data()), shift(r.shift), normal_x(r.normal_x), normal_z(r.normal_z), h(r.h),
+        h2(r.h * r.h), inv_h(1.0 / r.h), eta2(0.01 * r.h * r.h), kernel_a(K::norm(r.h)),
+        kernel_b(K::norm(r.h) / (r.h * r.h)), m(P.mass), B(tait_B(r.eos)),
+        delta_h_c0(r.delta * r.h * r.eos.c0), alpha(r.alpha), alpha_wall(r.alpha_wall), gravity(r.gravity),
+        wall_spacing(r.wall_spacing), wall_viscosity(r.wall_viscosity), still_water_level(r.still_water_level),
+        still_water_depth(r.still_water_depth), eos(r.eos) {}
 
-  // Fluid f and wall particle b of the repulsive model (Monaghan & Kos 1999): a force on f only.
-  void repulsive_pair(std::size_t f, std::size_t b, double dx, double dz, double r2) {
-    const double nx = prm.normal_x[b], nz = prm.normal_z[b];
+  // Particle i's operands and its sums over the run of its pairs.
+  struct Acc {
+    double u, w, z, rho, pr, c;
+    bool fluid;
+    double ax = 0.0, az = 0.0, drho = 0.0, xu = 0.0, xw = 0.0, gx = 0.0, gz = 0.0, div = 0.0;
+    float mu = 0.0f;
+  };
+
+  Acc open(std::size_t i) const { return Acc{u[i], w[i], z[i], rho[i], pr[i], c[i], kind[i] == Kind::fluid}; }
+
+  void close(const Acc& a, std::size_t i) {
+    ax[i] += a.ax; az[i] += a.az; drho[i] += a.drho; xu[i] += a.xu; xw[i] += a.xw;
+    max_mu[i] = std::max(max_mu[i], a.mu);
+    if constexpr (SH) {
+      shift.grad_x[i] += static_cast<float>(a.gx);
+      shift.grad_z[i] += static_cast<float>(a.gz);
+      shift.div[i] += static_cast<float>(a.div);
+    }
+  }
+
+  // The force on fluid particle f (velocity uf, wf, height zf, density rhof) from wall particle b of the
+  // repulsive model (Monaghan & Kos 1999), r = r_f - r_b.
+  void repulsive_force(double uf, double wf, double zf, double rhof, std::size_t b, double dx, double dz, double r2,
+                       double& fx, double& fz) const {
+    const double nx = normal_x[b], nz = normal_z[b];
     const double psi = dx * nx + dz * nz;  // distance from the wall line
     const double tang = dx * nz - dz * nx;  // position along the wall
-    const double cf = tait_sound_speed(eos, P.rho[f]);
+    const double cf = tait_sound_speed(eos, rhof);
     const double Rv = monaghan_kos_R(std::abs(psi), h, cf);
-    const double Pv = monaghan_kos_P(tang, prm.wall_spacing);
+    const double Pv = monaghan_kos_P(tang, wall_spacing);
+    fx = fz = 0.0;
     if (Rv == 0.0 || Pv == 0.0) return;
-    const double du = P.u[f] - P.u[b], dw = P.w[f] - P.w[b];
+    const double du = uf - u[b], dw = wf - w[b];
     const double uperp = du * nx + dw * nz;
-    const double force = Rv * Pv * monaghan_kos_eps(P.z[f] - prm.still_water_level, prm.still_water_depth, uperp, eos.c0);
+    const double force = Rv * Pv * monaghan_kos_eps(zf - still_water_level, still_water_depth, uperp, eos.c0);
     // laminar wall friction, Lo & Shao (2002) form with the wall's kinematic viscosity
     const double F = K::dWdr_over_r(std::sqrt(r2), h);
-    const double visc = m * 4.0 * prm.wall_viscosity / (P.rho[f] + eos.rho0) * F * r2 / (r2 + eta2);
-    P.ax[f] += force * nx + visc * du;
-    P.az[f] += force * nz + visc * dw;
+    const double visc = m * 4.0 * wall_viscosity / (rhof + eos.rho0) * F * r2 / (r2 + eta2);
+    fx = force * nx + visc * du;
+    fz = force * nz + visc * dw;
   }
 
   // grad_i W_ij = F r_ij; grad C_i = sum_j V_j w_ij grad_i W_ij, div r_i = -sum_j V_j r_ij . grad_i W_ij
-  void shifting_pair(std::size_t i, std::size_t j, bool fi, bool fj, double rhoi, double rhoj, double dx, double dz,
-                     double r2, double W, double F) {
-    const double t = shifting_tensile_weight(W, prm.shift.W_dx) * F;
-    if (fi) {
+  void shifting_pair(Acc& a, std::size_t j, bool fj, double rhoj, double dx, double dz, double r2, double W,
+                     double F) {
+    const double t = shifting_tensile_weight(W, shift.W_dx) * F;
+    if (a.fluid) {
       const double vj = m / rhoj;
-      prm.shift.grad_x[i] += static_cast<float>(vj * t * dx);
-      prm.shift.grad_z[i] += static_cast<float>(vj * t * dz);
-      prm.shift.div[i] -= static_cast<float>(vj * F * r2);
+      a.gx += vj * t * dx;
+      a.gz += vj * t * dz;
+      a.div -= vj * F * r2;
     }
     if (fj) {
-      const double vi = m / rhoi;
-      prm.shift.grad_x[j] -= static_cast<float>(vi * t * dx);
-      prm.shift.grad_z[j] -= static_cast<float>(vi * t * dz);
-      prm.shift.div[j] -= static_cast<float>(vi * F * r2);
+      const double vi = m / a.rho;
+      shift.grad_x[j] -= static_cast<float>(vi * t * dx);
+      shift.grad_z[j] -= static_cast<float>(vi * t * dz);
+      shift.div[j] -= static_cast<float>(vi * F * r2);
     }
   }
 
   // One pair, r_ij = r_i - r_j, both within the support.
-  void pair(std::size_t i, std::size_t j, double dx, double dz, double r2) {
-    const Kind ki = P.kind[i], kj = P.kind[j];
-    const bool fi = ki == Kind::fluid, fj = kj == Kind::fluid;
+  void pair(Acc& a, std::size_t i, std::size_t j, double dx, double dz, double r2) {
+    const bool fi = a.fluid, fj = kind[j] == Kind::fluid;
     if (!fi && !fj) return;
     if constexpr (BM == BoundaryModelKind::repulsive) {
-      if (!fj) { repulsive_pair(i, j, dx, dz, r2); return; }
-      if (!fi) { repulsive_pair(j, i, -dx, -dz, r2); return; }
+      double fx, fz;
+      if (!fj) {
+        repulsive_force(a.u, a.w, a.z, a.rho, j, dx, dz, r2, fx, fz);
+        a.ax += fx; a.az += fz;
+        return;
+      }
+      if (!fi) {
+        repulsive_force(u[j], w[j], z[j], rho[j], i, -dx, -dz, r2, fx, fz);
+        ax[j] += fx; az[j] += fz;
+        return;
+      }
     }
-    // shared per-pair quantities: one sqrt and three divisions
+    // shared per-pair quantities: one sqrt and one division, 1/(r e s) for the three reciprocals 1/r,
+    // 1/e = 1/(r^2 + 0.01 h^2) and 1/s = 1/(rho_i + rho_j): the divider, not the adders, bounds the pair rate
     const double r = std::sqrt(r2);
-    const double inv_r = 1.0 / r;
+    const double rhoj = rho[j];
+    const double e = r2 + eta2, s = a.rho + rhoj;
+    const double d = 1.0 / (r * e * s);
+    const double inv_r = d * e * s;
     double W, F;
-    K::W_and_F(r * inv_h, h * inv_r, h, W, F);
-    const double duij = P.u[i] - P.u[j], dwij = P.w[i] - P.w[j];
+    K::W_and_F(r * inv_h, h * inv_r, kernel_a, kernel_b, W, F);
+    const double duij = a.u - u[j], dwij = a.w - w[j];
     const double udotr = duij * dx + dwij * dz;
-    const double rhoi = P.rho[i], rhoj = P.rho[j];
-    const double inv_rho_mean = 2.0 / (rhoi + rhoj);
-    const double mu = h * udotr / (r2 + eta2);  // monaghan_mu
+    const double inv_rho_mean = 2.0 * d * r * e;
+    const double mu = h * udotr * (d * r * s);  // monaghan_mu
     const float amu = static_cast<float>(std::abs(mu));
-    P.max_mu[i] = std::max(P.max_mu[i], amu);
-    P.max_mu[j] = std::max(P.max_mu[j], amu);
+    a.mu = std::max(a.mu, amu);
+    max_mu[j] = std::max(max_mu[j], amu);
     // continuity: m F u_ij.r_ij for both (symmetric); a dynamic boundary particle takes it from fluid only
     const double dcont = m * F * udotr;
-    P.drho[i] += dcont;
-    P.drho[j] += dcont;
-    const double pi_ij = udotr < 0.0
-                             ? monaghan_pi(fi && fj ? prm.alpha : prm.alpha_wall,
-                                           0.5 * (tait_sound_speed(eos, rhoi) + tait_sound_speed(eos, rhoj)),
-                                           mu, inv_rho_mean)
-                             : 0.0;
-    if constexpr (SH) shifting_pair(i, j, fi, fj, rhoi, rhoj, dx, dz, r2, W, F);
-    const double fpair = -m * (P.pr[i] + P.pr[j] + pi_ij) * F;
-    if (fi) { P.ax[i] += fpair * dx; P.az[i] += fpair * dz; }
-    if (fj) { P.ax[j] -= fpair * dx; P.az[j] -= fpair * dz; }
+    a.drho += dcont;
+    drho[j] += dcont;
+    // approaching pairs only (mu < 0), taken without a branch: its sign is a coin toss in moving water
+    const double pi_ij = monaghan_pi(fi && fj ? alpha : alpha_wall, 0.5 * (a.c + c[j]),
+                                     branchless_min(mu, 0.0), inv_rho_mean);
+    if constexpr (SH) shifting_pair(a, j, fj, rhoj, dx, dz, r2, W, F);
+    const double fpair = -m * (a.pr + pr[j] + pi_ij) * F;
+    if (fi) { a.ax += fpair * dx; a.az += fpair * dz; }
+    if (fj) { ax[j] -= fpair * dx; az[j] -= fpair * dz; }
     if (fi && fj) {
       const double mw = m * inv_rho_mean * W;
-      P.xu[i] += xsph_pair(mw, -duij, 1.0);
-      P.xw[i] += xsph_pair(mw, -dwij, 1.0);
-      P.xu[j] += xsph_pair(mw, duij, 1.0);
-      P.xw[j] += xsph_pair(mw, dwij, 1.0);
+      a.xu += xsph_pair(mw, -duij, 1.0);
+      a.xw += xsph_pair(mw, -dwij, 1.0);
+      xu[j] += xsph_pair(mw, duij, 1.0);
+      xw[j] += xsph_pair(mw, dwij, 1.0);
       if constexpr (DD != DiffusionKind::none) {
-        double drho_ji = rhoj - rhoi;
+        double drho_ji = rhoj - a.rho;
         if constexpr (DD == DiffusionKind::fourtakas_2019)
-          drho_ji -= fourtakas_hydrostatic_drho(eos.rho0, prm.gravity, B, eos.gamma, P.z[i] - P.z[j]);
+          drho_ji -= fourtakas_hydrostatic_drho(eos.rho0, gravity, B, eos.gamma, a.z - z[j]);
         // the term is antisymmetric in the density difference; the volume is the other particle's
-        P.drho[i] += molteni_colagrossi_pair(delta_h_c0, drho_ji, F, r2, h2, m / rhoj);
-        P.drho[j] += molteni_colagrossi_pair(delta_h_c0, -drho_ji, F, r2, h2, m / rhoi);
+        a.drho += molteni_colagrossi_pair(delta_h_c0, drho_ji, F, r2, h2, m / rhoj);
+        drho[j] += molteni_colagrossi_pair(delta_h_c0, -drho_ji, F, r2, h2, m / a.rho);
       }
     }
   }
@@ -127,12 +173,13 @@ void rates_impl(Particles& P, const NeighbourGrid& g, const RateParams& prm) {
     const double p = tait_pressure(eos, P.rho[i]);
     P.p[i] = p;
     P.pr[i] = p / (P.rho[i] * P.rho[i]);
+    P.c[i] = tait_sound_speed(eos, P.rho[i]);
     P.ax[i] = P.az[i] = P.drho[i] = P.xu[i] = P.xw[i] = 0.0;
     P.max_mu[i] = 0.0f;
     if constexpr (SH) prm.shift.grad_x[i] = prm.shift.grad_z[i] = prm.shift.div[i] = 0.0f;
   }
   PairLoop<K, BM, DD, SH> loop(P, prm);
-  sweep_pairs(P, g, loop.support2, loop);
+  sweep_pairs(P, g, K::support * K::support * prm.h * prm.h, loop);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] == Kind::fluid) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "sphflume/branchless.hpp"
+
 namespace sphflume {
 
 // Cubic spline, Monaghan & Lattanzio (1985), 2D normalisation 15/(7 pi h^2):
@@ -26,13 +28,15 @@ struct CubicSpline {
     if (q < 2.0) { const double t = 2.0 - q; return -a * 0.5 * t * t / q; }
     return 0.0;
   }
-  // W and dW/dr / r together for the pair loop, from q = r/h and 1/q (one division shared by the caller).
-  static void W_and_F(double q, double inv_q, double h, double& W, double& F) {
-    const double a = norm(h), b = a / (h * h);
-    if (q < 1.0) { W = a * (2.0 / 3.0 - q * q + 0.5 * q * q * q); F = b * (-2.0 + 1.5 * q); return; }
-    const double t = q < 2.0 ? 2.0 - q : 0.0;
-    W = a * t * t * t / 6.0;
-    F = -b * 0.5 * t * t * inv_q;
+  // W and dW/dr / r together for the pair loop, from q = r/h, 1/q, a = norm(h) and b = norm(h)/h^2 (both
+  // hoisted by the caller). Written as W = a/6 ((2-q)^3 - 4 (1-q)_+^3), without a branch on q < 1: in a
+  // disordered particle cloud that branch is a coin toss per pair, and its mispredictions cost more than the
+  // extra multiplications.
+  static void W_and_F(double q, double inv_q, double a, double b, double& W, double& F) {
+    const double t = branchless_max(2.0 - q, 0.0), s = branchless_max(1.0 - q, 0.0);
+    const double t2 = t * t, s2 = s * s;
+    W = a * (1.0 / 6.0) * (t2 * t - 4.0 * s2 * s);
+    F = 0.5 * b * (4.0 * s2 - t2) * inv_q;
   }
 };
 
@@ -54,10 +58,11 @@ struct WendlandC2 {
     const double t = 1.0 - 0.5 * q;
     return -5.0 * norm(h) * t * t * t / (h * h);
   }
-  static void W_and_F(double q, double /*inv_q*/, double h, double& W, double& F) {
-    const double t = q < 2.0 ? 1.0 - 0.5 * q : 0.0, t3 = t * t * t;
-    W = norm(h) * t3 * t * (2.0 * q + 1.0);
-    F = -5.0 * norm(h) * t3 / (h * h);
+  // As CubicSpline::W_and_F (a = norm(h), b = norm(h)/h^2).
+  static void W_and_F(double q, double /*inv_q*/, double a, double b, double& W, double& F) {
+    const double t = branchless_max(1.0 - 0.5 * q, 0.0), t3 = t * t * t;
+    W = a * t3 * t * (2.0 * q + 1.0);
+    F = -5.0 * b * t3;
   }
 };
 

@@ -31,41 +31,53 @@ inline std::vector<int> column_blocks(const NeighbourGrid& g, int threads) {
   return edges;
 }
 
-// Calls v.pair(i, j, dx, dz, r2) with r_ij = r_i - r_j for every pair closer than sqrt(support2).
+// For each particle i and the run of its later neighbours j closer than sqrt(support2), with r_ij = r_i - r_j:
+//   auto a = v.open(i);  v.pair(a, i, j, dx, dz, r2) ...;  v.close(a, i);
+// The visitor keeps i's sums in `a` (registers) and writes j's directly; j never equals i within a run.
+// Each thread works on its own copy of the visitor: the copy's constants are locals the compiler can keep
+// in registers, since no array store can alias them.
 template <class Visitor>
-void sweep_pairs(const Particles& P, const NeighbourGrid& g, double support2, Visitor& v) {
-  auto range = [&](std::size_t i, std::uint32_t begin, std::uint32_t end) {
-    const double xi = P.x[i], zi = P.z[i];
-    for (std::uint32_t j = begin; j < end; ++j) {
-      const double dx = xi - P.x[j], dz = zi - P.z[j];
-      const double r2 = dx * dx + dz * dz;
-      if (r2 < support2 && r2 > 0.0) v.pair(i, j, dx, dz, r2);
-    }
-  };
-  auto column = [&](int cx) {
-    const int ncz = g.ncz;
-    for (int cz = 0; cz < ncz; ++cz) {
-      const std::size_t c = static_cast<std::size_t>(cx) * ncz + cz;
-      const std::uint32_t own_end = g.cell_start[c + (cz + 1 < ncz ? 2 : 1)];  // this cell and the one above
-      std::uint32_t right_begin = 0, right_end = 0;
-      if (cx + 1 < g.ncx) {
-        const std::size_t r0 = static_cast<std::size_t>(cx + 1) * ncz + (cz > 0 ? cz - 1 : 0);
-        const std::size_t r1 = static_cast<std::size_t>(cx + 1) * ncz + (cz + 1 < ncz ? cz + 1 : ncz - 1);
-        right_begin = g.cell_start[r0];
-        right_end = g.cell_start[r1 + 1];
-      }
-      for (std::uint32_t i = g.cell_start[c]; i < g.cell_start[c + 1]; ++i) {
-        range(i, i + 1, own_end);
-        range(i, right_begin, right_end);
-      }
-    }
-  };
+void sweep_pairs(const Particles& P, const NeighbourGrid& g, double support2, const Visitor& prototype) {
+  const double* const px = P.x.data();
+  const double* const pz = P.z.data();
   const std::vector<int> edges = column_blocks(g, omp_get_max_threads());
   const int nblocks = static_cast<int>(edges.size()) - 1;
-  for (int colour = 0; colour < 2; ++colour) {
-#pragma omp parallel for schedule(dynamic, 1)
-    for (int b = colour; b < nblocks; b += 2)
-      for (int cx = edges[b]; cx < edges[b + 1]; ++cx) column(cx);
+#pragma omp parallel
+  {
+    Visitor v = prototype;
+    auto column = [&](int cx) {
+      const int ncz = g.ncz;
+      for (int cz = 0; cz < ncz; ++cz) {
+        const std::size_t c = static_cast<std::size_t>(cx) * ncz + cz;
+        const std::uint32_t own_end = g.cell_start[c + (cz + 1 < ncz ? 2 : 1)];  // this cell and the one above
+        std::uint32_t right_begin = 0, right_end = 0;
+        if (cx + 1 < g.ncx) {
+          const std::size_t r0 = static_cast<std::size_t>(cx + 1) * ncz + (cz > 0 ? cz - 1 : 0);
+          const std::size_t r1 = static_cast<std::size_t>(cx + 1) * ncz + (cz + 1 < ncz ? cz + 1 : ncz - 1);
+          right_begin = g.cell_start[r0];
+          right_end = g.cell_start[r1 + 1];
+        }
+        for (std::uint32_t i = g.cell_start[c]; i < g.cell_start[c + 1]; ++i) {
+          const double xi = px[i], zi = pz[i];
+          auto a = v.open(i);
+          auto run = [&](std::uint32_t begin, std::uint32_t end) {
+            for (std::uint32_t j = begin; j < end; ++j) {
+              const double dx = xi - px[j], dz = zi - pz[j];
+              const double r2 = dx * dx + dz * dz;
+              if (r2 < support2 && r2 > 0.0) v.pair(a, i, j, dx, dz, r2);
+            }
+          };
+          run(i + 1, own_end);
+          run(right_begin, right_end);
+          v.close(a, i);
+        }
+      }
+    };
+    for (int colour = 0; colour < 2; ++colour) {
+#pragma omp for schedule(dynamic, 1)
+      for (int b = colour; b < nblocks; b += 2)
+        for (int cx = edges[b]; cx < edges[b + 1]; ++cx) column(cx);
+    }
   }
 }
 

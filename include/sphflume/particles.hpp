@@ -17,6 +17,7 @@ struct Particles {
   std::vector<double> ax, az, drho, xu, xw;  // xu, xw: XSPH-corrected advection velocity
   std::vector<double> p;                      // pressure of the last evaluation (EOS of rho)
   std::vector<double> pr;                     // p / rho^2 of the last evaluation (pair-loop operand)
+  std::vector<double> c;                      // sound speed of the last evaluation (pair-loop operand)
   std::vector<float> max_mu;                  // max_j |mu_ij| for the viscous time-step limit
   std::vector<Kind> kind;
   std::vector<std::int32_t> id;
@@ -35,12 +36,12 @@ struct Particles {
   // Size the work arrays after the last add().
   void finalise() {
     const std::size_t n = size();
-    for (auto* v : {&x0, &z0, &u0, &w0, &rho0, &ax, &az, &drho, &xu, &xw, &p, &pr}) v->assign(n, 0.0);
+    for (auto* v : {&x0, &z0, &u0, &w0, &rho0, &ax, &az, &drho, &xu, &xw, &p, &pr, &c}) v->assign(n, 0.0);
     max_mu.assign(n, 0.0f);
   }
   // Bytes held per particle (the memory figure of `check` and the benchmark).
   double bytes_per_particle() const {
-    return static_cast<double>(17 * sizeof(double) + sizeof(float) + sizeof(Kind) + sizeof(std::int32_t));
+    return static_cast<double>(18 * sizeof(double) + sizeof(float) + sizeof(Kind) + sizeof(std::int32_t));
   }
 };
 

@@ -84,6 +84,18 @@ TYPED_TEST(KernelTest, GradientIsAntisymmetric) {
   EXPECT_LT(F, 0.0);  // W decreases outwards, so grad_i W_ij points from i to j
 }
 
+// The pair loop's branch-free form against the plain W and dW/dr / r, on both sides of q = 1 and at the edge.
+TYPED_TEST(KernelTest, PairLoopFormMatchesWAndDerivative) {
+  using K = TypeParam;
+  const double h = 0.03, a = K::norm(h), b = K::norm(h) / (h * h);
+  for (double q : {0.01, 0.3, 0.999, 1.0, 1.001, 1.5, 1.999, 2.0, 2.3}) {
+    double W, F;
+    K::W_and_F(q, 1.0 / q, a, b, W, F);
+    EXPECT_NEAR(W, K::W(q * h, h), 1e-12 * a) << "q = " << q;
+    EXPECT_NEAR(F, K::dWdr_over_r(q * h, h), 1e-10 * b) << "q = " << q;
+  }
+}
+
 TEST(CubicSpline, LatticeSumWithinOnePercentAtPaperAndDefaultResolutions) {
   for (double hdx : {1.0, 1.3, 1.3864, 1.5}) {
     double sW, gx, gz;
