@@ -60,11 +60,25 @@ void sweep_pairs(const Particles& P, const NeighbourGrid& g, double support2, co
         for (std::uint32_t i = g.cell_start[c]; i < g.cell_start[c + 1]; ++i) {
           const double xi = px[i], zi = pz[i];
           auto a = v.open(i);
+          // The candidates within the support are listed first, without a branch: in a disordered cloud
+          // "inside or not" is a coin toss for a third of the candidates.
           auto run = [&](std::uint32_t begin, std::uint32_t end) {
-            for (std::uint32_t j = begin; j < end; ++j) {
-              const double dx = xi - px[j], dz = zi - pz[j];
-              const double r2 = dx * dx + dz * dz;
-              if (r2 < support2 && r2 > 0.0) v.pair(a, i, j, dx, dz, r2);
+            constexpr std::uint32_t kChunk = 64;
+            std::uint32_t inside[kChunk];
+            for (std::uint32_t c0 = begin; c0 < end; c0 += kChunk) {
+              const std::uint32_t c1 = std::min(end, c0 + kChunk);
+              std::uint32_t n = 0;
+              for (std::uint32_t j = c0; j < c1; ++j) {
+                const double dx = xi - px[j], dz = zi - pz[j];
+                const double r2 = dx * dx + dz * dz;
+                inside[n] = j;
+                n += static_cast<std::uint32_t>(r2 < support2) & static_cast<std::uint32_t>(r2 > 0.0);
+              }
+              for (std::uint32_t k = 0; k < n; ++k) {
+                const std::uint32_t j = inside[k];
+                const double dx = xi - px[j], dz = zi - pz[j];
+                v.pair(a, i, j, dx, dz, dx * dx + dz * dz);
+              }
             }
           };
           run(i + 1, own_end);
