@@ -12,7 +12,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SPHFLUME_BUILD_CORE "Build the SPH core and the app (OFF builds only wavegen, for library work)" ON)
 option(SPHFLUME_BUILD_WAVEGEN "Build the wave-generation library" ON)
 option(SPHFLUME_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(SPHFLUME_NATIVE "Tune for this CPU (-march=native)" OFF)
+# On by default: the README builds where it runs, and the pair loop gains about 17% (FMA, wider registers;
+# docs/validation/performance.md). OFF for a binary that must run on other x86-64 CPUs.
+option(SPHFLUME_NATIVE "Tune for this CPU (-march=native)" ON)
 set(SPHFLUME_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
     "Reference data (../shared/data); tests that need it are skipped where it is absent")
 

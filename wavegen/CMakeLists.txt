@@ -26,3 +26,8 @@ target_link_libraries(wavegen
   PRIVATE SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
           SUNDIALS::sunnonlinsolfixedpoint_shared PkgConfig::FFTW3 Eigen3::Eigen)
 set_target_properties(wavegen PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if(SPHFLUME_NATIVE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 warns falsely from inside its own AVX-512 headers when Eigen's least squares are vectorised for
+  # them (the _mm512_undefined_* operands)
+  set_source_files_properties(src/harmonic_analysis.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
