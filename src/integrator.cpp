@@ -99,6 +99,16 @@ void Integrator::restore_step_start() {
   t_ = t_start_;
 }
 
+void Integrator::remove_particles(const std::vector<std::size_t>& indices) {
+  if (indices.empty()) return;
+  std::vector<char> drop(P_.size(), 0);
+  for (std::size_t i : indices) drop[i] = 1;
+  for (auto* v : {&normal_x_, &normal_z_, &rest_x_, &rest_z_}) erase_flagged(*v, drop);
+  P_.erase(drop);
+  prm_.normal_x = normal_x_.empty() ? nullptr : normal_x_.data();
+  prm_.normal_z = normal_z_.empty() ? nullptr : normal_z_.data();
+}
+
 bool Integrator::sort() {
   std::vector<std::vector<double>*> extra;
   if (!normal_x_.empty()) { extra.push_back(&normal_x_); extra.push_back(&normal_z_); }

@@ -1,5 +1,6 @@
 #include "sphflume/particle_writer.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <numeric>
@@ -40,8 +41,11 @@ void write_dataset(hid_t group, const char* name, hid_t type, const std::vector<
 
 void ParticleWriter::write(const Particles& p, const TaitEos& eos, double t) {
   const std::size_t n = p.size();
-  std::vector<std::size_t> at(n);  // at[id] = storage index
-  for (std::size_t i = 0; i < n; ++i) at[static_cast<std::size_t>(p.id[i])] = i;
+  // Snapshots list the particles by id (the storage order changes with every cell sort); ids have gaps once
+  // stability.leaked = "remove" has taken particles out.
+  std::vector<std::size_t> at(n);  // at[k] = storage index of the k-th smallest id
+  std::iota(at.begin(), at.end(), std::size_t{0});
+  std::sort(at.begin(), at.end(), [&p](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
   auto gather = [&](const std::vector<double>& v) {
     std::vector<double> out(n);
     for (std::size_t k = 0; k < n; ++k) out[k] = v[at[k]];

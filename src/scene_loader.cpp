@@ -454,6 +454,8 @@ void read_time(Reader& r, const toml::table& root, Scene& s) {
   s.output.particles = r.boolean(o, "output", "particles", true);
   const toml::table& st = r.table(root, "", "stability");
   s.stability.density_band = r.number(st, "stability", "density_band", open_closed(0.0, 1.0), 0.3);
+  s.stability.leaked = r.choice<LeakAction>(st, "stability", "leaked",
+                                            {{"stop", LeakAction::stop}, {"remove", LeakAction::remove}}, LeakAction::stop);
 }
 
 // The node at a dotted key path below root; when the key is absent (a default was used), the deepest table

@@ -138,6 +138,7 @@ std::string scene_report(const Scene& s, const Flume& f) {
   o << "modules          kernel, eos, artificial viscosity, xsph, " << (s.numerics.diffusion != DiffusionKind::none ? "density diffusion, " : "")
     << (s.numerics.shifting ? "particle shifting, " : "")
     << "boundary, integrator, stability watch"
+    << (s.stability.leaked == LeakAction::remove ? " (removes leaked particles)" : "")
     << (s.paddle ? ", paddle" : "") << (s.damping ? ", damping zone" : "") << (s.gauges.empty() ? "" : ", gauges") << "\n";
   return o.str();
 }

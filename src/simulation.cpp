@@ -30,6 +30,24 @@ std::string build_description() { return SPHFLUME_BUILD_TYPE; }
 
 namespace {
 
+// stability.leaked = "remove": fluid particles that have left the fluid region leave the run, each one
+// recorded (and announced on stderr).
+void take_out_leaked(const StabilityWatch& watch, Integrator& integ, RunResult& res, bool announce) {
+  const auto leaks = watch.leaked(integ.particles());
+  if (leaks.empty()) return;
+  const Particles& P = integ.particles();
+  std::vector<std::size_t> idx;
+  for (const auto& l : leaks) {
+    idx.push_back(l.index);
+    res.removed.push_back({P.id[l.index], integ.time(), P.x[l.index], P.z[l.index], l.where});
+    if (announce)
+      std::fprintf(stderr, "%sremoved fluid particle id %d %s at t = %.6f s, (x, z) = (%.5f, %.5f) m\n",
+                   isatty(STDERR_FILENO) ? "\n" : "", P.id[l.index], l.where, integ.time(), P.x[l.index],
+                   P.z[l.index]);
+  }
+  integ.remove_particles(idx);
+}
+
 void write_run_json(const std::string& dir, const Scene& s, const RunResult& r) {
   nlohmann::ordered_json j;
   j["scene"] = s.name;
@@ -48,6 +66,15 @@ void write_run_json(const std::string& dir, const Scene& s, const RunResult& r) 
   j["dt_max"] = r.dt_max;
   j["snapshots"] = r.snapshots;
   j["stability"] = r.stability;
+  j["particles_removed"] = r.removed.size();
+  if (!r.removed.empty()) {
+    nlohmann::ordered_json rm = nlohmann::ordered_json::array();
+    for (std::size_t k = 0; k < std::min<std::size_t>(r.removed.size(), 100); ++k) {
+      const auto& q = r.removed[k];
+      rm.push_back({{"id", q.id}, {"t", q.t}, {"x", q.x}, {"z", q.z}, {"where", q.where}});
+    }
+    j["removed"] = rm;  // the first 100
+  }
   if (!r.gauges.empty()) {
     nlohmann::ordered_json g = nlohmann::ordered_json::object();
     for (const auto& st : r.gauges)
@@ -149,6 +176,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt) {
       break;
     }
     if (integ.has_paddle()) watch.set_left_wall(std::min(0.0, integ.paddle_state().x));
+    if (scene.stability.leaked == LeakAction::remove) take_out_leaked(watch, integ, res, opt.progress);
     if (auto bad = watch.check(P, rep.dt, integ.steps(), integ.time())) {
       res.stability = bad->cause;
       integ.restore_step_start();  // the last good state goes to disk, never the broken one

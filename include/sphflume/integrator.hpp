@@ -34,6 +34,9 @@ class Integrator {
   const NeighbourGrid& grid() const { return grid_; }
   // Restore the state saved at the start of the last step (for the last good snapshot).
   void restore_step_start();
+  // Take fluid particles out (indices into the current arrays): they leave every array, the rest keep their
+  // order; the next step re-sorts.
+  void remove_particles(const std::vector<std::size_t>& indices);
   // A sponge layer applied to the fluid velocity after every step.
   void set_damping(const DampingZone& d) { damping_ = d; }
   bool has_paddle() const { return paddle_ != nullptr; }

@@ -6,6 +6,17 @@
 
 namespace sphflume {
 
+// Drop the entries flagged in `drop` (one flag per entry), keeping the others' order; an empty vector (an
+// array the scene does not use) stays empty.
+template <class T>
+void erase_flagged(std::vector<T>& v, const std::vector<char>& drop) {
+  if (v.empty()) return;
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!drop[i]) v[k++] = v[i];
+  v.resize(k);
+}
+
 enum class Kind : std::uint8_t { fluid = 0, boundary = 1, paddle = 2 };
 
 struct Particles {
@@ -38,6 +49,14 @@ struct Particles {
     const std::size_t n = size();
     for (auto* v : {&x0, &z0, &u0, &w0, &rho0, &ax, &az, &drho, &xu, &xw, &p, &pr, &c}) v->assign(n, 0.0);
     max_mu.assign(n, 0.0f);
+  }
+  // Drop the particles flagged in `drop` (one flag per particle) from every array, keeping the others' order.
+  void erase(const std::vector<char>& drop) {
+    for (auto* v : {&x, &z, &u, &w, &rho, &x0, &z0, &u0, &w0, &rho0, &ax, &az, &drho, &xu, &xw, &p, &pr, &c})
+      erase_flagged(*v, drop);
+    erase_flagged(max_mu, drop);
+    erase_flagged(kind, drop);
+    erase_flagged(id, drop);
   }
   // Bytes held per particle (the memory figure of `check` and the benchmark).
   double bytes_per_particle() const {

@@ -71,8 +71,14 @@ struct Output {
   bool particles = true;
 };
 
+// What the watch does with a fluid particle that has left the fluid region (outside the tank or inside the
+// bed): stop the run (the default), or take the particle out and go on, as DualSPHysics does with its
+// "excluded" particles; each one taken out is reported in run.json.
+enum class LeakAction { stop, remove };
+
 struct Stability {
   double density_band = 0.3;  // allowed rho in [rho0 (1 - band), rho0 (1 + band)]
+  LeakAction leaked = LeakAction::stop;
 };
 
 // A free-surface gauge, [[gauge]], with optional velocity probes above it.

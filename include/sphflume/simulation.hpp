@@ -25,6 +25,13 @@ struct RunOptions {
   std::function<std::unique_ptr<BoundaryMotion>(const Scene&)> make_paddle;
 };
 
+// A fluid particle that `stability.leaked = "remove"` took out of the run.
+struct RemovedParticle {
+  int id = 0;
+  double t = 0.0, x = 0.0, z = 0.0;
+  std::string where;  // "outside the tank" or "inside the bed"
+};
+
 struct RunResult {
   std::string stability = "ok";   // "ok", "stopped by user", or the instability's cause
   long steps = 0;
@@ -36,6 +43,7 @@ struct RunResult {
   int threads = 1;
   int snapshots = 0;
   std::vector<GaugeStatistics> gauges;  // over the scene's analysis window
+  std::vector<RemovedParticle> removed;  // in the order they were taken out
 };
 
 RunResult run_scene(const Scene& scene, const RunOptions& opt);

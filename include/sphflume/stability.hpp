@@ -3,6 +3,7 @@
 // outside the tank or inside the bed, or a time step under the floor, stops the run with a one-line cause.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "sphflume/flume.hpp"
 #include "sphflume/particles.hpp"
@@ -14,14 +15,23 @@ struct Instability {
   std::string cause;  // one line: what, step, time, particle id and position
 };
 
+struct Leak {
+  std::size_t index;  // into the particle arrays
+  const char* where;  // "outside the tank" or "inside the bed"
+};
+
 class StabilityWatch {
  public:
   explicit StabilityWatch(const Scene& s);
   std::optional<Instability> check(const Particles& p, double dt, long step, double t) const;
+  // The fluid particles that have left the fluid region (outside the tank or inside the bed) but are finite
+  // and within the density band: what `stability.leaked = "remove"` takes out before check().
+  std::vector<Leak> leaked(const Particles& p) const;
   // The offshore end of the tank: x = 0, or the moving paddle's face.
   void set_left_wall(double x) { left_ = x; }
 
  private:
+  int fault_of(const Particles& p, std::size_t i) const;  // 0: none, else the first fault (stability.cpp)
   const Scene& scene_;
   BedTable bed_;
   double rho_lo_, rho_hi_;

@@ -245,6 +245,9 @@ int main(int argc, char** argv) {
                   r.fluid, r.boundary, r.threads, r.stability.c_str(),
                   std::filesystem::absolute(out_dir).string().c_str(),
                   ls.scene.gauges.empty() ? "" : ", gauges.csv, stats.csv");
+      if (!r.removed.empty())
+        std::printf("removed: %zu fluid particles (stability.leaked = \"remove\"), the first id %d %s at t = %.4f s\n",
+                    r.removed.size(), r.removed.front().id, r.removed.front().where.c_str(), r.removed.front().t);
       for (const auto& g : r.gauges)
         std::printf("gauge %-10s x = %7.3f m: H = %.4f m, T = %.3f s, mean %+.4f m, std %.4f m, skewness %+.3f (%d waves)\n",
                     g.name.c_str(), g.x, g.wave_height, g.wave_period, g.mean, g.std, g.skewness, g.waves);

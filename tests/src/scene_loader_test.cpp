@@ -101,6 +101,15 @@ TEST(SceneLoader, BadChoiceListsAllowedValues) {
   EXPECT_NE(e.find("\"dynamic\", \"repulsive\""), std::string::npos) << e;
 }
 
+TEST(SceneLoader, LeakedParticlesStopTheRunUnlessTheSceneSaysRemove) {
+  EXPECT_EQ(load_scene_text(kMinimal, "scene.toml").scene.stability.leaked, LeakAction::stop);
+  const auto ls = load_scene_text(std::string(kMinimal) + "[stability]\nleaked = \"remove\"\n", "scene.toml");
+  EXPECT_EQ(ls.scene.stability.leaked, LeakAction::remove);
+  const std::string e = error_of(std::string(kMinimal) + "[stability]\nleaked = \"ignore\"\n");
+  EXPECT_NE(e.find("scene.toml:12:10"), std::string::npos) << e;
+  EXPECT_NE(e.find("\"stop\", \"remove\""), std::string::npos) << e;
+}
+
 TEST(SceneLoader, ConflictingKeys) {
   const std::string e = error_of(std::string(kMinimal) + "[sph]\nh = 0.03\nh_over_dx = 1.5\n");
   EXPECT_NE(e.find("conflicts with sph.h"), std::string::npos) << e;
