@@ -107,10 +107,14 @@ void Integrator::remove_particles(const std::vector<std::size_t>& indices) {
   P_.erase(drop);
   prm_.normal_x = normal_x_.empty() ? nullptr : normal_x_.data();
   prm_.normal_z = normal_z_.empty() ? nullptr : normal_z_.data();
+  // The grid must index the shorter arrays at once (gauges and probes read it before the next step), and
+  // the step-start copies must follow the permutation (restore_step_start may come before that step).
+  sort(true);
 }
 
-bool Integrator::sort() {
+bool Integrator::sort(bool with_step_start) {
   std::vector<std::vector<double>*> extra;
+  if (with_step_start) extra = {&P_.x0, &P_.z0, &P_.u0, &P_.w0, &P_.rho0};
   if (!normal_x_.empty()) { extra.push_back(&normal_x_); extra.push_back(&normal_z_); }
   if (!rest_x_.empty()) { extra.push_back(&rest_x_); extra.push_back(&rest_z_); }
   return grid_.sort(P_, extra);

@@ -50,7 +50,8 @@ class Integrator {
  private:
   void evaluate(bool with_shift_sums = false);
   void advance_from_step_start(double tau);
-  bool sort();  // cell-sort the particles and their per-particle wall data
+  // Cell-sort the particles and their per-particle wall data (and the step-start copies when asked).
+  bool sort(bool with_step_start = false);
   void move_boundaries(double t);
   void clamp_boundary_density();
 
