@@ -74,13 +74,13 @@ double Integrator::time_step_limit() const {
   if (scene_.time.fixed_dt) return *scene_.time.fixed_dt;
   const double h = scene_.numerics.h;
   double dtf = std::numeric_limits<double>::infinity(), dtcv = dtf;
-  const TaitEos eos = prm_.eos;
+  // the sound speeds of the last evaluation (P_.c), as the accelerations and max_mu
 #pragma omp parallel for reduction(min : dtf, dtcv) schedule(static)
   for (std::size_t i = 0; i < P_.size(); ++i) {
     if (P_.kind[i] == Kind::fluid)
       dtf = std::min(dtf, dt_force(h, std::hypot(P_.ax[i], P_.az[i])));
     if (P_.kind[i] == Kind::fluid || scene_.numerics.boundary == BoundaryModelKind::dynamic)
-      dtcv = std::min(dtcv, dt_courant_viscous(h, tait_sound_speed(eos, P_.rho[i]), P_.max_mu[i]));
+      dtcv = std::min(dtcv, dt_courant_viscous(h, P_.c[i], P_.max_mu[i]));
   }
   return monaghan_kos_dt(scene_.time.cfl, dtf, dtcv);
 }

@@ -62,14 +62,13 @@ struct PairLoop {
     }
   }
 
-  // The force on fluid particle f (velocity uf, wf, height zf, density rhof) from wall particle b of the
-  // repulsive model (Monaghan & Kos 1999), r = r_f - r_b.
-  void repulsive_force(double uf, double wf, double zf, double rhof, std::size_t b, double dx, double dz, double r2,
-                       double& fx, double& fz) const {
+  // The force on fluid particle f (velocity uf, wf, height zf, density rhof, sound speed cf) from wall
+  // particle b of the repulsive model (Monaghan & Kos 1999), r = r_f - r_b.
+  void repulsive_force(double uf, double wf, double zf, double rhof, double cf, std::size_t b, double dx, double dz,
+                       double r2, double& fx, double& fz) const {
     const double nx = normal_x[b], nz = normal_z[b];
     const double psi = dx * nx + dz * nz;  // distance from the wall line
     const double tang = dx * nz - dz * nx;  // position along the wall
-    const double cf = tait_sound_speed(eos, rhof);
     const double Rv = monaghan_kos_R(std::abs(psi), h, cf);
     const double Pv = monaghan_kos_P(tang, wall_spacing);
     fx = fz = 0.0;
@@ -109,12 +108,12 @@ struct PairLoop {
     if constexpr (BM == BoundaryModelKind::repulsive) {
       double fx, fz;
       if (!fj) {
-        repulsive_force(a.u, a.w, a.z, a.rho, j, dx, dz, r2, fx, fz);
+        repulsive_force(a.u, a.w, a.z, a.rho, a.c, j, dx, dz, r2, fx, fz);
         a.ax += fx; a.az += fz;
         return;
       }
       if (!fi) {
-        repulsive_force(u[j], w[j], z[j], rho[j], i, -dx, -dz, r2, fx, fz);
+        repulsive_force(u[j], w[j], z[j], rho[j], c[j], i, -dx, -dz, r2, fx, fz);
         ax[j] += fx; az[j] += fz;
         return;
       }
