@@ -31,6 +31,33 @@ inline std::vector<int> column_blocks(const NeighbourGrid& g, int threads) {
   return edges;
 }
 
+// Visits i's neighbours among the particles [begin, end) with r_ij = r_i - r_j closer than sqrt(support2).
+// The candidates inside the support are listed first, without a branch: in a disordered cloud "inside or
+// not" is a coin toss for a third of the candidates. Inlined by force: the accumulator `a` must stay in
+// registers across the runs of one particle (a call would put it in memory: 10-15% slower, measured).
+template <class Visitor, class Acc>
+[[gnu::always_inline]] inline void visit_run(Visitor& v, Acc& a, std::uint32_t i, const double* px, const double* pz, std::uint32_t begin,
+               std::uint32_t end, double support2) {
+  constexpr std::uint32_t kChunk = 64;
+  std::uint32_t inside[kChunk];
+  const double xi = px[i], zi = pz[i];
+  for (std::uint32_t c0 = begin; c0 < end; c0 += kChunk) {
+    const std::uint32_t c1 = std::min(end, c0 + kChunk);
+    std::uint32_t n = 0;
+    for (std::uint32_t j = c0; j < c1; ++j) {
+      const double dx = xi - px[j], dz = zi - pz[j];
+      const double r2 = dx * dx + dz * dz;
+      inside[n] = j;
+      n += static_cast<std::uint32_t>(r2 < support2) & static_cast<std::uint32_t>(r2 > 0.0);
+    }
+    for (std::uint32_t k = 0; k < n; ++k) {
+      const std::uint32_t j = inside[k];
+      const double dx = xi - px[j], dz = zi - pz[j];
+      v.pair(a, i, j, dx, dz, dx * dx + dz * dz);
+    }
+  }
+}
+
 // For each particle i and the run of its later neighbours j closer than sqrt(support2), with r_ij = r_i - r_j:
 //   auto a = v.open(i);  v.pair(a, i, j, dx, dz, r2) ...;  v.close(a, i);
 // The visitor keeps i's sums in `a` (registers) and writes j's directly; j never equals i within a run.
@@ -42,55 +69,31 @@ void sweep_pairs(const Particles& P, const NeighbourGrid& g, double support2, co
   const double* const pz = P.z.data();
   const std::vector<int> edges = column_blocks(g, omp_get_max_threads());
   const int nblocks = static_cast<int>(edges.size()) - 1;
+  const int ncz = g.ncz;
 #pragma omp parallel
   {
     Visitor v = prototype;
-    auto column = [&](int cx) {
-      const int ncz = g.ncz;
-      for (int cz = 0; cz < ncz; ++cz) {
-        const std::size_t c = static_cast<std::size_t>(cx) * ncz + cz;
-        const std::uint32_t own_end = g.cell_start[c + (cz + 1 < ncz ? 2 : 1)];  // this cell and the one above
-        std::uint32_t right_begin = 0, right_end = 0;
-        if (cx + 1 < g.ncx) {
-          const std::size_t r0 = static_cast<std::size_t>(cx + 1) * ncz + (cz > 0 ? cz - 1 : 0);
-          const std::size_t r1 = static_cast<std::size_t>(cx + 1) * ncz + (cz + 1 < ncz ? cz + 1 : ncz - 1);
-          right_begin = g.cell_start[r0];
-          right_end = g.cell_start[r1 + 1];
-        }
-        for (std::uint32_t i = g.cell_start[c]; i < g.cell_start[c + 1]; ++i) {
-          const double xi = px[i], zi = pz[i];
-          auto a = v.open(i);
-          // The candidates within the support are listed first, without a branch: in a disordered cloud
-          // "inside or not" is a coin toss for a third of the candidates.
-          auto run = [&](std::uint32_t begin, std::uint32_t end) {
-            constexpr std::uint32_t kChunk = 64;
-            std::uint32_t inside[kChunk];
-            for (std::uint32_t c0 = begin; c0 < end; c0 += kChunk) {
-              const std::uint32_t c1 = std::min(end, c0 + kChunk);
-              std::uint32_t n = 0;
-              for (std::uint32_t j = c0; j < c1; ++j) {
-                const double dx = xi - px[j], dz = zi - pz[j];
-                const double r2 = dx * dx + dz * dz;
-                inside[n] = j;
-                n += static_cast<std::uint32_t>(r2 < support2) & static_cast<std::uint32_t>(r2 > 0.0);
-              }
-              for (std::uint32_t k = 0; k < n; ++k) {
-                const std::uint32_t j = inside[k];
-                const double dx = xi - px[j], dz = zi - pz[j];
-                v.pair(a, i, j, dx, dz, dx * dx + dz * dz);
-              }
-            }
-          };
-          run(i + 1, own_end);
-          run(right_begin, right_end);
-          v.close(a, i);
-        }
-      }
-    };
     for (int colour = 0; colour < 2; ++colour) {
 #pragma omp for schedule(dynamic, 1)
       for (int b = colour; b < nblocks; b += 2)
-        for (int cx = edges[b]; cx < edges[b + 1]; ++cx) column(cx);
+        for (int cx = edges[b]; cx < edges[b + 1]; ++cx)
+          for (int cz = 0; cz < ncz; ++cz) {
+            const std::size_t c = static_cast<std::size_t>(cx) * ncz + cz;
+            const std::uint32_t own_end = g.cell_start[c + (cz + 1 < ncz ? 2 : 1)];  // this cell and the one above
+            std::uint32_t right_begin = 0, right_end = 0;
+            if (cx + 1 < g.ncx) {
+              const std::size_t r0 = static_cast<std::size_t>(cx + 1) * ncz + (cz > 0 ? cz - 1 : 0);
+              const std::size_t r1 = static_cast<std::size_t>(cx + 1) * ncz + (cz + 1 < ncz ? cz + 1 : ncz - 1);
+              right_begin = g.cell_start[r0];
+              right_end = g.cell_start[r1 + 1];
+            }
+            for (std::uint32_t i = g.cell_start[c]; i < g.cell_start[c + 1]; ++i) {
+              auto a = v.open(i);
+              visit_run(v, a, i, px, pz, i + 1, own_end, support2);
+              visit_run(v, a, i, px, pz, right_begin, right_end, support2);
+              v.close(a, i);
+            }
+          }
     }
   }
 }
