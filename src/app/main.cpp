@@ -157,6 +157,7 @@ int transfer_command(const std::string& scene_path, const std::vector<std::strin
     p.wall_seconds = cost.wall_seconds;
     p.particle_steps_per_second = cost.particle_steps_per_second;
     p.stability = cost.stability;
+    sphflume::app::write_row_csv(c, p, ro.out_dir + "/row.csv");
     points.push_back(p);
     sphflume::app::write_transfer_csv(cases, points, csv.string());  // each finished period is kept
     std::printf("T = %g s kd = %.3f order %d: H_sph = %.4g m, H_theory = %.4g m, ratio %.3f (at the paddle %.3f), "
@@ -227,6 +228,9 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   transfer->add_option("--periods-analysed", topt.analysis_periods, "analysis window in periods (default 6)")
       ->check(CLI::Range(2.0, 1000.0));
+  transfer->add_option("--row-length", topt.row_wavelengths,
+                       "length of the gauge row in wavelengths, a gauge every L/16 (default 0.5; 1.5 pins the decay down)")
+      ->check(CLI::Range(0.5, 8.0));
   transfer->add_flag("--second-harmonic", topt.second_harmonic,
                      "also run second-order generation and split bound and free second harmonics along a longer row");
   transfer->add_option("--out", out_dir, "output directory (default out/<scene name>_transfer)");

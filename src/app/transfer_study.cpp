@@ -69,8 +69,8 @@ TransferCase plan_transfer_case(const Scene& base, double period, int order, con
   c.ursell = c.height * c.wavelength * c.wavelength / (d * d * d);
 
   const double x0 = 2.0 * d;
-  double span = 0.5 * c.wavelength;
-  int n = 8;
+  double span = opt.row_wavelengths * c.wavelength;
+  int n = std::max(8, static_cast<int>(std::lround(16.0 * opt.row_wavelengths)));
   if (opt.second_harmonic) {
     span = std::max(span, 0.5 * wavegen::second_harmonic_beat_length(c.k, c.k2));
     n = 16;
@@ -146,6 +146,7 @@ TransferPoint analyse_transfer_run(const TransferCase& c, const CsvTable& gauges
     const auto fit = wavegen::fit_harmonics(tw, x, c.omega, 3);
     const double h = 2.0 * std::abs(fit.amplitude[0]);
     sum_h += h;
+    p.row_heights.push_back(h);
     a1.push_back(fit.amplitude[0]);
     a2.push_back(fit.amplitude[1]);
   }
@@ -156,6 +157,7 @@ TransferPoint analyse_transfer_run(const TransferCase& c, const CsvTable& gauges
   p.decay_per_m = waves.decay;
   p.h_at_paddle = 2.0 * std::abs(waves.incident);
   p.reflection = std::abs(waves.reflected) / std::abs(waves.incident);
+  p.reflection_phase = std::arg(waves.reflected / waves.incident);
   p.bound_theory = wavegen::stokes_second_harmonic_amplitude(p.h_sph / 2.0, c.k, c.depth);
   const double span = c.gauge_x.back() - c.gauge_x.front();
   if (span >= wavegen::min_split_span_in_beats * wavegen::second_harmonic_beat_length(c.k, c.k2)) {
@@ -177,6 +179,23 @@ void read_run_cost(const std::string& run_json, TransferPoint& p) {
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(run_json + ": " + e.what());
   }
+}
+
+void write_row_csv(const TransferCase& c, const TransferPoint& p, const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + path);
+  std::fprintf(f, "# sphflume transfer, T = %.6g s: H = twice the first-harmonic amplitude at each gauge; H_fit = the "
+                  "incident and reflected waves decaying at %.5g 1/m (H_paddle = %.6g m at x = 0)\n",
+               c.period, p.decay_per_m, p.h_at_paddle);
+  std::fprintf(f, "x,H,H_fit\n");
+  const double a_i = 0.5 * p.h_at_paddle, a_r = a_i * p.reflection;
+  for (std::size_t j = 0; j < c.gauge_x.size() && j < p.row_heights.size(); ++j) {
+    const double x = c.gauge_x[j];
+    const std::complex<double> fit = a_i * std::exp(std::complex<double>(-p.decay_per_m, -c.k) * x) +
+                                     std::polar(a_r, p.reflection_phase) * std::exp(std::complex<double>(p.decay_per_m, c.k) * x);
+    std::fprintf(f, "%.6g,%.6g,%.6g\n", x, p.row_heights[j], 2.0 * std::abs(fit));
+  }
+  std::fclose(f);
 }
 
 void write_transfer_csv(const std::vector<TransferCase>& cases, const std::vector<TransferPoint>& points,

@@ -17,6 +17,7 @@ struct TransferOptions {
   double max_steepness = 0.0;       // cap on H / L (small-steepness sweeps); 0 = none
   double per_height = 0.0;          // particles per wave height: dx = H / per_height, h / dx kept; 0 = the scene's dx
   double analysis_periods = 6.0;    // length of the analysis window, in periods
+  double row_wavelengths = 0.5;     // length of the gauge row, in wavelengths (gauges every L / 16)
   bool second_harmonic = false;     // also run second-order generation and split the second harmonic
 };
 
@@ -34,7 +35,8 @@ struct TransferCase {
 };
 
 // The row starts 2 d from the paddle (the first evanescent mode has decayed to under e^-pi there) and spans
-// half a wavelength in 8 gauges (one period of a partial reflection's envelope), or, for the second-harmonic
+// row_wavelengths wavelengths with a gauge every L / 16 (half a wavelength, the default, is one period of a
+// partial reflection's envelope; a longer row pins the decay along the tank down), or, for the second-harmonic
 // split, 16 gauges over at least half the beat length 2 pi / (k(2w) - 2k). The sponge (scene's strength, or
 // 10 1/s) covers the last 2 L; the ramp is 2 periods; the window opens once the ramp and the wave front have passed the row plus
 // 3 periods. The height is the scene's (or --steepness times L), at most max_steepness times L; with
@@ -47,12 +49,14 @@ std::vector<double> periods_for_kd(const Scene& base, double kd_from, double kd_
 
 struct TransferPoint {
   double h_sph = 0;          // mean over the row of twice the first-harmonic amplitude [m]
+  std::vector<double> row_heights;  // twice the first-harmonic amplitude at each gauge of the row [m]
   double ratio = 0;          // h_sph / height
   // The row's first harmonic split into the incident wave and its reflection, both decaying at one rate
   // (wavegen::split_incident_reflected): the incident wave's height at x = 0 is what the paddle generated.
   double h_at_paddle = 0;    // twice the incident amplitude at x = 0 [m]
   double decay_per_m = 0;    // spatial amplitude decay rate of the waves along the row [1/m]
   double reflection = 0;     // |reflected| / |incident|
+  double reflection_phase = 0;  // arg(reflected / incident) [rad]
   double bound_sph = 0, free_sph = 0;  // second-harmonic split (amplitudes) [m]; 0 without the split
   double bound_theory = 0;   // Stokes second-order amplitude of the measured first harmonic [m]
   double wall_seconds = 0, particle_steps_per_second = 0;
@@ -65,6 +69,9 @@ TransferPoint analyse_transfer_run(const TransferCase& c, const CsvTable& gauges
 // The cost and stability of a finished run from its run.json (for re-analysing runs already made).
 // Throws std::runtime_error naming the file when it is missing or lacks the keys.
 void read_run_cost(const std::string& run_json, TransferPoint& p);
+
+// row.csv of one run: x, H and the split's incident-plus-reflected fit at each gauge of the row.
+void write_row_csv(const TransferCase& c, const TransferPoint& p, const std::string& path);
 
 // transfer.csv: period,kd,S,H_sph,H_theory,ratio then the extras (order, H at the paddle, decay, cost).
 void write_transfer_csv(const std::vector<TransferCase>& cases, const std::vector<TransferPoint>& points,

@@ -71,6 +71,19 @@ TEST(PlanTransferCase, PlacesTheRowBeyondTheNearFieldAndTheSpongeBeyondTheRow) {
   EXPECT_FALSE(c.scene.output.particles);
 }
 
+TEST(PlanTransferCase, ALongerRowKeepsAGaugeEverySixteenthOfAWavelengthAndMovesTheSponge) {
+  TransferOptions opt;
+  opt.row_wavelengths = 1.5;
+  const TransferCase c = plan_transfer_case(flat_scene(), 1.5, 1, opt);
+  ASSERT_EQ(c.gauge_x.size(), 24u);
+  EXPECT_NEAR(c.gauge_x.front(), 1.0, 1e-12);
+  EXPECT_NEAR(c.gauge_x[1] - c.gauge_x[0], c.wavelength / 16.0, 1e-12);
+  EXPECT_NEAR(c.gauge_x.back() - c.gauge_x.front(), 23.0 * c.wavelength / 16.0, 1e-12);
+  EXPECT_GT(c.scene.damping->x_start, c.gauge_x.back());
+  const double cg = wavegen::group_speed(1.5, 0.5, 9.81);
+  EXPECT_GT(c.t0, c.scene.paddle->wave.ramp_duration + c.gauge_x.back() / cg);
+}
+
 TEST(PlanTransferCase, SteepnessSetsTheHeightAndTheSecondHarmonicRowSpansHalfABeat) {
   TransferOptions opt;
   opt.steepness = 0.01;
@@ -128,7 +141,8 @@ TEST(PeriodsForKd, InvertsTheDispersionRelation) {
 }
 
 // A gauge record of a decaying wave with a bound and a free second harmonic, as gauges.csv would hold it.
-CsvTable synthetic_record(const TransferCase& c, double h0, double decay, double bound, double free) {
+CsvTable synthetic_record(const TransferCase& c, double h0, double decay, double bound, double free,
+                          std::complex<double> reflection = 0.0) {
   CsvTable t;
   t.file = "gauges.csv";
   t.columns.push_back("t");
@@ -145,7 +159,8 @@ CsvTable synthetic_record(const TransferCase& c, double h0, double decay, double
     t.lines.push_back(i + 2);
     for (std::size_t j = 0; j < c.gauge_x.size(); ++j) {
       const double x = c.gauge_x[j];
-      const C e1 = 0.5 * h0 * std::exp(-decay * x) * std::exp(C(0, c.omega * tt - c.k * x));
+      const C e1 = 0.5 * h0 * (std::exp(-decay * x) * std::exp(C(0, c.omega * tt - c.k * x)) +
+                               reflection * std::exp(decay * x) * std::exp(C(0, c.omega * tt + c.k * x)));
       const C e2 = bound * std::exp(C(0, 2 * c.omega * tt - 2 * c.k * x)) + free * std::exp(C(0, 2 * c.omega * tt - k2 * x));
       t.values[j + 1].push_back(std::real(e1 + e2));
     }
@@ -167,6 +182,31 @@ TEST(AnalyseTransferRun, MeasuresHeightDecayAndTheTwoSecondHarmonics) {
   EXPECT_NEAR(p.bound_sph, 0.002, 1e-6);
   EXPECT_NEAR(p.free_sph, 0.0008, 1e-6);
   EXPECT_NEAR(p.ratio, p.h_sph / c.height, 1e-12);
+}
+
+// row.csv: each gauge's height and the incident-plus-reflected fit, which for a record made of exactly
+// those two waves must agree with it and with |A1(x)| at every gauge (the partial standing wave's envelope).
+TEST(AnalyseTransferRun, RowCsvHoldsEachGaugesHeightAndTheSplitsFit) {
+  TransferOptions opt;
+  opt.row_wavelengths = 1.0;
+  const TransferCase c = plan_transfer_case(flat_scene(), 1.5, 1, opt);
+  const double h0 = 0.04, decay = 0.03;
+  const std::complex<double> refl = std::polar(0.1, 0.7);
+  const TransferPoint p = analyse_transfer_run(c, synthetic_record(c, h0, decay, 0.0, 0.0, refl));
+  EXPECT_NEAR(p.reflection, 0.1, 1e-6);
+  const std::string path = ::testing::TempDir() + "/row.csv";
+  write_row_csv(c, p, path);
+  const CsvTable row = read_csv(path);
+  ASSERT_EQ(row.rows(), c.gauge_x.size());
+  for (std::size_t j = 0; j < c.gauge_x.size(); ++j) {
+    const double x = c.gauge_x[j];
+    // the wave as written in synthetic_record, at t = 0
+    const std::complex<double> a = 0.5 * h0 * (std::exp(std::complex<double>(-decay, -c.k) * x) +
+                                               refl * std::exp(std::complex<double>(decay, c.k) * x));
+    EXPECT_NEAR(row.values[row.column("x")][j], x, 1e-5);
+    EXPECT_NEAR(row.values[row.column("H")][j], 2.0 * std::abs(a), 1e-6) << j;
+    EXPECT_NEAR(row.values[row.column("H_fit")][j], 2.0 * std::abs(a), 1e-6) << j;
+  }
 }
 
 TEST(AnalyseTransferRun, ADryGaugeInTheWindowNamesItsColumnAndLine) {
