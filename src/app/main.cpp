@@ -229,7 +229,7 @@ int main(int argc, char** argv) {
   transfer->add_option("--periods-analysed", topt.analysis_periods, "analysis window in periods (default 6)")
       ->check(CLI::Range(2.0, 1000.0));
   transfer->add_option("--row-length", topt.row_wavelengths,
-                       "length of the gauge row in wavelengths, a gauge every L/16 (default 0.5; 1.5 pins the decay down)")
+                       "length of the gauge row in wavelengths, a gauge every L/16 (default 1.5: pins the decay down)")
       ->check(CLI::Range(0.5, 8.0));
   transfer->add_flag("--second-harmonic", topt.second_harmonic,
                      "also run second-order generation and split bound and free second harmonics along a longer row");

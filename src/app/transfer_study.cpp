@@ -72,7 +72,7 @@ TransferCase plan_transfer_case(const Scene& base, double period, int order, con
   double span = opt.row_wavelengths * c.wavelength;
   int n = std::max(8, static_cast<int>(std::lround(16.0 * opt.row_wavelengths)));
   if (opt.second_harmonic) {
-    span = std::max(span, 0.5 * wavegen::second_harmonic_beat_length(c.k, c.k2));
+    span = std::max(0.5 * c.wavelength, 0.5 * wavegen::second_harmonic_beat_length(c.k, c.k2));
     n = 16;
   }
   for (int j = 0; j < n; ++j) c.gauge_x.push_back(x0 + span * j / (opt.second_harmonic ? n - 1 : n));

@@ -17,7 +17,7 @@ struct TransferOptions {
   double max_steepness = 0.0;       // cap on H / L (small-steepness sweeps); 0 = none
   double per_height = 0.0;          // particles per wave height: dx = H / per_height, h / dx kept; 0 = the scene's dx
   double analysis_periods = 6.0;    // length of the analysis window, in periods
-  double row_wavelengths = 0.5;     // length of the gauge row, in wavelengths (gauges every L / 16)
+  double row_wavelengths = 1.5;     // length of the gauge row, in wavelengths (gauges every L / 16)
   bool second_harmonic = false;     // also run second-order generation and split the second harmonic
 };
 
@@ -35,9 +35,9 @@ struct TransferCase {
 };
 
 // The row starts 2 d from the paddle (the first evanescent mode has decayed to under e^-pi there) and spans
-// row_wavelengths wavelengths with a gauge every L / 16 (half a wavelength, the default, is one period of a
-// partial reflection's envelope; a longer row pins the decay along the tank down), or, for the second-harmonic
-// split, 16 gauges over at least half the beat length 2 pi / (k(2w) - 2k). The sponge (scene's strength, or
+// row_wavelengths wavelengths with a gauge every L / 16 (1.5 by default: long enough to pin the decay along
+// the tank down; half a wavelength is one period of a partial reflection's envelope), or, for the
+// second-harmonic split, 16 gauges over half a wavelength or half the beat length 2 pi / (k(2w) - 2k). The sponge (scene's strength, or
 // 10 1/s) covers the last 2 L; the ramp is 2 periods; the window opens once the ramp and the wave front have passed the row plus
 // 3 periods. The height is the scene's (or --steepness times L), at most max_steepness times L; with
 // per_height the particle spacing follows the height. Throws SceneError naming the key for a scene without

@@ -50,6 +50,7 @@ std::string plan_error(const Scene& s) {
 TEST(PlanTransferCase, PlacesTheRowBeyondTheNearFieldAndTheSpongeBeyondTheRow) {
   const Scene s = flat_scene();
   TransferOptions opt;
+  opt.row_wavelengths = 0.5;
   const TransferCase c = plan_transfer_case(s, 1.5, 1, opt);
   const double k = wavegen::wavenumber(2 * pi / 1.5, 0.5, s.fluid.gravity);
   EXPECT_NEAR(c.k, k, 1e-12);
@@ -71,9 +72,8 @@ TEST(PlanTransferCase, PlacesTheRowBeyondTheNearFieldAndTheSpongeBeyondTheRow) {
   EXPECT_FALSE(c.scene.output.particles);
 }
 
-TEST(PlanTransferCase, ALongerRowKeepsAGaugeEverySixteenthOfAWavelengthAndMovesTheSponge) {
+TEST(PlanTransferCase, TheDefaultRowSpansOneAndAHalfWavelengthsWithAGaugeEverySixteenth) {
   TransferOptions opt;
-  opt.row_wavelengths = 1.5;
   const TransferCase c = plan_transfer_case(flat_scene(), 1.5, 1, opt);
   ASSERT_EQ(c.gauge_x.size(), 24u);
   EXPECT_NEAR(c.gauge_x.front(), 1.0, 1e-12);
