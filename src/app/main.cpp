@@ -4,6 +4,7 @@
 // Exit codes: 0 ok, 1 unexpected failure, 2 bad input (scene, option, record file), 3 a run that went
 // unstable or a paddle that left its limits, 130 stopped by the user.
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <csignal>
 #include <cstdio>
@@ -130,6 +131,7 @@ int transfer_command(const std::string& scene_path, const std::vector<std::strin
   std::signal(SIGINT, on_sigint);
   std::vector<sphflume::app::TransferPoint> points;
   const auto csv = std::filesystem::path(out_dir) / "transfer.csv";
+  bool unstable = false;
   for (const auto& c : cases) {
     std::fprintf(stderr, "transfer: T = %g s, kd = %.3f, H = %.4g m, S = %.4g m, dx = %.4g m, order %d, gauges "
                  "%.3g..%.3g m, tank %.3g m, window [%.3g, %.3g] s\n", c.period, c.kd, c.height, c.stroke,
@@ -145,19 +147,33 @@ int transfer_command(const std::string& scene_path, const std::vector<std::strin
       sphflume::app::read_run_cost(ro.out_dir + "/run.json", cost);
     } else {
       const auto r = sphflume::run_scene(c.scene, ro);
-      if (r.stability != "ok") {
-        std::cerr << "error: T = " << c.period << " s: " << r.stability << " (outputs in " << ro.out_dir << ")\n";
-        return r.stability == "stopped by user" ? 130 : 3;
+      if (r.stability == "stopped by user") {
+        std::cerr << "stopped: T = " << c.period << " s (the periods done so far are in " << csv.string() << ")\n";
+        return 130;
       }
       cost.wall_seconds = r.wall_seconds;
       cost.particle_steps_per_second = r.particle_steps_per_second;
       cost.stability = r.stability;
     }
-    auto p = sphflume::app::analyse_transfer_run(c, sphflume::app::read_csv(ro.out_dir + "/gauges.csv"));
+    // An unstable period is analysed over what its record holds of the window (at least 3 periods, else
+    // no height), marked in transfer.csv's stability column, and the study goes on with the next period.
+    sphflume::app::TransferPoint p;
+    p.h_sph = p.ratio = p.h_at_paddle = p.decay_per_m = p.reflection = std::nan("");
+    if (cost.stability != "ok") {
+      unstable = true;
+      std::cerr << "error: T = " << c.period << " s: " << cost.stability << " (outputs in " << ro.out_dir
+                << "); going on with the other periods\n";
+    }
+    try {
+      p = sphflume::app::analyse_transfer_run(c, sphflume::app::read_csv(ro.out_dir + "/gauges.csv"));
+    } catch (const sphflume::app::CsvError& e) {
+      if (cost.stability == "ok") throw;
+      std::cerr << "error: T = " << c.period << " s: no height: " << e.what() << "\n";
+    }
     p.wall_seconds = cost.wall_seconds;
     p.particle_steps_per_second = cost.particle_steps_per_second;
     p.stability = cost.stability;
-    sphflume::app::write_row_csv(c, p, ro.out_dir + "/row.csv");
+    if (!p.row_heights.empty()) sphflume::app::write_row_csv(c, p, ro.out_dir + "/row.csv");
     points.push_back(p);
     sphflume::app::write_transfer_csv(cases, points, csv.string());  // each finished period is kept
     std::printf("T = %g s kd = %.3f order %d: H_sph = %.4g m, H_theory = %.4g m, ratio %.3f (at the paddle %.3f), "
@@ -176,7 +192,7 @@ int transfer_command(const std::string& scene_path, const std::vector<std::strin
   plot_transfer(csv);
   std::printf("outputs in %s (transfer.csv, transfer.png, one run directory per period)\n",
               std::filesystem::absolute(out_dir).string().c_str());
-  return 0;
+  return unstable ? 3 : 0;
 }
 }  // namespace
 

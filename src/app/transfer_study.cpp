@@ -127,6 +127,10 @@ TransferPoint analyse_transfer_run(const TransferCase& c, const CsvTable& gauges
   std::vector<std::size_t> rows;
   for (std::size_t i = 0; i < t.size(); ++i)
     if (t[i] >= c.t0 - 1e-9 && t[i] <= c.t1 + 1e-9) rows.push_back(i);
+  const double covered = rows.empty() ? 0.0 : t[rows.back()] - t[rows.front()];
+  if (covered < std::min(3.0 * c.period, c.t1 - c.t0) - 2.0 * c.scene.gauge_settings.interval)
+    throw CsvError(gauges.file + ": the record holds " + fmt(covered) + " s of the analysis window [" + fmt(c.t0) +
+                   ", " + fmt(c.t1) + "] s: fewer than 3 periods (T = " + fmt(c.period) + " s) to analyse");
   TransferPoint p;
   std::vector<double> tw;
   std::vector<std::complex<double>> a1;
@@ -210,10 +214,12 @@ void write_transfer_csv(const std::vector<TransferCase>& cases, const std::vecto
   for (std::size_t i = 0; i < points.size(); ++i) {
     const auto& c = cases[i];
     const auto& p = points[i];
+    std::string stability = p.stability;
+    std::replace(stability.begin(), stability.end(), ',', ';');  // one CSV field
     std::fprintf(f, "%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%.4g,%.4g,%.4g,%.6g,%.6g,%.5g,%.4g,%.5g,%.5g,%.5g,%.1f,%.3g,%s\n",
                  c.period, c.kd, c.stroke, p.h_sph, c.height, p.ratio, c.order, c.ursell, c.gauge_x.front(),
                  c.gauge_x.back(), p.h_at_paddle, p.h_at_paddle / c.height, p.decay_per_m, p.reflection, p.bound_sph, p.free_sph,
-                 p.bound_theory, p.wall_seconds, p.particle_steps_per_second, p.stability.c_str());
+                 p.bound_theory, p.wall_seconds, p.particle_steps_per_second, stability.c_str());
   }
   std::fclose(f);
 }

@@ -63,7 +63,8 @@ struct TransferPoint {
   std::string stability = "ok";
 };
 
-// Analyses a run's gauges.csv over the case's window. Throws CsvError naming the gauge for a dry sample.
+// Analyses a run's gauges.csv over the case's window (what there is of it). Throws CsvError naming the gauge for a dry sample, or
+// when the record (of a run that stopped early) holds under 3 periods of the window.
 TransferPoint analyse_transfer_run(const TransferCase& c, const CsvTable& gauges);
 
 // The cost and stability of a finished run from its run.json (for re-analysing runs already made).

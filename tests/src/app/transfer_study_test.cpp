@@ -209,6 +209,34 @@ TEST(AnalyseTransferRun, RowCsvHoldsEachGaugesHeightAndTheSplitsFit) {
   }
 }
 
+// A run that stopped inside the window (an instability) is analysed over what its record holds, if that
+// is at least 3 periods; less is refused with the times.
+CsvTable truncated(CsvTable t, double t_end) {
+  std::size_t n = 0;
+  while (n < t.rows() && t.values[0][n] <= t_end) ++n;
+  for (auto& col : t.values) col.resize(n);
+  t.lines.resize(n);
+  return t;
+}
+
+TEST(AnalyseTransferRun, ARecordEndingInsideTheWindowIsAnalysedIfItHoldsThreePeriods) {
+  const TransferCase c = plan_transfer_case(flat_scene(), 1.5, 1, {});
+  const CsvTable full = synthetic_record(c, 0.04, 0.01, 0.0, 0.0);
+  const TransferPoint p = analyse_transfer_run(c, truncated(full, c.t0 + 3.2 * c.period));
+  EXPECT_NEAR(p.h_at_paddle, 0.04, 1e-5);
+  EXPECT_NEAR(p.decay_per_m, 0.01, 1e-4);
+  try {
+    analyse_transfer_run(c, truncated(full, c.t0 + 2.5 * c.period));
+    FAIL() << "no error";
+  } catch (const CsvError& e) {
+    EXPECT_NE(std::string(e.what()).find("fewer than 3 periods"), std::string::npos) << e.what();
+  }
+  TransferOptions two;
+  two.analysis_periods = 2.0;  // the shortest window the option allows is complete at 2 periods
+  const TransferCase c2 = plan_transfer_case(flat_scene(), 1.5, 1, two);
+  EXPECT_NEAR(analyse_transfer_run(c2, synthetic_record(c2, 0.04, 0.0, 0.0, 0.0)).h_sph, 0.04, 1e-5);
+}
+
 TEST(AnalyseTransferRun, ADryGaugeInTheWindowNamesItsColumnAndLine) {
   const TransferCase c = plan_transfer_case(flat_scene(), 1.5, 1, {});
   CsvTable t = synthetic_record(c, 0.04, 0.0, 0.0, 0.0);
