@@ -2,7 +2,8 @@
 # The paddle transfer-function study (issue 4): Biesel sweep over kd 0.5-2.5 and the second-order check,
 # on cases/transfer_flat.toml (or SCENE), then the report lines of both.
 # usage: bench/transfer.sh [BUILD_DIR] [OUT_DIR] [--set key=value ...]
-# Long: about 15 minutes for the sweep and 15 for the second-harmonic pair on 2 cores at dx = 0.025.
+# Long: about 20 minutes for the sweep (a 1.5-wavelength gauge row) and 15 for the second-harmonic pair on
+# 2 cores at dx = 0.025.
 # The acceptance sweep (small steepness, 8 particles per height) is hours on 2 cores: pass
 #   --max-steepness 0.032 --per-height 8
 # after the directories (applied to both runs).
