@@ -37,9 +37,9 @@ struct TransferCase {
 // The row starts 2 d from the paddle (the first evanescent mode has decayed to under e^-pi there) and spans
 // row_wavelengths wavelengths with a gauge every L / 16 (1.5 by default: long enough to pin the decay along
 // the tank down; half a wavelength is one period of a partial reflection's envelope), or, for the
-// second-harmonic split, 16 gauges over half a wavelength or half the beat length 2 pi / (k(2w) - 2k). The sponge (scene's strength, or
-// 10 1/s) covers the last 2 L; the ramp is 2 periods; the window opens once the ramp and the wave front have passed the row plus
-// 3 periods. The height is the scene's (or --steepness times L), at most max_steepness times L; with
+// second-harmonic split, 16 gauges over half a wavelength or half the beat length 2 pi / (k(2w) - 2k).
+// The sponge (scene's strength, or 10 1/s) covers the last 2 L; the ramp is 2 periods; the window opens
+// once the ramp and the wave front have passed the row plus 3 periods. The height is the scene's (or --steepness times L), at most max_steepness times L; with
 // per_height the particle spacing follows the height. Throws SceneError naming the key for a scene without
 // [paddle], without fluid.level, or with a bed that is not flat.
 TransferCase plan_transfer_case(const Scene& base, double period, int order, const TransferOptions& opt);
@@ -63,8 +63,8 @@ struct TransferPoint {
   std::string stability = "ok";
 };
 
-// Analyses a run's gauges.csv over the case's window (what there is of it). Throws CsvError naming the gauge for a dry sample, or
-// when the record (of a run that stopped early) holds under 3 periods of the window.
+// Analyses a run's gauges.csv over the case's window, or what a run that stopped early left of it. Throws
+// CsvError naming the gauge for a dry sample, or when the record holds under 3 periods of the window.
 TransferPoint analyse_transfer_run(const TransferCase& c, const CsvTable& gauges);
 
 // The cost and stability of a finished run from its run.json (for re-analysing runs already made).
