@@ -161,7 +161,7 @@ TransferPoint analyse_transfer_run(const TransferCase& c, const CsvTable& gauges
   p.decay_per_m = waves.decay;
   p.h_at_paddle = 2.0 * std::abs(waves.incident);
   p.reflection = std::abs(waves.reflected) / std::abs(waves.incident);
-  p.reflection_phase = std::arg(waves.reflected / waves.incident);
+  p.split = waves;
   p.bound_theory = wavegen::stokes_second_harmonic_amplitude(p.h_sph / 2.0, c.k, c.depth);
   const double span = c.gauge_x.back() - c.gauge_x.front();
   if (span >= wavegen::min_split_span_in_beats * wavegen::second_harmonic_beat_length(c.k, c.k2)) {
@@ -192,12 +192,10 @@ void write_row_csv(const TransferCase& c, const TransferPoint& p, const std::str
                   "incident and reflected waves decaying at %.5g 1/m (H_paddle = %.6g m at x = 0)\n",
                c.period, p.decay_per_m, p.h_at_paddle);
   std::fprintf(f, "x,H,H_fit\n");
-  const double a_i = 0.5 * p.h_at_paddle, a_r = a_i * p.reflection;
   for (std::size_t j = 0; j < c.gauge_x.size() && j < p.row_heights.size(); ++j) {
     const double x = c.gauge_x[j];
-    const std::complex<double> fit = a_i * std::exp(std::complex<double>(-p.decay_per_m, -c.k) * x) +
-                                     std::polar(a_r, p.reflection_phase) * std::exp(std::complex<double>(p.decay_per_m, c.k) * x);
-    std::fprintf(f, "%.6g,%.6g,%.6g\n", x, p.row_heights[j], 2.0 * std::abs(fit));
+    std::fprintf(f, "%.6g,%.6g,%.6g\n", x, p.row_heights[j],
+                 2.0 * std::abs(wavegen::incident_reflected_amplitude(p.split, c.k, x)));
   }
   std::fclose(f);
 }

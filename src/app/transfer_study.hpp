@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <wavegen/harmonic_analysis.hpp>
+
 #include "app/csv_table.hpp"
 #include "sphflume/scene.hpp"
 
@@ -56,7 +58,7 @@ struct TransferPoint {
   double h_at_paddle = 0;    // twice the incident amplitude at x = 0 [m]
   double decay_per_m = 0;    // spatial amplitude decay rate of the waves along the row [1/m]
   double reflection = 0;     // |reflected| / |incident|
-  double reflection_phase = 0;  // arg(reflected / incident) [rad]
+  wavegen::IncidentReflectedSplit split;  // the split itself (row.csv's fit)
   double bound_sph = 0, free_sph = 0;  // second-harmonic split (amplitudes) [m]; 0 without the split
   double bound_theory = 0;   // Stokes second-order amplitude of the measured first harmonic [m]
   double wall_seconds = 0, particle_steps_per_second = 0;

@@ -92,6 +92,8 @@ TEST(SplitIncidentReflected, RecoversBothWavesAndTheirDecay) {
   EXPECT_NEAR(std::abs(s.incident - incident), 0.0, 1e-8);
   EXPECT_NEAR(std::abs(s.reflected - reflected), 0.0, 1e-8);
   EXPECT_LT(s.residual_rms, 1e-9);
+  const auto a = damped_two_waves(x, k, incident, reflected, 0.04);
+  for (std::size_t j = 0; j < x.size(); ++j) EXPECT_NEAR(std::abs(incident_reflected_amplitude(s, k, x[j]) - a[j]), 0.0, 1e-8);
 }
 
 // Why the split: a 5% reflection makes a straight line through ln |A1| over half a wavelength (one period

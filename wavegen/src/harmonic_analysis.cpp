@@ -72,8 +72,8 @@ IncidentReflectedSplit incident_reflected_at(const std::vector<double>& x, const
   Eigen::MatrixXcd a(n, 2);
   Eigen::VectorXcd b(n);
   for (Eigen::Index j = 0; j < n; ++j) {
-    a(j, 0) = std::exp(C(-beta * x[j], -k * x[j]));
-    a(j, 1) = std::exp(C(beta * x[j], k * x[j]));
+    a(j, 0) = incident_reflected_amplitude({C(1.0), C(0.0), beta}, k, x[j]);
+    a(j, 1) = incident_reflected_amplitude({C(0.0), C(1.0), beta}, k, x[j]);
     b(j) = a1[j];
   }
   const Eigen::VectorXcd c = a.colPivHouseholderQr().solve(b);
@@ -81,6 +81,11 @@ IncidentReflectedSplit incident_reflected_at(const std::vector<double>& x, const
 }
 
 }  // namespace
+
+std::complex<double> incident_reflected_amplitude(const IncidentReflectedSplit& s, double k, double x) {
+  using C = std::complex<double>;
+  return s.incident * std::exp(C(-s.decay * x, -k * x)) + s.reflected * std::exp(C(s.decay * x, k * x));
+}
 
 IncidentReflectedSplit split_incident_reflected(const std::vector<double>& x, const std::vector<std::complex<double>>& a1,
                                                 double k, double beta_min, double beta_max) {

@@ -46,6 +46,9 @@ struct IncidentReflectedSplit {
   double decay = 0.0;              // beta [1/m]
   double residual_rms = 0.0;       // rms misfit over the gauges [m]
 };
+// The split's model at x: I e^{-(i k + beta) x} + R e^{(i k + beta) x}.
+std::complex<double> incident_reflected_amplitude(const IncidentReflectedSplit& s, double k, double x);
+
 // Throws std::invalid_argument for fewer than 3 gauges or a row shorter than a tenth of a wavelength.
 IncidentReflectedSplit split_incident_reflected(const std::vector<double>& x, const std::vector<std::complex<double>>& a1,
                                                 double k, double beta_min = -0.2, double beta_max = 0.5);
