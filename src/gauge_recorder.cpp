@@ -1,7 +1,10 @@
 #include "sphflume/gauge_recorder.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
+#include <string>
 
 #include <wavegen/record_statistics.hpp>
 
@@ -23,6 +26,41 @@ GaugeRecorder::GaugeRecorder(std::vector<GaugeDefinition> gauges, ProbeContext c
   for (const auto& g : gauges_)
     for (double zh : g.heights) std::fprintf(csv_, ",u_%s_%g,w_%s_%g", g.name.c_str(), zh, g.name.c_str(), zh);
   std::fprintf(csv_, "\n");
+}
+
+GaugeRecorder::GaugeRecorder(std::vector<GaugeDefinition> gauges, ProbeContext ctx, const Tank& tank,
+                             double still_water_level, const std::string& csv_path, const std::vector<double>& t,
+                             const std::vector<std::vector<double>>& eta)
+    : gauges_(std::move(gauges)), ctx_(ctx), swl_(still_water_level), z_top_(tank.height), t_(t), eta_(eta) {
+  if (eta_.size() != gauges_.size())
+    throw std::runtime_error(csv_path + ": the checkpoint holds " + std::to_string(eta_.size()) +
+                             " gauge series, the scene has " + std::to_string(gauges_.size()) + " gauges");
+  for (const auto& g : gauges_) bed_.push_back(tank.bed_z(g.x));
+  if (!t_.empty()) last_flush_ = t_.back();
+  if (csv_path.empty()) return;
+  std::ifstream in(csv_path);
+  if (!in) throw std::runtime_error(csv_path + ": cannot read the gauge file to go on with it");
+  std::string kept, line;
+  bool header = false;
+  std::size_t rows = 0;
+  while ((rows < t_.size() || !header) && std::getline(in, line)) {
+    const bool data = header && !line.empty() && line[0] != '#';
+    if (!data && !line.empty() && line[0] != '#') header = true;  // the column names
+    rows += data;
+    kept += line + '\n';
+  }
+  if (rows < t_.size())
+    throw std::runtime_error(csv_path + ": " + std::to_string(rows) + " rows, the checkpoint has " +
+                             std::to_string(t_.size()) + " samples");
+  in.close();
+  {
+    std::ofstream out(csv_path + ".tmp");
+    out << kept;
+    if (!out) throw std::runtime_error(csv_path + ".tmp: cannot write");
+  }
+  std::filesystem::rename(csv_path + ".tmp", csv_path);
+  csv_ = std::fopen(csv_path.c_str(), "a");
+  if (!csv_) throw std::runtime_error(csv_path + ": cannot append to the gauge file");
 }
 
 GaugeRecorder::~GaugeRecorder() {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "sphflume/timestep.hpp"
 
@@ -95,6 +97,55 @@ std::size_t Integrator::bytes() const {
     b += v->capacity() * sizeof(double);
   b += P_.max_mu.capacity() * sizeof(float) + P_.kind.capacity() * sizeof(Kind) + P_.id.capacity() * sizeof(std::int32_t);
   return b;
+}
+
+IntegratorState Integrator::state() const {
+  IntegratorState s;
+  s.t = t_;
+  s.steps = steps_;
+  s.unshifted_time = unshifted_time_;
+  s.x = P_.x; s.z = P_.z; s.u = P_.u; s.w = P_.w; s.rho = P_.rho;
+  s.kind = P_.kind;
+  s.id = P_.id;
+  s.normal_x = normal_x_; s.normal_z = normal_z_; s.rest_x = rest_x_; s.rest_z = rest_z_;
+  s.cell_of = grid_.cell_of;
+  s.cell_start = grid_.cell_start;
+  s.paddle = paddle_state_;
+  if (paddle_) s.paddle_record = paddle_->restart_record();
+  return s;
+}
+
+void Integrator::resume(const IntegratorState& s) {
+  const std::size_t n = s.x.size();
+  auto need = [](bool ok, const std::string& what) {
+    if (!ok) throw std::runtime_error("the saved state does not fit this scene: " + what);
+  };
+  for (const auto* v : {&s.z, &s.u, &s.w, &s.rho})
+    need(v->size() == n, "particle arrays of unequal length");
+  need(s.kind.size() == n && s.id.size() == n && s.cell_of.size() == n, "particle arrays of unequal length");
+  // Leaked particles may have left the run, never joined it; the walls are the scene's.
+  need(n <= P_.size(), std::to_string(n) + " particles saved, the scene builds " + std::to_string(P_.size()));
+  std::size_t walls = 0;
+  for (Kind k : s.kind) walls += k != Kind::fluid;
+  need(walls == P_.size() - P_.count(Kind::fluid),
+       std::to_string(walls) + " wall particles saved, the scene builds " + std::to_string(P_.size() - P_.count(Kind::fluid)));
+  need(s.normal_x.size() == (normal_x_.empty() ? 0 : n) && s.normal_z.size() == s.normal_x.size(), "wall normals");
+  need(s.rest_x.size() == (rest_x_.empty() ? 0 : n) && s.rest_z.size() == s.rest_x.size(), "paddle rest positions");
+  need(s.cell_start.size() == grid_.cell_start.size(), "the neighbour grid has another size");
+  P_.x = s.x; P_.z = s.z; P_.u = s.u; P_.w = s.w; P_.rho = s.rho;
+  P_.kind = s.kind;
+  P_.id = s.id;
+  P_.finalise();
+  normal_x_ = s.normal_x; normal_z_ = s.normal_z; rest_x_ = s.rest_x; rest_z_ = s.rest_z;
+  prm_.normal_x = normal_x_.empty() ? nullptr : normal_x_.data();
+  prm_.normal_z = normal_z_.empty() ? nullptr : normal_z_.data();
+  grid_.cell_of = s.cell_of;
+  grid_.cell_start = s.cell_start;
+  t_ = t_start_ = s.t;
+  steps_ = s.steps;
+  unshifted_time_ = s.unshifted_time;
+  paddle_state_ = s.paddle;
+  if (paddle_) paddle_->restore(s.paddle_record);
 }
 
 void Integrator::restore_step_start() {

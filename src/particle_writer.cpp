@@ -8,17 +8,9 @@
 
 #include <hdf5.h>
 
+#include "hdf5_arrays.hpp"
+
 namespace sphflume {
-
-ParticleWriter::ParticleWriter(const std::string& dir)
-    : dir_(dir), h5_path_(dir + "/particles.h5"), xdmf_path_(dir + "/particles.xdmf") {
-  file_ = H5Fcreate(h5_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file_ < 0) throw std::runtime_error(h5_path_ + ": cannot create the HDF5 file");
-}
-
-ParticleWriter::~ParticleWriter() {
-  if (file_ >= 0) H5Fclose(file_);
-}
 
 namespace {
 std::string group_name(int k) {
@@ -27,17 +19,41 @@ std::string group_name(int k) {
   return buf;
 }
 
-template <class T>
-void write_dataset(hid_t group, const char* name, hid_t type, const std::vector<T>& data, hsize_t cols = 1) {
-  hsize_t dims[2] = {data.size() / cols, cols};
-  hid_t space = H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr);
-  hid_t ds = H5Dcreate2(group, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  if (ds < 0) throw std::runtime_error(std::string("HDF5: cannot create dataset ") + name);
-  H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
-  H5Dclose(ds);
-  H5Sclose(space);
-}
 }  // namespace
+
+ParticleWriter::ParticleWriter(const std::string& dir)
+    : dir_(dir), h5_path_(dir + "/particles.h5"), xdmf_path_(dir + "/particles.xdmf") {
+  file_ = H5Fcreate(h5_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file_ < 0) throw std::runtime_error(h5_path_ + ": cannot create the HDF5 file");
+}
+
+ParticleWriter::ParticleWriter(const std::string& dir, int keep)
+    : dir_(dir), h5_path_(dir + "/particles.h5"), xdmf_path_(dir + "/particles.xdmf") {
+  file_ = H5Fopen(h5_path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (file_ < 0) throw std::runtime_error(h5_path_ + ": cannot open the snapshots to go on with them");
+  for (int k = 0;; ++k) {
+    const std::string g = group_name(k);
+    if (H5Lexists(file_, g.c_str(), H5P_DEFAULT) <= 0) {
+      if (k < keep)
+        throw std::runtime_error(h5_path_ + ": " + std::to_string(k) + " snapshots, the checkpoint counts " +
+                                 std::to_string(keep));
+      break;
+    }
+    if (k >= keep) {
+      H5Ldelete(file_, g.c_str(), H5P_DEFAULT);  // written after the checkpoint: the resumed run writes it again
+      continue;
+    }
+    const hid_t grp = H5Gopen2(file_, g.c_str(), H5P_DEFAULT);
+    times_.push_back(h5::read_attribute<double>(grp, "time", h5_path_ + g));
+    counts_.push_back(h5::read_array<std::int32_t>(grp, "id", h5_path_ + g).size());
+    H5Gclose(grp);
+  }
+  write_xdmf();
+}
+
+ParticleWriter::~ParticleWriter() {
+  if (file_ >= 0) H5Fclose(file_);
+}
 
 void ParticleWriter::write(const Particles& p, const TaitEos& eos, double t) {
   const std::size_t n = p.size();
@@ -66,20 +82,16 @@ void ParticleWriter::write(const Particles& p, const TaitEos& eos, double t) {
   const int k = static_cast<int>(times_.size());
   hid_t g = H5Gcreate2(file_, group_name(k).c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (g < 0) throw std::runtime_error(h5_path_ + ": cannot create group " + group_name(k));
-  hid_t aspace = H5Screate(H5S_SCALAR);
-  hid_t attr = H5Acreate2(g, "time", H5T_NATIVE_DOUBLE, aspace, H5P_DEFAULT, H5P_DEFAULT);
-  H5Awrite(attr, H5T_NATIVE_DOUBLE, &t);
-  H5Aclose(attr);
-  H5Sclose(aspace);
-  write_dataset(g, "x", H5T_NATIVE_DOUBLE, gather(p.x));
-  write_dataset(g, "z", H5T_NATIVE_DOUBLE, gather(p.z));
-  write_dataset(g, "u", H5T_NATIVE_DOUBLE, gather(p.u));
-  write_dataset(g, "w", H5T_NATIVE_DOUBLE, gather(p.w));
-  write_dataset(g, "rho", H5T_NATIVE_DOUBLE, gather(p.rho));
-  write_dataset(g, "p", H5T_NATIVE_DOUBLE, pressure);
-  write_dataset(g, "kind", H5T_NATIVE_UINT8, kinds);
-  write_dataset(g, "id", H5T_NATIVE_INT32, ids);
-  write_dataset(g, "position", H5T_NATIVE_DOUBLE, position, 3);
+  h5::write_attribute(g, "time", t);
+  h5::write_array(g, "x", gather(p.x));
+  h5::write_array(g, "z", gather(p.z));
+  h5::write_array(g, "u", gather(p.u));
+  h5::write_array(g, "w", gather(p.w));
+  h5::write_array(g, "rho", gather(p.rho));
+  h5::write_array(g, "p", pressure);
+  h5::write_array(g, "kind", kinds);
+  h5::write_array(g, "id", ids);
+  h5::write_array(g, "position", position, 3);
   H5Gclose(g);
   H5Fflush(file_, H5F_SCOPE_GLOBAL);
   times_.push_back(t);

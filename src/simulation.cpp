@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 #include <omp.h>
@@ -15,6 +16,8 @@
 #include "sphflume/flume.hpp"
 #include "sphflume/particle_writer.hpp"
 #include "sphflume/probes.hpp"
+#include "sphflume/scene_loader.hpp"
+#include "sphflume/scene_report.hpp"
 #include "sphflume/stability.hpp"
 
 #ifndef SPHFLUME_BUILD_TYPE
@@ -27,6 +30,13 @@
 namespace sphflume {
 
 std::string build_description() { return SPHFLUME_BUILD_TYPE; }
+
+std::string scene_fingerprint(const Scene& scene, const Flume& flume) {
+  Scene s = scene;
+  s.file.clear();  // the same scene file read from another directory resumes
+  // The file's bytes catch any edit; the report catches --set overrides and what a program changed.
+  return fnv1a64_hex(scene.file_hash + "\n" + scene_report(s, flume));
+}
 
 namespace {
 
@@ -65,6 +75,7 @@ void write_run_json(const std::string& dir, const Scene& s, const RunResult& r) 
   j["dt_mean"] = r.dt_mean;
   j["dt_max"] = r.dt_max;
   j["snapshots"] = r.snapshots;
+  j["segments"] = r.segments;
   j["stability"] = r.stability;
   j["particles_removed"] = r.removed.size();
   if (!r.removed.empty()) {
@@ -117,8 +128,29 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt) {
     if (!opt.make_paddle) throw std::runtime_error(scene.file + ": the scene has a [paddle] but the run was given no paddle motion");
     paddle = opt.make_paddle(scene);
   }
-  Integrator integ(scene, build_flume(scene), std::move(paddle));
+  Flume flume = build_flume(scene);
+  const std::string fingerprint = scene_fingerprint(scene, flume);
+  Integrator integ(scene, std::move(flume), std::move(paddle));
   if (scene.damping) integ.set_damping(*scene.damping);
+  const std::string checkpoint_path = opt.out_dir.empty() ? std::string() : opt.out_dir + "/checkpoint.h5";
+  std::optional<RunCheckpoint> resumed;
+  if (opt.resume) {
+    // What cannot be resumed is bad input (exit 2 in the app), named by the checkpoint's path.
+    if (checkpoint_path.empty()) throw SceneError("resume: the run has no output directory to resume from");
+    try {
+      resumed = read_checkpoint(checkpoint_path);
+      if (resumed->fingerprint != fingerprint)
+        throw std::runtime_error(checkpoint_path + ": written by a run of another scene (fingerprint " +
+                                 resumed->fingerprint + ", this scene " + fingerprint +
+                                 "): resume with the scene file and --set options that started it");
+      integ.resume(resumed->state);
+    } catch (const std::runtime_error& e) {
+      const std::string what = e.what();
+      throw SceneError(what.rfind(checkpoint_path, 0) == 0 ? what : checkpoint_path + ": " + what);
+    }
+    res.removed = resumed->removed;
+    res.segments = resumed->segments + 1;
+  }
   const Particles& P = integ.particles();
   const ProbeContext probe{scene.numerics.kernel, scene.numerics.h, scene.numerics.dx};
   const double swl = scene.fluid.level.value_or(scene.surface_level());
@@ -134,28 +166,64 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt) {
   std::unique_ptr<ParticleWriter> writer;
   if (!opt.out_dir.empty()) {
     std::filesystem::create_directories(opt.out_dir);
-    if (scene.output.particles) writer = std::make_unique<ParticleWriter>(opt.out_dir);
+    if (scene.output.particles)
+      writer = resumed ? std::make_unique<ParticleWriter>(opt.out_dir, resumed->snapshots)
+                       : std::make_unique<ParticleWriter>(opt.out_dir);
   }
-  double next_output = 0.0;
-  if (writer) { writer->write(P, eos, 0.0); next_output = scene.output.interval; }
+  double next_output = resumed ? resumed->next_output : 0.0;
+  if (writer && !resumed) { writer->write(P, eos, 0.0); next_output = scene.output.interval; }
   std::unique_ptr<GaugeRecorder> gauges;
   if (!scene.gauges.empty()) {
     std::vector<GaugeDefinition> defs;
     for (const auto& g : scene.gauges) defs.push_back({g.name, g.x, g.velocity_heights});
-    gauges = std::make_unique<GaugeRecorder>(std::move(defs), probe, scene.tank, swl,
-                                             opt.out_dir.empty() ? std::string() : opt.out_dir + "/gauges.csv");
+    const std::string csv = opt.out_dir.empty() ? std::string() : opt.out_dir + "/gauges.csv";
+    gauges = resumed ? std::make_unique<GaugeRecorder>(std::move(defs), probe, scene.tank, swl, csv, resumed->gauge_t,
+                                                       resumed->gauge_eta)
+                     : std::make_unique<GaugeRecorder>(std::move(defs), probe, scene.tank, swl, csv);
   }
-  double next_gauge = 0.0;
+  double next_gauge = resumed ? resumed->next_gauge : 0.0;
+  double dt_sum = resumed ? resumed->dt_sum : 0.0;
+  res.dt_min = resumed && resumed->state.steps > 0 ? resumed->dt_min : INFINITY;
+  res.dt_max = resumed ? resumed->dt_max : 0.0;
+  const double wall_before = resumed ? resumed->wall_seconds : 0.0;
+  resumed.reset();  // its arrays are in the integrator now
+
+  const auto t0 = std::chrono::steady_clock::now();
+  auto wall_now = [&t0] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  // Between two steps: the state, the loop's counters and the gauge samples, all as the next step needs them.
+  auto save_checkpoint = [&] {
+    RunCheckpoint c;
+    c.fingerprint = fingerprint;
+    c.state = integ.state();
+    c.next_gauge = next_gauge;
+    c.next_output = next_output;
+    c.snapshots = writer ? writer->snapshots() : 0;
+    c.dt_sum = dt_sum;
+    c.dt_min = res.dt_min;
+    c.dt_max = res.dt_max;
+    c.wall_seconds = wall_before + wall_now();
+    c.segments = res.segments;
+    c.removed = res.removed;
+    if (gauges) {
+      gauges->flush();  // gauges.csv holds at least the checkpoint's rows from now on
+      c.gauge_t = gauges->times();
+      for (std::size_t k = 0; k < gauges->size(); ++k) c.gauge_eta.push_back(gauges->eta(k));
+    }
+    write_checkpoint(checkpoint_path, c);
+  };
+  double last_checkpoint = 0.0;
 
   const bool tty = isatty(STDERR_FILENO);
-  const auto t0 = std::chrono::steady_clock::now();
   auto last_report = t0;
-  double dt_sum = 0.0;
-  res.dt_min = INFINITY;
-  res.dt_max = 0.0;
+  const double t_begin = integ.time();
+  const long steps_begin = integ.steps();
   const double eps_t = 1e-12 * scene.time.end;
   while (integ.time() < scene.time.end - eps_t) {
-    if (opt.stop && opt.stop->load()) { res.stability = "stopped by user"; break; }
+    if (opt.stop && opt.stop->load()) {
+      res.stability = "stopped by user";
+      if (!checkpoint_path.empty()) save_checkpoint();
+      break;
+    }
     // Steps land on the gauge sampling times; a remaining gap under a thousandth of the interval counts as
     // arrived (and is labelled with the nominal time), so no step is ever cut to a sliver.
     const double gap_tol = 1e-3 * scene.gauge_settings.interval;
@@ -196,15 +264,20 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt) {
     if (opt.progress && since > (tty ? 0.5 : 10.0)) {
       last_report = now;
       const double wall = std::chrono::duration<double>(now - t0).count();
-      const double frac = integ.time() / scene.time.end;
+      const double frac = (integ.time() - t_begin) / std::max(scene.time.end - t_begin, 1e-300);  // of this segment
       std::fprintf(stderr, "%st = %.4f s (%5.1f%%)  dt = %.3g s  %.0f steps/s  ETA %s%s", tty ? "\r" : "",
-                   integ.time(), 100.0 * frac, rep.dt, integ.steps() / wall,
+                   integ.time(), 100.0 * integ.time() / scene.time.end, rep.dt,
+                   static_cast<double>(integ.steps() - steps_begin) / wall,
                    eta_text(wall * (1.0 - frac) / std::max(frac, 1e-12)).c_str(), tty ? "   " : "\n");
       std::fflush(stderr);
     }
+    if (!checkpoint_path.empty() && opt.checkpoint_every > 0 && wall_now() - last_checkpoint >= opt.checkpoint_every) {
+      save_checkpoint();
+      last_checkpoint = wall_now();
+    }
   }
   if (opt.progress && tty) std::fprintf(stderr, "\n");
-  res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  res.wall_seconds = wall_before + wall_now();
   const bool failed_in_step = res.stability.rfind("stopped at step", 0) == 0;
   res.steps = integ.steps() - (res.stability == "ok" || res.stability == "stopped by user" || failed_in_step ? 0 : 1);
   res.simulated_time = integ.time();
@@ -228,6 +301,8 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt) {
     res.snapshots = writer->snapshots();
   }
   if (!opt.out_dir.empty()) write_run_json(opt.out_dir, scene, res);
+  // A finished run's outputs are final; an unstable one keeps its last checkpoint (its state before the fault).
+  if (res.stability == "ok" && !checkpoint_path.empty()) std::filesystem::remove(checkpoint_path);
   return res;
 }
 

@@ -4,6 +4,7 @@
 // called with non-decreasing times, once per integrator stage.
 #include <functional>
 #include <memory>
+#include <vector>
 
 namespace sphflume {
 
@@ -23,6 +24,11 @@ class BoundaryMotion {
   virtual MotionState advance_to(double t) = 0;
   // Called once before the run by motions that need the tank's elevation; the default ignores it.
   virtual void attach_elevation_probe(ElevationProbe) {}
+  // What restore() needs to go on from here exactly as this motion would have (a checkpoint keeps it). A motion
+  // known in closed form needs nothing; an integrated one keeps what it was given.
+  virtual std::vector<double> restart_record() const { return {}; }
+  // Called on a motion just built (after the integrator's advance_to(0)) with another run's restart_record().
+  virtual void restore(const std::vector<double>& /*record*/) {}
 };
 
 }  // namespace sphflume

@@ -38,6 +38,11 @@ class GaugeRecorder {
   // csv_path empty: keep the series in memory only.
   GaugeRecorder(std::vector<GaugeDefinition> gauges, ProbeContext ctx, const Tank& tank, double still_water_level,
                 const std::string& csv_path);
+  // Continue a resumed run's recording: the samples its checkpoint kept (times, and each gauge's elevation)
+  // come back, and csv_path keeps its header and its first t.size() rows (later ones were written after the
+  // checkpoint). Throws std::runtime_error naming the file when it holds fewer rows.
+  GaugeRecorder(std::vector<GaugeDefinition> gauges, ProbeContext ctx, const Tank& tank, double still_water_level,
+                const std::string& csv_path, const std::vector<double>& t, const std::vector<std::vector<double>>& eta);
   ~GaugeRecorder();
   GaugeRecorder(const GaugeRecorder&) = delete;
   GaugeRecorder& operator=(const GaugeRecorder&) = delete;

@@ -2,6 +2,7 @@
 // Time stepping: the predictor-corrector of Monaghan (1989) as used in SPHysics, and the symplectic
 // position-Verlet scheme (Monaghan 2005; DualSPHysics form), each with the variable time step of
 // Monaghan & Kos (1999) or a fixed one. Both evaluate the rates twice per step.
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -15,6 +16,22 @@
 #include "sphflume/shifting.hpp"
 
 namespace sphflume {
+
+// The state between two steps from which a run goes on bit for bit (what checkpoint.hpp stores): the
+// particles in storage order, their wall data, the grid as the last sort left it (the next sort and the
+// probes before it depend on it) and the paddle.
+struct IntegratorState {
+  double t = 0.0;
+  long steps = 0;
+  double unshifted_time = 0.0;
+  std::vector<double> x, z, u, w, rho;
+  std::vector<Kind> kind;
+  std::vector<std::int32_t> id;
+  std::vector<double> normal_x, normal_z, rest_x, rest_z;  // empty when the scene has none
+  std::vector<std::uint32_t> cell_of, cell_start;
+  MotionState paddle;
+  std::vector<double> paddle_record;  // BoundaryMotion::restart_record()
+};
 
 struct StepReport {
   double dt = 0.0;       // the step just taken
@@ -32,6 +49,10 @@ class Integrator {
   const Particles& particles() const { return P_; }
   Particles& particles() { return P_; }
   const NeighbourGrid& grid() const { return grid_; }
+  IntegratorState state() const;
+  // Continue from another run's state() of the same scene (this integrator just built). Throws
+  // std::runtime_error when the arrays do not fit this scene's particles or grid.
+  void resume(const IntegratorState& s);
   // Restore the state saved at the start of the last step (for the last good snapshot).
   void restore_step_start();
   // Take fluid particles out (indices into the current arrays): they leave every array, the rest keep their

@@ -14,6 +14,9 @@ namespace sphflume {
 class ParticleWriter {
  public:
   explicit ParticleWriter(const std::string& dir);
+  // Continue the particles.h5 of a resumed run: its first `keep` snapshots stay, later ones (written after
+  // the checkpoint) are dropped. Throws std::runtime_error naming the file when it holds fewer.
+  ParticleWriter(const std::string& dir, int keep);
   ~ParticleWriter();
   ParticleWriter(const ParticleWriter&) = delete;
   ParticleWriter& operator=(const ParticleWriter&) = delete;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sphflume/checkpoint.hpp"
 #include "sphflume/gauge_recorder.hpp"
 #include "sphflume/integrator.hpp"
 #include "sphflume/scene.hpp"
@@ -23,30 +24,36 @@ struct RunOptions {
   // Builds the paddle's motion for a scene with [paddle] (the app wires wavegen here; the core knows only
   // BoundaryMotion). Required when the scene has a paddle.
   std::function<std::unique_ptr<BoundaryMotion>(const Scene&)> make_paddle;
-};
-
-// A fluid particle that `stability.leaked = "remove"` took out of the run.
-struct RemovedParticle {
-  int id = 0;
-  double t = 0.0, x = 0.0, z = 0.0;
-  std::string where;  // "outside the tank" or "inside the bed"
+  // Go on from out_dir/checkpoint.h5 (written by a run of the same resolved scene): particles.h5 and
+  // gauges.csv are cut back to what the checkpoint had seen and continued; the result is the one the
+  // uninterrupted run would have given, bit for bit.
+  bool resume = false;
+  // Wall-clock seconds between checkpoints (0: none); one is also written when the run is stopped by the
+  // user. A run that finishes removes its checkpoint.
+  double checkpoint_every = 600.0;
 };
 
 struct RunResult {
   std::string stability = "ok";   // "ok", "stopped by user", or the instability's cause
   long steps = 0;
   double simulated_time = 0.0;
-  double wall_seconds = 0.0;
+  double wall_seconds = 0.0;       // over all segments of a resumed run
   double particle_steps_per_second = 0.0;
   double dt_min = 0.0, dt_mean = 0.0, dt_max = 0.0;
   std::size_t fluid = 0, boundary = 0;
   int threads = 1;
   int snapshots = 0;
+  int segments = 1;               // runs that made this result (a resumed run counts its earlier ones)
   std::vector<GaugeStatistics> gauges;  // over the scene's analysis window
   std::vector<RemovedParticle> removed;  // in the order they were taken out
 };
 
+// Throws std::runtime_error naming the checkpoint when opt.resume finds none, or one of another scene.
 RunResult run_scene(const Scene& scene, const RunOptions& opt);
+
+// What identifies a resolved scene for resuming: fnv1a64 (hex) of the scene file's hash and the scene's
+// report (`sphflume check`) less the file's path.
+std::string scene_fingerprint(const Scene& scene, const Flume& flume);
 
 // Build type and version as written to run.json.
 std::string build_description();

@@ -94,6 +94,37 @@ std::unique_ptr<sphflume::BoundaryMotion> make_wavegen_paddle(const sphflume::Sc
   return std::make_unique<sphflume::app::WavegenPaddle>(*sc.paddle);
 }
 
+// The options `run` and `transfer` share: how each SPH run goes.
+struct RunFlags {
+  int threads = 0;
+  bool resume = false;
+  double checkpoint_every = 600.0;  // wall seconds
+};
+
+sphflume::RunOptions run_options(const std::string& out_dir, const RunFlags& f) {
+  sphflume::RunOptions ro;
+  ro.out_dir = out_dir;
+  ro.threads = f.threads;
+  ro.stop = &g_stop;
+  ro.make_paddle = make_wavegen_paddle;
+  ro.resume = f.resume;
+  ro.checkpoint_every = f.checkpoint_every;
+  return ro;
+}
+
+// A period of a resumed study: its checkpoint if it has one, else its finished run (run.json "ok"), else none.
+enum class PeriodOnDisk { none, checkpoint, finished };
+PeriodOnDisk period_on_disk(const std::string& dir) {
+  if (std::filesystem::exists(dir + "/checkpoint.h5")) return PeriodOnDisk::checkpoint;
+  sphflume::app::TransferPoint p;
+  try {
+    sphflume::app::read_run_cost(dir + "/run.json", p);
+  } catch (const std::runtime_error&) {
+    return PeriodOnDisk::none;
+  }
+  return p.stability == "ok" ? PeriodOnDisk::finished : PeriodOnDisk::none;
+}
+
 // "FROM:TO:N" -> periods at the scene's depth.
 std::vector<double> parse_kd_range(const sphflume::Scene& s, const std::string& spec) {
   double a = 0, b = 0;
@@ -115,7 +146,8 @@ void plot_transfer(const std::filesystem::path& csv) {
 }
 
 int transfer_command(const std::string& scene_path, const std::vector<std::string>& sets, std::string out_dir,
-                     sphflume::app::TransferOptions opt, const std::string& kd_range, int threads, bool reanalyse) {
+                     sphflume::app::TransferOptions opt, const std::string& kd_range, const RunFlags& flags,
+                     bool reanalyse) {
   const auto ls = load_or_exit(scene_path, sets);
   if (!kd_range.empty()) {
     const auto more = parse_kd_range(ls.scene, kd_range);
@@ -137,18 +169,22 @@ int transfer_command(const std::string& scene_path, const std::vector<std::strin
                  "%.3g..%.3g m, tank %.3g m, window [%.3g, %.3g] s\n", c.period, c.kd, c.height, c.stroke,
                  c.scene.numerics.dx, c.order,
                  c.gauge_x.front(), c.gauge_x.back(), c.scene.tank.length, c.t0, c.t1);
-    sphflume::RunOptions ro;
-    ro.out_dir = (std::filesystem::path(out_dir) / c.scene.name).string();
-    ro.threads = threads;
-    ro.stop = &g_stop;
-    ro.make_paddle = make_wavegen_paddle;
+    sphflume::RunOptions ro = run_options((std::filesystem::path(out_dir) / c.scene.name).string(), flags);
+    // --resume: a period with a checkpoint goes on from it, a finished one is analysed again, the others run.
+    const PeriodOnDisk on_disk = flags.resume ? period_on_disk(ro.out_dir) : PeriodOnDisk::none;
+    ro.resume = on_disk == PeriodOnDisk::checkpoint;
+    if (flags.resume)
+      std::fprintf(stderr, "transfer: %s\n", on_disk == PeriodOnDisk::checkpoint ? "going on from its checkpoint"
+                                             : on_disk == PeriodOnDisk::finished ? "finished before: analysed again"
+                                                                                 : "no checkpoint: run from the start");
     sphflume::app::TransferPoint cost;
-    if (reanalyse) {
+    if (reanalyse || on_disk == PeriodOnDisk::finished) {
       sphflume::app::read_run_cost(ro.out_dir + "/run.json", cost);
     } else {
       const auto r = sphflume::run_scene(c.scene, ro);
       if (r.stability == "stopped by user") {
-        std::cerr << "stopped: T = " << c.period << " s (the periods done so far are in " << csv.string() << ")\n";
+        std::cerr << "stopped: T = " << c.period << " s (the periods done so far are in " << csv.string()
+                  << "; --resume goes on from " << ro.out_dir << "/checkpoint.h5)\n";
         return 130;
       }
       cost.wall_seconds = r.wall_seconds;
@@ -202,7 +238,7 @@ int main(int argc, char** argv) {
 
   std::string scene_path, out_dir, record_path, column;
   std::vector<std::string> sets;
-  int threads = 0;
+  RunFlags flags;
   double segment = 0.0, start = 0.0;
 
   auto* check = app.add_subcommand("check", "validate a scene and print what it resolves to");
@@ -213,7 +249,11 @@ int main(int argc, char** argv) {
   run->add_option("scene", scene_path, "scene file (.toml)")->required();
   run->add_option("--out", out_dir, "output directory (default out/<scene name>)");
   run->add_option("--set", sets, "override a scene key: key.path=value (repeatable)");
-  run->add_option("--threads", threads, "OpenMP threads (default: all)")->check(CLI::PositiveNumber);
+  run->add_option("--threads", flags.threads, "OpenMP threads (default: all)")->check(CLI::PositiveNumber);
+  run->add_flag("--resume", flags.resume, "go on from --out's checkpoint.h5 (same scene and --set options)");
+  run->add_option("--checkpoint-every", flags.checkpoint_every,
+                  "wall-clock seconds between checkpoints (default 600; 0: only when stopped)")
+      ->check(CLI::NonNegativeNumber);
 
   auto* paddle = app.add_subcommand("paddle", "compute the scene's paddle motion without SPH: paddle.csv, target.csv");
   paddle->add_option("scene", scene_path, "scene file (.toml) with a [paddle] table")->required();
@@ -253,7 +293,12 @@ int main(int argc, char** argv) {
   transfer->add_flag("--reanalyse", reanalyse,
                      "analyse the runs already in --out (their gauges.csv and run.json) without running SPH");
   transfer->add_option("--set", sets, "override a scene key: key.path=value (repeatable)");
-  transfer->add_option("--threads", threads, "OpenMP threads (default: all)")->check(CLI::PositiveNumber);
+  transfer->add_option("--threads", flags.threads, "OpenMP threads (default: all)")->check(CLI::PositiveNumber);
+  transfer->add_flag("--resume", flags.resume,
+                     "periods with a checkpoint go on from it, finished ones are analysed again, the others run");
+  transfer->add_option("--checkpoint-every", flags.checkpoint_every,
+                       "wall-clock seconds between checkpoints (default 600; 0: only when stopped)")
+      ->check(CLI::NonNegativeNumber);
 
   CLI11_PARSE(app, argc, argv);
   try {
@@ -264,21 +309,19 @@ int main(int argc, char** argv) {
     }
     if (*paddle) return paddle_command(scene_path, sets, out_dir);
     if (*spectrum) return spectrum_command(record_path, column, out_dir, segment, start);
-    if (*transfer) return transfer_command(scene_path, sets, out_dir, topt, kd_range, threads, reanalyse);
+    if (*transfer) return transfer_command(scene_path, sets, out_dir, topt, kd_range, flags, reanalyse);
     if (*run) {
       const auto ls = load_or_exit(scene_path, sets);
       if (out_dir.empty()) out_dir = "out/" + ls.scene.name;
       std::signal(SIGINT, on_sigint);
-      sphflume::RunOptions opt;
-      opt.out_dir = out_dir;
-      opt.threads = threads;
-      opt.stop = &g_stop;
-      opt.make_paddle = make_wavegen_paddle;
+      const sphflume::RunOptions opt = run_options(out_dir, flags);
       const auto r = sphflume::run_scene(ls.scene, opt);
       std::printf("%s: %ld steps, %.4f s simulated, %.2f s wall, %.3g particle-steps/s, %zu fluid + %zu boundary "
-                  "particles, %d threads\nstability: %s\noutputs in %s (run.json, particles.h5, particles.xdmf%s)\n",
+                  "particles, %d threads%s\nstability: %s\noutputs in %s (run.json, particles.h5, particles.xdmf%s)\n",
                   ls.scene.name.c_str(), r.steps, r.simulated_time, r.wall_seconds, r.particle_steps_per_second,
-                  r.fluid, r.boundary, r.threads, r.stability.c_str(),
+                  r.fluid, r.boundary, r.threads,
+                  r.segments > 1 ? (", " + std::to_string(r.segments) + " segments (resumed)").c_str() : "",
+                  r.stability.c_str(),
                   std::filesystem::absolute(out_dir).string().c_str(),
                   ls.scene.gauges.empty() ? "" : ", gauges.csv, stats.csv");
       if (!r.removed.empty())
@@ -287,6 +330,9 @@ int main(int argc, char** argv) {
       for (const auto& g : r.gauges)
         std::printf("gauge %-10s x = %7.3f m: H = %.4f m, T = %.3f s, mean %+.4f m, std %.4f m, skewness %+.3f (%d waves)\n",
                     g.name.c_str(), g.x, g.wave_height, g.wave_period, g.mean, g.std, g.skewness, g.waves);
+      if (r.stability == "stopped by user")
+        std::printf("checkpoint: %s/checkpoint.h5 (`sphflume run %s --out %s --resume`, with the same --set options, goes on from it)\n",
+                    out_dir.c_str(), scene_path.c_str(), out_dir.c_str());
       return r.stability == "ok" ? 0 : (r.stability == "stopped by user" ? 130 : 3);
     }
   } catch (const sphflume::SceneError& e) {

@@ -51,5 +51,64 @@ end = 1.0
   EXPECT_EQ(line.substr(0, 9), "0.000000,");
 }
 
+// A resumed recorder keeps the header and the rows its checkpoint had seen, drops the later ones, and
+// appends; a file with fewer rows than the checkpoint is refused, naming it.
+TEST(GaugeRecorder, ResumingCutsTheFileBackToTheCheckpointAndAppends) {
+  const Scene s = load_scene_text(R"(
+[tank]
+length = 1.0
+height = 0.8
+bed = [[0.0, 0.0], [1.0, 0.0]]
+[fluid]
+level = 0.4
+[particles]
+dx = 0.02
+[time]
+end = 1.0
+)", "g.toml").scene;
+  Flume f = build_flume(s);
+  NeighbourGrid g(-0.2, 1.2, -0.2, 1.0, 2.0 * s.numerics.h);
+  g.sort(f.particles);
+  const ProbeContext ctx{s.numerics.kernel, s.numerics.h, s.numerics.dx};
+  const auto csv = (std::filesystem::temp_directory_path() / "sphflume_gauge_resume_test.csv").string();
+  std::vector<double> t;
+  std::vector<std::vector<double>> eta;
+  {
+    GaugeRecorder rec({{"a", 0.3, {0.1}}}, ctx, s.tank, 0.4, csv);
+    for (int k = 0; k < 5; ++k) rec.sample(0.1 * k, f.particles, g);
+    t.assign(rec.times().begin(), rec.times().begin() + 3);  // a checkpoint after the third sample
+    eta = {std::vector<double>(rec.eta(0).begin(), rec.eta(0).begin() + 3)};
+  }
+  auto lines = [&csv] {
+    std::ifstream in(csv);
+    std::vector<std::string> out;
+    for (std::string l; std::getline(in, l);) out.push_back(l);
+    return out;
+  };
+  const auto before = lines();
+  const std::size_t header = before.size() - 5;  // comment lines and the column names
+  {
+    GaugeRecorder rec({{"a", 0.3, {0.1}}}, ctx, s.tank, 0.4, csv, t, eta);
+    EXPECT_EQ(rec.times().size(), 3u);
+    EXPECT_EQ(lines().size(), header + 3);
+    rec.sample(0.3, f.particles, g);
+    EXPECT_EQ(rec.eta(0).size(), 4u);
+  }
+  const auto after = lines();
+  ASSERT_EQ(after.size(), header + 4);
+  for (std::size_t i = 0; i < header + 4; ++i) EXPECT_EQ(after[i], before[i]) << "line " << i;
+  t.push_back(0.3);
+  t.push_back(0.4);
+  t.push_back(0.5);
+  t.push_back(0.6);  // 7 samples: more than the file's 4 rows
+  eta[0].resize(7, 0.0);
+  try {
+    GaugeRecorder rec({{"a", 0.3, {0.1}}}, ctx, s.tank, 0.4, csv, t, eta);
+    FAIL() << "resumed from a file with fewer rows than the checkpoint";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(csv + ": 4 rows, the checkpoint has 7 samples"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace sphflume

@@ -97,3 +97,7 @@ sphflume_refusal(transfer_bad_kd "option --kd = '2:1:3': allowed FROM:TO:N"
 
 sphflume_add_gtest(app_validation_tests SOURCES validation/regular_slope_validation_test.cpp LIBS sphflume_app)
 gtest_discover_tests(app_validation_tests TEST_PREFIX app. PROPERTIES LABELS validation TIMEOUT 3600)
+
+# ---- checkpoints: `run --resume` without one is bad input naming the file ---------------------------------
+sphflume_refusal(run_resume_without_checkpoint "no_checkpoint/checkpoint.h5: no checkpoint \\(nothing to resume\\)"
+  run ${CMAKE_SOURCE_DIR}/cases/still_water.toml --resume --out ${CMAKE_CURRENT_BINARY_DIR}/no_checkpoint)

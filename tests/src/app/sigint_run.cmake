@@ -1,4 +1,5 @@
-# SIGINT during a run: exit 130, run.json says "stopped by user", and the snapshot file is readable.
+# SIGINT during a run: exit 130, run.json says "stopped by user", a checkpoint is left to resume from, and the
+# snapshot file is readable.
 file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND timeout --preserve-status -s INT 2 ${SPHFLUME} run ${SCENE} --out ${OUT} --set time.end=100 --threads 1
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -13,6 +14,9 @@ endif()
 string(JSON t GET "${json}" simulated_time)
 if(t LESS_EQUAL 0)
   message(FATAL_ERROR "no time simulated before the stop: ${json}")
+endif()
+if(NOT EXISTS ${OUT}/checkpoint.h5 OR NOT out MATCHES "checkpoint: .*--resume")
+  message(FATAL_ERROR "no checkpoint to go on from after the stop: ${out}")
 endif()
 file(READ ${OUT}/particles.xdmf x)
 if(NOT x MATCHES "snapshot_000001")

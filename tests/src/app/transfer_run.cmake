@@ -25,4 +25,17 @@ endif()
 if(NOT EXISTS ${OUT}/transfer.png AND EXISTS /usr/lib/python3/dist-packages/matplotlib)
   message(FATAL_ERROR "no transfer.png although matplotlib is installed: ${err}")
 endif()
+# --resume on the finished study runs nothing: the period is analysed again from its files (gauges.csv, and
+# run.json for the cost), the same transfer.csv.
+file(READ ${OUT}/transfer.csv first)
+execute_process(COMMAND ${SPHFLUME} transfer ${SCENE} --periods 1.0 --periods-analysed 3 --out ${OUT}
+                        --set particles.dx=0.05 --threads 1 --resume
+                RESULT_VARIABLE rc2 OUTPUT_VARIABLE out2 ERROR_VARIABLE err2)
+if(NOT rc2 EQUAL 0 OR NOT err2 MATCHES "finished before: analysed again")
+  message(FATAL_ERROR "sphflume transfer --resume exited ${rc2}: ${out2} ${err2}")
+endif()
+file(READ ${OUT}/transfer.csv again)
+if(NOT first STREQUAL again)
+  message(FATAL_ERROR "transfer.csv changed on --resume:\n${first}\n${again}")
+endif()
 message(STATUS "${out}")
