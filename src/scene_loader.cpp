@@ -649,6 +649,14 @@ void check_paddle(const Reader& r, const toml::table& root, Scene& s, std::vecto
     warnings.push_back(r.where(node_at(root, "paddle.wave.gravity")) + ": key 'paddle.wave.gravity' = " +
                        fmt_num(ps.wave.gravity) + " differs from fluid.gravity = " + fmt_num(s.fluid.gravity) +
                        ": the paddle makes the wave of another gravity");
+  // Within a kernel support of the paddle face the fluid fraction counts the wall's half of the kernel as dry,
+  // so the surface reads low there and the absorber answers with a growing correction (measured: the example
+  // paddle_regular_order1 with AWAS at dx = 0.04 passed 0.5 m/s at 1.1 s with offset 0, ran 4 s at h and at 2h).
+  if (ps.spec.awas.enabled && ps.spec.awas.gauge_offset < 2.0 * s.numerics.h)
+    warnings.push_back(r.where(node_at(root, "paddle.awas.gauge_offset")) + ": key 'paddle.awas.gauge_offset' = " +
+                       fmt_num(ps.spec.awas.gauge_offset) + " is under the kernel support 2h = " +
+                       fmt_num(2.0 * s.numerics.h) +
+                       " m: the SPH surface next to the paddle reads low and the absorption can run away");
   report_paddle_issues(r, root, ps, wavegen::validate(ps.wave, ps.spec, s.time.end), warnings);
   // 20 samples per period of the highest frequency in the signal, and at least 100 a second.
   if (ps.output_interval == 0.0) ps.output_interval = std::min(0.01, 1.0 / (20.0 * highest_frequency(ps.wave)));

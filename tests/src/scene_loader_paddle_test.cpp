@@ -75,6 +75,20 @@ TEST(ScenePaddle, DefaultsTakeDepthAndGravityFromTheTank) {
   EXPECT_TRUE(has(ls.warnings[0], "scene.toml:13:1: key 'paddle.wave.ramp' = 0 (default): advised > 0 s")) << ls.warnings[0];
 }
 
+// AWAS in SPH reads the surface gauge_offset in front of the paddle face: inside a kernel support the wall's
+// half of the kernel counts as dry, so the loader warns there, naming the key (the default 0 included).
+TEST(ScenePaddle, AnAbsorptionGaugeInsideTheKernelSupportIsWarnedAbout) {
+  const std::string wave = "[paddle.wave]\nramp = 4.0\n";
+  auto warnings_for = [&](const std::string& awas) {
+    return all(load_scene_text(std::string(kTank) + "[paddle]\n" + awas + wave, "scene.toml").warnings);
+  };
+  const std::string close = warnings_for("[paddle.awas]\nenabled = true\ngauge_offset = 0.05\n");
+  EXPECT_TRUE(has(close, "key 'paddle.awas.gauge_offset' = 0.05 is under the kernel support 2h = ")) << close;
+  EXPECT_TRUE(has(warnings_for("[paddle.awas]\nenabled = true\n"), "key 'paddle.awas.gauge_offset' = 0 is under"));
+  EXPECT_FALSE(has(warnings_for("[paddle.awas]\nenabled = true\ngauge_offset = 0.3\n"), "gauge_offset"));
+  EXPECT_FALSE(has(warnings_for("[paddle.awas]\nenabled = false\n"), "gauge_offset"));
+}
+
 TEST(ScenePaddle, EveryKeyReachesItsField) {
   const auto ls = load_scene_text(std::string(kTank) + R"([paddle]
 model = "servo"
