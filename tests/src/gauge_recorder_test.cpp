@@ -12,8 +12,9 @@
 namespace sphflume {
 namespace {
 
-TEST(GaugeRecorder, StillWaterReadsZeroAndWritesTheHeader) {
-  const Scene s = load_scene_text(R"(
+// A 1 m tank, 0.4 m of water, flat to x = 0.5 and rising beyond.
+Scene small_tank() {
+  return load_scene_text(R"(
 [tank]
 length = 1.0
 height = 0.8
@@ -25,6 +26,10 @@ dx = 0.02
 [time]
 end = 1.0
 )", "g.toml").scene;
+}
+
+TEST(GaugeRecorder, StillWaterReadsZeroAndWritesTheHeader) {
+  const Scene s = small_tank();
   Flume f = build_flume(s);
   NeighbourGrid g(-0.2, 1.2, -0.2, 1.0, 2.0 * s.numerics.h);
   g.sort(f.particles);
@@ -54,18 +59,7 @@ end = 1.0
 // A resumed recorder keeps the header and the rows its checkpoint had seen, drops the later ones, and
 // appends; a file with fewer rows than the checkpoint is refused, naming it.
 TEST(GaugeRecorder, ResumingCutsTheFileBackToTheCheckpointAndAppends) {
-  const Scene s = load_scene_text(R"(
-[tank]
-length = 1.0
-height = 0.8
-bed = [[0.0, 0.0], [1.0, 0.0]]
-[fluid]
-level = 0.4
-[particles]
-dx = 0.02
-[time]
-end = 1.0
-)", "g.toml").scene;
+  const Scene s = small_tank();
   Flume f = build_flume(s);
   NeighbourGrid g(-0.2, 1.2, -0.2, 1.0, 2.0 * s.numerics.h);
   g.sort(f.particles);
