@@ -7,7 +7,9 @@
 # 2 cores.
 # The acceptance sweep (small steepness, 8 particles per height) is hours on 2 cores: pass
 #   --max-steepness 0.032 --per-height 8
-# after the directories (applied to both runs).
+# after the directories (applied to both runs). Interrupted (Ctrl-C, or a killed session), the same command
+# with --resume goes on: each period from its checkpoint (written every 10 min of wall time), finished ones
+# analysed again.
 set -euo pipefail
 build=${1:-build}
 out=${2:-out/transfer_bench}

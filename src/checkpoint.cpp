@@ -1,6 +1,5 @@
 #include "sphflume/checkpoint.hpp"
 
-#include <cstdio>
 #include <filesystem>
 
 #include "hdf5_arrays.hpp"
@@ -11,13 +10,6 @@ namespace {
 
 constexpr std::int32_t format_version = 1;
 
-// Closes an HDF5 handle on every way out.
-struct Handle {
-  hid_t id;
-  herr_t (*close)(hid_t);
-  ~Handle() { if (id >= 0) close(id); }
-};
-
 std::vector<std::uint8_t> bytes_of(const std::string& s) { return {s.begin(), s.end()}; }
 
 }  // namespace
@@ -25,8 +17,8 @@ std::vector<std::uint8_t> bytes_of(const std::string& s) { return {s.begin(), s.
 void write_checkpoint(const std::string& path, const RunCheckpoint& c) {
   const std::string tmp = path + ".tmp";
   try {
-    Handle f{H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose};
-    if (f.id < 0) throw std::runtime_error(tmp + ": cannot create the checkpoint");
+    const h5::Handle f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+    if (f.id < 0) throw std::runtime_error("cannot create the file");
     const IntegratorState& s = c.state;
     h5::write_attribute(f.id, "format", format_version);
     h5::write_array(f.id, "fingerprint", bytes_of(c.fingerprint));
@@ -41,6 +33,8 @@ void write_checkpoint(const std::string& path, const RunCheckpoint& c) {
     h5::write_attribute(f.id, "dt_max", c.dt_max);
     h5::write_attribute(f.id, "wall_seconds", c.wall_seconds);
     h5::write_attribute(f.id, "segments", static_cast<std::int32_t>(c.segments));
+    h5::write_attribute(f.id, "threads", static_cast<std::int32_t>(c.threads));
+    h5::write_array(f.id, "build", bytes_of(c.build));
     for (auto [name, v] : {std::pair{"x", &s.x}, {"z", &s.z}, {"u", &s.u}, {"w", &s.w}, {"rho", &s.rho},
                            {"normal_x", &s.normal_x}, {"normal_z", &s.normal_z}, {"rest_x", &s.rest_x},
                            {"rest_z", &s.rest_z}, {"paddle_record", &s.paddle_record}})
@@ -66,20 +60,25 @@ void write_checkpoint(const std::string& path, const RunCheckpoint& c) {
     h5::write_array(f.id, "gauge_eta", eta, c.gauge_t.empty() ? 1 : c.gauge_t.size());
     h5::write_attribute(f.id, "gauges", static_cast<std::int32_t>(c.gauge_eta.size()));
     if (H5Fflush(f.id, H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error(tmp + ": cannot flush the checkpoint");
-  } catch (...) {
-    std::filesystem::remove(tmp);  // the previous checkpoint, if any, stays whole
-    throw;
+  } catch (const std::exception& e) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);  // the previous checkpoint, if any, stays whole
+    throw std::runtime_error(tmp + ": " + e.what());
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error(path + ": cannot replace the checkpoint: " + ec.message());
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw std::runtime_error(path + ": cannot replace the checkpoint: " + ec.message());
+  }
 }
 
 RunCheckpoint read_checkpoint(const std::string& path) {
   if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": no checkpoint (nothing to resume)");
   // Asked first: H5Fopen on a foreign file would print HDF5's error stack before the exception says it once.
   if (H5Fis_hdf5(path.c_str()) <= 0) throw std::runtime_error(path + ": not an HDF5 file");
-  Handle f{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
+  const h5::Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (f.id < 0) throw std::runtime_error(path + ": cannot open the checkpoint");
   const auto version = h5::read_attribute<std::int32_t>(f.id, "format", path);
   if (version != format_version)
@@ -100,6 +99,9 @@ RunCheckpoint read_checkpoint(const std::string& path) {
   c.dt_max = h5::read_attribute<double>(f.id, "dt_max", path);
   c.wall_seconds = h5::read_attribute<double>(f.id, "wall_seconds", path);
   c.segments = h5::read_attribute<std::int32_t>(f.id, "segments", path);
+  c.threads = h5::read_attribute<std::int32_t>(f.id, "threads", path);
+  const auto build = h5::read_array<std::uint8_t>(f.id, "build", path);
+  c.build.assign(build.begin(), build.end());
   for (auto [name, v] : {std::pair{"x", &s.x}, {"z", &s.z}, {"u", &s.u}, {"w", &s.w}, {"rho", &s.rho},
                          {"normal_x", &s.normal_x}, {"normal_z", &s.normal_z}, {"rest_x", &s.rest_x},
                          {"rest_z", &s.rest_z}, {"paddle_record", &s.paddle_record}})

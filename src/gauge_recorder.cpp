@@ -1,6 +1,7 @@
 #include "sphflume/gauge_recorder.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -31,27 +32,34 @@ GaugeRecorder::GaugeRecorder(std::vector<GaugeDefinition> gauges, ProbeContext c
 GaugeRecorder::GaugeRecorder(std::vector<GaugeDefinition> gauges, ProbeContext ctx, const Tank& tank,
                              double still_water_level, const std::string& csv_path, const std::vector<double>& t,
                              const std::vector<std::vector<double>>& eta)
-    : gauges_(std::move(gauges)), ctx_(ctx), swl_(still_water_level), z_top_(tank.height), t_(t), eta_(eta) {
-  if (eta_.size() != gauges_.size())
-    throw std::runtime_error(csv_path + ": the checkpoint holds " + std::to_string(eta_.size()) +
+    : GaugeRecorder(std::move(gauges), ctx, tank, still_water_level, std::string()) {
+  if (eta.size() != gauges_.size())
+    throw std::runtime_error(csv_path + ": the checkpoint holds " + std::to_string(eta.size()) +
                              " gauge series, the scene has " + std::to_string(gauges_.size()) + " gauges");
-  for (const auto& g : gauges_) bed_.push_back(tank.bed_z(g.x));
+  t_ = t;
+  eta_ = eta;
   if (!t_.empty()) last_flush_ = t_.back();
   if (csv_path.empty()) return;
   std::ifstream in(csv_path);
   if (!in) throw std::runtime_error(csv_path + ": cannot read the gauge file to go on with it");
-  std::string kept, line;
+  std::string kept, line, last_row;
   bool header = false;
   std::size_t rows = 0;
   while ((rows < t_.size() || !header) && std::getline(in, line)) {
-    const bool data = header && !line.empty() && line[0] != '#';
-    if (!data && !line.empty() && line[0] != '#') header = true;  // the column names
-    rows += data;
+    const bool comment = !line.empty() && line[0] == '#';
+    if (header && !comment) { ++rows; last_row = line; }
+    if (!comment && line.rfind("t,", 0) == 0) header = true;  // the column names
     kept += line + '\n';
   }
+  if (!header) throw std::runtime_error(csv_path + ": no header line (t,eta_...): not a gauge file");
   if (rows < t_.size())
     throw std::runtime_error(csv_path + ": " + std::to_string(rows) + " rows, the checkpoint has " +
                              std::to_string(t_.size()) + " samples");
+  // Rows carry t with 6 decimals: the last kept one must be the checkpoint's last sample (another run's file
+  // of the same length would not be).
+  if (!t_.empty() && std::abs(std::strtod(last_row.c_str(), nullptr) - t_.back()) > 1e-6)
+    throw std::runtime_error(csv_path + ": row " + std::to_string(rows) + " has t = " + last_row.substr(0, last_row.find(',')) +
+                             ", the checkpoint's sample " + std::to_string(t_.back()) + " s: another run's gauge file");
   in.close();
   {
     std::ofstream out(csv_path + ".tmp");

@@ -10,6 +10,16 @@
 
 namespace sphflume::h5 {
 
+// Closes an HDF5 handle (file, group) on every way out; id < 0 (a failed open) is left alone.
+struct Handle {
+  hid_t id;
+  herr_t (*close)(hid_t);
+  Handle(hid_t i, herr_t (*c)(hid_t)) : id(i), close(c) {}
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  ~Handle() { if (id >= 0) close(id); }
+};
+
 template <class T> hid_t native_type();
 template <> inline hid_t native_type<double>() { return H5T_NATIVE_DOUBLE; }
 template <> inline hid_t native_type<std::uint8_t>() { return H5T_NATIVE_UINT8; }

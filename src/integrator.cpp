@@ -115,7 +115,7 @@ IntegratorState Integrator::state() const {
   return s;
 }
 
-void Integrator::resume(const IntegratorState& s) {
+void Integrator::resume(IntegratorState s) {
   const std::size_t n = s.x.size();
   auto need = [](bool ok, const std::string& what) {
     if (!ok) throw std::runtime_error("the saved state does not fit this scene: " + what);
@@ -132,15 +132,15 @@ void Integrator::resume(const IntegratorState& s) {
   need(s.normal_x.size() == (normal_x_.empty() ? 0 : n) && s.normal_z.size() == s.normal_x.size(), "wall normals");
   need(s.rest_x.size() == (rest_x_.empty() ? 0 : n) && s.rest_z.size() == s.rest_x.size(), "paddle rest positions");
   need(s.cell_start.size() == grid_.cell_start.size(), "the neighbour grid has another size");
-  P_.x = s.x; P_.z = s.z; P_.u = s.u; P_.w = s.w; P_.rho = s.rho;
-  P_.kind = s.kind;
-  P_.id = s.id;
+  P_.x = std::move(s.x); P_.z = std::move(s.z); P_.u = std::move(s.u); P_.w = std::move(s.w);
+  P_.rho = std::move(s.rho);
+  P_.kind = std::move(s.kind);
+  P_.id = std::move(s.id);
   P_.finalise();
-  normal_x_ = s.normal_x; normal_z_ = s.normal_z; rest_x_ = s.rest_x; rest_z_ = s.rest_z;
-  prm_.normal_x = normal_x_.empty() ? nullptr : normal_x_.data();
-  prm_.normal_z = normal_z_.empty() ? nullptr : normal_z_.data();
-  grid_.cell_of = s.cell_of;
-  grid_.cell_start = s.cell_start;
+  normal_x_ = std::move(s.normal_x); normal_z_ = std::move(s.normal_z);
+  rest_x_ = std::move(s.rest_x); rest_z_ = std::move(s.rest_z);
+  grid_.cell_of = std::move(s.cell_of);
+  grid_.cell_start = std::move(s.cell_start);
   t_ = t_start_ = s.t;
   steps_ = s.steps;
   unshifted_time_ = s.unshifted_time;

@@ -31,24 +31,29 @@ ParticleWriter::ParticleWriter(const std::string& dir, int keep)
     : dir_(dir), h5_path_(dir + "/particles.h5"), xdmf_path_(dir + "/particles.xdmf") {
   file_ = H5Fopen(h5_path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   if (file_ < 0) throw std::runtime_error(h5_path_ + ": cannot open the snapshots to go on with them");
-  for (int k = 0;; ++k) {
-    const std::string g = group_name(k);
-    if (H5Lexists(file_, g.c_str(), H5P_DEFAULT) <= 0) {
-      if (k < keep)
-        throw std::runtime_error(h5_path_ + ": " + std::to_string(k) + " snapshots, the checkpoint counts " +
-                                 std::to_string(keep));
-      break;
+  try {
+    for (int k = 0;; ++k) {
+      const std::string g = group_name(k);
+      if (H5Lexists(file_, g.c_str(), H5P_DEFAULT) <= 0) {
+        if (k < keep)
+          throw std::runtime_error(h5_path_ + ": " + std::to_string(k) + " snapshots, the checkpoint counts " +
+                                   std::to_string(keep));
+        break;
+      }
+      if (k >= keep) {  // written after the checkpoint: the resumed run writes it again
+        if (H5Ldelete(file_, g.c_str(), H5P_DEFAULT) < 0) throw std::runtime_error(h5_path_ + ": cannot drop " + g);
+        continue;
+      }
+      const h5::Handle grp(H5Gopen2(file_, g.c_str(), H5P_DEFAULT), H5Gclose);
+      if (grp.id < 0) throw std::runtime_error(h5_path_ + ": cannot open " + g);
+      times_.push_back(h5::read_attribute<double>(grp.id, "time", h5_path_ + g));
+      counts_.push_back(h5::read_array<std::int32_t>(grp.id, "id", h5_path_ + g).size());
     }
-    if (k >= keep) {
-      H5Ldelete(file_, g.c_str(), H5P_DEFAULT);  // written after the checkpoint: the resumed run writes it again
-      continue;
-    }
-    const hid_t grp = H5Gopen2(file_, g.c_str(), H5P_DEFAULT);
-    times_.push_back(h5::read_attribute<double>(grp, "time", h5_path_ + g));
-    counts_.push_back(h5::read_array<std::int32_t>(grp, "id", h5_path_ + g).size());
-    H5Gclose(grp);
+    write_xdmf();
+  } catch (...) {
+    H5Fclose(file_);  // no destructor for a half-built writer
+    throw;
   }
-  write_xdmf();
 }
 
 ParticleWriter::~ParticleWriter() {
@@ -80,7 +85,8 @@ void ParticleWriter::write(const Particles& p, const TaitEos& eos, double t) {
     kinds[k] = static_cast<std::uint8_t>(p.kind[i]);
   }
   const int k = static_cast<int>(times_.size());
-  hid_t g = H5Gcreate2(file_, group_name(k).c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const h5::Handle group(H5Gcreate2(file_, group_name(k).c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  const hid_t g = group.id;
   if (g < 0) throw std::runtime_error(h5_path_ + ": cannot create group " + group_name(k));
   h5::write_attribute(g, "time", t);
   h5::write_array(g, "x", gather(p.x));
@@ -92,7 +98,6 @@ void ParticleWriter::write(const Particles& p, const TaitEos& eos, double t) {
   h5::write_array(g, "kind", kinds);
   h5::write_array(g, "id", ids);
   h5::write_array(g, "position", position, 3);
-  H5Gclose(g);
   H5Fflush(file_, H5F_SCOPE_GLOBAL);
   times_.push_back(t);
   counts_.push_back(n);

@@ -781,6 +781,16 @@ LoadedScene load(toml::table root, const std::string& shown, const std::filesyst
   r.reject_unknown(root, "");
   check_paddle(r, root, s, out.warnings);
   out.keys = r.keys();
+  {
+    std::ostringstream said;
+    said << root << "\n";
+    char buf[64];
+    for (const BedPoint& b : s.tank.bed) {
+      std::snprintf(buf, sizeof buf, "%.17g %.17g\n", b.x, b.z);
+      said << buf;
+    }
+    s.input_hash = fnv1a64_hex(said.str());
+  }
   // Allocation guard: refuse scenes whose particle count would not fit before anything is built.
   const double cells = s.particle_bound();
   if (cells > Scene::max_particles)

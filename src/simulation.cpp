@@ -34,8 +34,9 @@ std::string build_description() { return SPHFLUME_BUILD_TYPE; }
 std::string scene_fingerprint(const Scene& scene, const Flume& flume) {
   Scene s = scene;
   s.file.clear();  // the same scene file read from another directory resumes
-  // The file's bytes catch any edit; the report catches --set overrides and what a program changed.
-  return fnv1a64_hex(scene.file_hash + "\n" + scene_report(s, flume));
+  // The input hash holds every value the scene file and its --set overrides gave; the report adds what a
+  // program changed after loading (the transfer study's tank, gauges, wave and duration per period).
+  return fnv1a64_hex(scene.input_hash + "\n" + scene_report(s, flume));
 }
 
 namespace {
@@ -76,6 +77,7 @@ void write_run_json(const std::string& dir, const Scene& s, const RunResult& r) 
   j["dt_max"] = r.dt_max;
   j["snapshots"] = r.snapshots;
   j["segments"] = r.segments;
+  j["scene_fingerprint"] = r.fingerprint;
   j["stability"] = r.stability;
   j["particles_removed"] = r.removed.size();
   if (!r.removed.empty()) {
@@ -130,67 +132,75 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt) {
   }
   Flume flume = build_flume(scene);
   const std::string fingerprint = scene_fingerprint(scene, flume);
+  res.fingerprint = fingerprint;
   Integrator integ(scene, std::move(flume), std::move(paddle));
   if (scene.damping) integ.set_damping(*scene.damping);
   const std::string checkpoint_path = opt.out_dir.empty() ? std::string() : opt.out_dir + "/checkpoint.h5";
-  std::optional<RunCheckpoint> resumed;
-  if (opt.resume) {
-    // What cannot be resumed is bad input (exit 2 in the app), named by the checkpoint's path.
-    if (checkpoint_path.empty()) throw SceneError("resume: the run has no output directory to resume from");
-    try {
-      resumed = read_checkpoint(checkpoint_path);
-      if (resumed->fingerprint != fingerprint)
-        throw std::runtime_error(checkpoint_path + ": written by a run of another scene (fingerprint " +
-                                 resumed->fingerprint + ", this scene " + fingerprint +
-                                 "): resume with the scene file and --set options that started it");
-      integ.resume(resumed->state);
-    } catch (const std::runtime_error& e) {
-      const std::string what = e.what();
-      throw SceneError(what.rfind(checkpoint_path, 0) == 0 ? what : checkpoint_path + ": " + what);
-    }
-    res.removed = resumed->removed;
-    res.segments = resumed->segments + 1;
-  }
+  const std::string build = std::string(SPHFLUME_VERSION) + " " + build_description();
   const Particles& P = integ.particles();
   const ProbeContext probe{scene.numerics.kernel, scene.numerics.h, scene.numerics.dx};
   const double swl = scene.fluid.level.value_or(scene.surface_level());
+  const TaitEos eos = scene_eos(scene);
+  StabilityWatch watch(scene);
+  std::unique_ptr<ParticleWriter> writer;
+  std::unique_ptr<GaugeRecorder> gauges;
+  std::vector<GaugeDefinition> defs;
+  for (const auto& g : scene.gauges) defs.push_back({g.name, g.x, g.velocity_heights});
+  const std::string csv = opt.out_dir.empty() ? std::string() : opt.out_dir + "/gauges.csv";
+  if (!opt.out_dir.empty()) std::filesystem::create_directories(opt.out_dir);
+  double next_output = 0.0, next_gauge = 0.0, dt_sum = 0.0, wall_before = 0.0;
+  res.dt_min = INFINITY;
+  res.dt_max = 0.0;
+  if (opt.resume) {
+    // What cannot be resumed is bad input (exit 2 in the app), named by the file at fault.
+    if (checkpoint_path.empty()) throw SceneError("resume: the run has no output directory to resume from");
+    try {
+      RunCheckpoint c = read_checkpoint(checkpoint_path);
+      if (c.fingerprint != fingerprint)
+        throw std::runtime_error(checkpoint_path + ": written by a run of another scene (fingerprint " + c.fingerprint +
+                                 ", this scene " + fingerprint +
+                                 "): resume with the scene file and --set options that started it");
+      if (c.threads != res.threads || c.build != build)
+        std::fprintf(stderr, "warning: %s was written by %s with %d threads, this is %s with %d: the run goes on, but "
+                     "not bit for bit the run that was not stopped\n", checkpoint_path.c_str(), c.build.c_str(),
+                     c.threads, build.c_str(), res.threads);
+      integ.resume(std::move(c.state));
+      if (scene.output.particles) writer = std::make_unique<ParticleWriter>(opt.out_dir, c.snapshots);
+      if (!defs.empty())
+        gauges = std::make_unique<GaugeRecorder>(std::move(defs), probe, scene.tank, swl, csv, c.gauge_t, c.gauge_eta);
+      res.removed = std::move(c.removed);
+      res.segments = c.segments + 1;
+      next_output = c.next_output;
+      next_gauge = c.next_gauge;
+      dt_sum = c.dt_sum;
+      res.dt_min = c.dt_min;
+      res.dt_max = c.dt_max;
+      wall_before = c.wall_seconds;
+    } catch (const std::runtime_error& e) {
+      const std::string what = e.what();
+      throw SceneError(what.find(opt.out_dir) != std::string::npos ? what : checkpoint_path + ": " + what);
+    }
+  } else {
+    if (!checkpoint_path.empty()) {  // another run's checkpoint must not be taken for this one's
+      std::error_code ec;
+      std::filesystem::remove(checkpoint_path, ec);
+    }
+    if (!opt.out_dir.empty() && scene.output.particles) writer = std::make_unique<ParticleWriter>(opt.out_dir);
+    if (writer) { writer->write(P, eos, 0.0); next_output = scene.output.interval; }
+    if (!defs.empty()) gauges = std::make_unique<GaugeRecorder>(std::move(defs), probe, scene.tank, swl, csv);
+  }
   if (integ.paddle())
     integ.paddle()->attach_elevation_probe([&integ, &scene, probe, swl](double x) {
       return free_surface_z(probe, integ.particles(), integ.grid(), x, scene.tank.bed_z(x), scene.tank.height) - swl;
     });
-  res.fluid = P.count(Kind::fluid);
-  res.boundary = P.size() - res.fluid;
-  const TaitEos eos = scene_eos(scene);
-  StabilityWatch watch(scene);
-
-  std::unique_ptr<ParticleWriter> writer;
-  if (!opt.out_dir.empty()) {
-    std::filesystem::create_directories(opt.out_dir);
-    if (scene.output.particles)
-      writer = resumed ? std::make_unique<ParticleWriter>(opt.out_dir, resumed->snapshots)
-                       : std::make_unique<ParticleWriter>(opt.out_dir);
-  }
-  double next_output = resumed ? resumed->next_output : 0.0;
-  if (writer && !resumed) { writer->write(P, eos, 0.0); next_output = scene.output.interval; }
-  std::unique_ptr<GaugeRecorder> gauges;
-  if (!scene.gauges.empty()) {
-    std::vector<GaugeDefinition> defs;
-    for (const auto& g : scene.gauges) defs.push_back({g.name, g.x, g.velocity_heights});
-    const std::string csv = opt.out_dir.empty() ? std::string() : opt.out_dir + "/gauges.csv";
-    gauges = resumed ? std::make_unique<GaugeRecorder>(std::move(defs), probe, scene.tank, swl, csv, resumed->gauge_t,
-                                                       resumed->gauge_eta)
-                     : std::make_unique<GaugeRecorder>(std::move(defs), probe, scene.tank, swl, csv);
-  }
-  double next_gauge = resumed ? resumed->next_gauge : 0.0;
-  double dt_sum = resumed ? resumed->dt_sum : 0.0;
-  res.dt_min = resumed && resumed->state.steps > 0 ? resumed->dt_min : INFINITY;
-  res.dt_max = resumed ? resumed->dt_max : 0.0;
-  const double wall_before = resumed ? resumed->wall_seconds : 0.0;
-  resumed.reset();  // its arrays are in the integrator now
+  // As at the start of the run: the particles that leaked out before a checkpoint count.
+  res.fluid = P.count(Kind::fluid) + res.removed.size();
+  res.boundary = P.size() + res.removed.size() - res.fluid;
 
   const auto t0 = std::chrono::steady_clock::now();
   auto wall_now = [&t0] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   // Between two steps: the state, the loop's counters and the gauge samples, all as the next step needs them.
+  // A checkpoint that cannot be written (disk full) is reported and the run goes on: the previous one stays.
   auto save_checkpoint = [&] {
     RunCheckpoint c;
     c.fingerprint = fingerprint;
@@ -203,13 +213,20 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt) {
     c.dt_max = res.dt_max;
     c.wall_seconds = wall_before + wall_now();
     c.segments = res.segments;
+    c.threads = res.threads;
+    c.build = build;
     c.removed = res.removed;
     if (gauges) {
       gauges->flush();  // gauges.csv holds at least the checkpoint's rows from now on
       c.gauge_t = gauges->times();
       for (std::size_t k = 0; k < gauges->size(); ++k) c.gauge_eta.push_back(gauges->eta(k));
     }
-    write_checkpoint(checkpoint_path, c);
+    try {
+      write_checkpoint(checkpoint_path, c);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%swarning: no checkpoint at t = %.6f s: %s\n", isatty(STDERR_FILENO) ? "\n" : "",
+                   integ.time(), e.what());
+    }
   };
   double last_checkpoint = 0.0;
 
@@ -302,7 +319,10 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt) {
   }
   if (!opt.out_dir.empty()) write_run_json(opt.out_dir, scene, res);
   // A finished run's outputs are final; an unstable one keeps its last checkpoint (its state before the fault).
-  if (res.stability == "ok" && !checkpoint_path.empty()) std::filesystem::remove(checkpoint_path);
+  if (res.stability == "ok" && !checkpoint_path.empty()) {
+    std::error_code ec;
+    std::filesystem::remove(checkpoint_path, ec);
+  }
   return res;
 }
 

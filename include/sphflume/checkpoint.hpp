@@ -24,13 +24,15 @@ struct RunCheckpoint {
   double dt_sum = 0.0, dt_min = 0.0, dt_max = 0.0;
   double wall_seconds = 0.0;  // spent before this checkpoint, over all segments
   int segments = 1;           // runs that made this state (1: no resume yet)
+  int threads = 1;            // the pair sweep's blocks follow the thread count: another count is not bit for bit
+  std::string build;          // version and build type of the program that wrote it
   std::vector<RemovedParticle> removed;
   // the gauge samples so far (gauges.csv keeps its first gauge_t.size() rows on resume)
   std::vector<double> gauge_t;
   std::vector<std::vector<double>> gauge_eta;  // per gauge, one value per sample
 };
 
-// Throws std::runtime_error naming the file when it cannot be written (the previous checkpoint stays).
+// Throws std::runtime_error naming the file when it cannot be written (the previous checkpoint stays whole).
 void write_checkpoint(const std::string& path, const RunCheckpoint& c);
 // Throws std::runtime_error naming the file and what is missing or inconsistent.
 RunCheckpoint read_checkpoint(const std::string& path);

@@ -52,7 +52,7 @@ class Integrator {
   IntegratorState state() const;
   // Continue from another run's state() of the same scene (this integrator just built). Throws
   // std::runtime_error when the arrays do not fit this scene's particles or grid.
-  void resume(const IntegratorState& s);
+  void resume(IntegratorState s);
   // Restore the state saved at the start of the last step (for the last good snapshot).
   void restore_step_start();
   // Take fluid particles out (indices into the current arrays): they leave every array, the rest keep their

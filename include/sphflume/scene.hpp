@@ -107,6 +107,9 @@ struct Scene {
   std::string name;
   std::string file;         // path it was read from
   std::string file_hash;    // fnv1a64 of the file bytes, hex
+  // fnv1a64 (hex) of what the scene says: its TOML after the --set overrides (exact values, not comments or
+  // layout) and its bed points (a tank.bed_file's contents too). A resumed run checks it (simulation.hpp).
+  std::string input_hash;
   Tank tank;
   Fluid fluid;
   Numerics numerics;

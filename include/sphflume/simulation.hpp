@@ -44,6 +44,7 @@ struct RunResult {
   int threads = 1;
   int snapshots = 0;
   int segments = 1;               // runs that made this result (a resumed run counts its earlier ones)
+  std::string fingerprint;        // scene_fingerprint() of the scene run
   std::vector<GaugeStatistics> gauges;  // over the scene's analysis window
   std::vector<RemovedParticle> removed;  // in the order they were taken out
 };
@@ -51,8 +52,8 @@ struct RunResult {
 // Throws std::runtime_error naming the checkpoint when opt.resume finds none, or one of another scene.
 RunResult run_scene(const Scene& scene, const RunOptions& opt);
 
-// What identifies a resolved scene for resuming: fnv1a64 (hex) of the scene file's hash and the scene's
-// report (`sphflume check`) less the file's path.
+// What identifies a resolved scene for resuming: fnv1a64 (hex) of its input hash (the TOML after --set,
+// exact, and the bed) and of its report (`sphflume check`) less the file's path.
 std::string scene_fingerprint(const Scene& scene, const Flume& flume);
 
 // Build type and version as written to run.json.

@@ -98,7 +98,7 @@ std::unique_ptr<sphflume::BoundaryMotion> make_wavegen_paddle(const sphflume::Sc
 struct RunFlags {
   int threads = 0;
   bool resume = false;
-  double checkpoint_every = 600.0;  // wall seconds
+  double checkpoint_every = sphflume::RunOptions{}.checkpoint_every;  // wall seconds
 };
 
 sphflume::RunOptions run_options(const std::string& out_dir, const RunFlags& f) {
@@ -112,17 +112,31 @@ sphflume::RunOptions run_options(const std::string& out_dir, const RunFlags& f) 
   return ro;
 }
 
-// A period of a resumed study: its checkpoint if it has one, else its finished run (run.json "ok"), else none.
+// A period of a resumed study: finished when its run.json is this scene's and final (ok, or an instability,
+// which a rerun would only repeat), else its checkpoint if it has one (run_scene checks it), else none.
 enum class PeriodOnDisk { none, checkpoint, finished };
-PeriodOnDisk period_on_disk(const std::string& dir) {
-  if (std::filesystem::exists(dir + "/checkpoint.h5")) return PeriodOnDisk::checkpoint;
+PeriodOnDisk period_on_disk(const std::string& dir, const sphflume::Scene& scene) {
   sphflume::app::TransferPoint p;
   try {
     sphflume::app::read_run_cost(dir + "/run.json", p);
+    if (p.stability != "stopped by user" &&
+        p.fingerprint == sphflume::scene_fingerprint(scene, sphflume::build_flume(scene)))
+      return PeriodOnDisk::finished;
   } catch (const std::runtime_error&) {
-    return PeriodOnDisk::none;
+    // no run.json (a period stopped by a kill, or never run)
   }
-  return p.stability == "ok" ? PeriodOnDisk::finished : PeriodOnDisk::none;
+  return std::filesystem::exists(dir + "/checkpoint.h5") ? PeriodOnDisk::checkpoint : PeriodOnDisk::none;
+}
+
+// --threads, --resume and --checkpoint-every, the same for `run` and `transfer`.
+void add_run_flags(CLI::App* cmd, RunFlags& f) {
+  cmd->add_option("--threads", f.threads, "OpenMP threads (default: all)")->check(CLI::PositiveNumber);
+  cmd->add_flag("--resume", f.resume, cmd->get_name() == "run"
+                    ? "go on from --out's checkpoint.h5 (same scene and --set options)"
+                    : "periods with a checkpoint go on from it, finished ones are analysed again, the others run");
+  cmd->add_option("--checkpoint-every", f.checkpoint_every,
+                  "wall-clock seconds between checkpoints (default 600; 0: only when stopped)")
+      ->check(CLI::NonNegativeNumber);
 }
 
 // "FROM:TO:N" -> periods at the scene's depth.
@@ -171,7 +185,7 @@ int transfer_command(const std::string& scene_path, const std::vector<std::strin
                  c.gauge_x.front(), c.gauge_x.back(), c.scene.tank.length, c.t0, c.t1);
     sphflume::RunOptions ro = run_options((std::filesystem::path(out_dir) / c.scene.name).string(), flags);
     // --resume: a period with a checkpoint goes on from it, a finished one is analysed again, the others run.
-    const PeriodOnDisk on_disk = flags.resume ? period_on_disk(ro.out_dir) : PeriodOnDisk::none;
+    const PeriodOnDisk on_disk = flags.resume ? period_on_disk(ro.out_dir, c.scene) : PeriodOnDisk::none;
     ro.resume = on_disk == PeriodOnDisk::checkpoint;
     if (flags.resume)
       std::fprintf(stderr, "transfer: %s\n", on_disk == PeriodOnDisk::checkpoint ? "going on from its checkpoint"
@@ -249,11 +263,7 @@ int main(int argc, char** argv) {
   run->add_option("scene", scene_path, "scene file (.toml)")->required();
   run->add_option("--out", out_dir, "output directory (default out/<scene name>)");
   run->add_option("--set", sets, "override a scene key: key.path=value (repeatable)");
-  run->add_option("--threads", flags.threads, "OpenMP threads (default: all)")->check(CLI::PositiveNumber);
-  run->add_flag("--resume", flags.resume, "go on from --out's checkpoint.h5 (same scene and --set options)");
-  run->add_option("--checkpoint-every", flags.checkpoint_every,
-                  "wall-clock seconds between checkpoints (default 600; 0: only when stopped)")
-      ->check(CLI::NonNegativeNumber);
+  add_run_flags(run, flags);
 
   auto* paddle = app.add_subcommand("paddle", "compute the scene's paddle motion without SPH: paddle.csv, target.csv");
   paddle->add_option("scene", scene_path, "scene file (.toml) with a [paddle] table")->required();
@@ -293,12 +303,7 @@ int main(int argc, char** argv) {
   transfer->add_flag("--reanalyse", reanalyse,
                      "analyse the runs already in --out (their gauges.csv and run.json) without running SPH");
   transfer->add_option("--set", sets, "override a scene key: key.path=value (repeatable)");
-  transfer->add_option("--threads", flags.threads, "OpenMP threads (default: all)")->check(CLI::PositiveNumber);
-  transfer->add_flag("--resume", flags.resume,
-                     "periods with a checkpoint go on from it, finished ones are analysed again, the others run");
-  transfer->add_option("--checkpoint-every", flags.checkpoint_every,
-                       "wall-clock seconds between checkpoints (default 600; 0: only when stopped)")
-      ->check(CLI::NonNegativeNumber);
+  add_run_flags(transfer, flags);
 
   CLI11_PARSE(app, argc, argv);
   try {

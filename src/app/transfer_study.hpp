@@ -63,13 +63,15 @@ struct TransferPoint {
   double bound_theory = 0;   // Stokes second-order amplitude of the measured first harmonic [m]
   double wall_seconds = 0, particle_steps_per_second = 0;
   std::string stability = "ok";
+  std::string fingerprint;   // of the run's scene (run.json), to know a finished period of this study
 };
 
 // Analyses a run's gauges.csv over the case's window, or what a run that stopped early left of it. Throws
 // CsvError naming the gauge for a dry sample, or when the record holds under 3 periods of the window.
 TransferPoint analyse_transfer_run(const TransferCase& c, const CsvTable& gauges);
 
-// The cost and stability of a finished run from its run.json (for re-analysing runs already made).
+// The cost, stability and scene fingerprint of a finished run from its run.json (for re-analysing runs
+// already made).
 // Throws std::runtime_error naming the file when it is missing or lacks the keys.
 void read_run_cost(const std::string& run_json, TransferPoint& p);
 

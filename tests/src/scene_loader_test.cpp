@@ -41,6 +41,17 @@ TEST(SceneLoader, MinimalSceneResolvesDefaults) {
   EXPECT_TRUE(ls.warnings.empty());
 }
 
+// The input hash a resumed run checks: comments and layout do not change it, any value does, to the last
+// digit, whether from the file or from --set.
+TEST(SceneLoader, InputHashFollowsEveryValueAndNoComment) {
+  const std::string base = load_scene_text(kMinimal, "scene.toml").scene.input_hash;
+  EXPECT_EQ(base.size(), 16u);
+  EXPECT_EQ(load_scene_text(std::string("# a comment\n\n") + kMinimal, "other.toml").scene.input_hash, base);
+  EXPECT_NE(load_scene_text(kMinimal, "scene.toml", {"particles.dx=0.0200000001"}).scene.input_hash, base);
+  EXPECT_NE(load_scene_text(kMinimal, "scene.toml", {"viscosity.alpha=0.02"}).scene.input_hash, base);
+  EXPECT_EQ(load_scene_text(kMinimal, "scene.toml", {"name=\"t\""}).scene.input_hash, base);
+}
+
 TEST(SceneLoader, UnknownKeyNamesLineAndAllowedKeys) {
   const std::string e = error_of(std::string(kMinimal) + "[sph]\nkernal = \"wendland_c2\"\n");
   EXPECT_NE(e.find("scene.toml:12:1"), std::string::npos) << e;

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <wavegen/paddle_ode.hpp>
 
+#include "sphflume/checkpoint.hpp"
 #include "sphflume/scene_loader.hpp"
 #include "sphflume/simulation.hpp"
 #include "app/wavegen_paddle.hpp"
@@ -124,6 +125,65 @@ TEST(Resume, AStoppedRunGoesOnBitForBit) {
     EXPECT_EQ(b2.gauges[k].std, a.gauges[k].std) << a.gauges[k].name;
     EXPECT_EQ(b2.gauges[k].wave_height, a.gauges[k].wave_height) << a.gauges[k].name;
   }
+}
+
+// A run killed some steps after its last periodic checkpoint: gauges.csv and particles.h5 hold rows and
+// snapshots the checkpoint has not seen. The resumed run cuts them back and ends where the whole run ends.
+TEST(Resume, AKilledRunGoesOnFromItsLastPeriodicCheckpoint) {
+  const auto ls = load_scene_file(std::string(SPHFLUME_SOURCE_DIR) + "/cases/awas_check.toml",
+                                  {"particles.dx=0.04", "time.end=2.0", "paddle.wave.ramp=1.0", "gauges.analysis_start=1",
+                                   "gauges.analysis_end=2", "output.interval=0.25", "paddle.awas.enabled=true"});
+  const Scene& s = ls.scene;
+  const auto base = std::filesystem::temp_directory_path() / "sphflume_killed_test";
+  std::filesystem::remove_all(base);
+  RunOptions opt;
+  opt.progress = false;
+  opt.make_paddle = [](const Scene& sc) -> std::unique_ptr<BoundaryMotion> {
+    return std::make_unique<app::WavegenPaddle>(*sc.paddle);
+  };
+  IntegratorState end_whole, end_resumed;
+  auto keep_end = [t_end = s.time.end](IntegratorState& out) {
+    return [&out, t_end](const Integrator& it) { if (it.time() >= t_end - 1e-9) out = it.state(); };
+  };
+  RunOptions whole = opt;
+  whole.out_dir = (base / "whole").string();
+  whole.on_step = keep_end(end_whole);
+  const RunResult a = run_scene(s, whole);
+  ASSERT_EQ(a.stability, "ok");
+
+  const std::string dir = (base / "killed").string();
+  const std::string saved = (base / "saved.h5").string();
+  std::atomic<bool> stop{false};
+  RunOptions first = opt;
+  first.out_dir = dir;
+  first.stop = &stop;
+  first.checkpoint_every = 0.02;  // wall seconds: a checkpoint every few dozen steps
+  double t_saved = 0.0;
+  first.on_step = [&](const Integrator& it) {
+    if (it.steps() == a.steps / 3) {
+      ASSERT_TRUE(std::filesystem::exists(dir + "/checkpoint.h5"));
+      std::filesystem::copy_file(dir + "/checkpoint.h5", saved);
+      t_saved = read_checkpoint(saved).state.t;
+    }
+    if (it.steps() == 2 * a.steps / 3) stop = true;
+  };
+  ASSERT_EQ(run_scene(s, first).stability, "stopped by user");
+  // The kill: the run's files as they were at the stop, its checkpoint the one taken at a third of the way.
+  std::filesystem::copy_file(saved, dir + "/checkpoint.h5", std::filesystem::copy_options::overwrite_existing);
+  EXPECT_GT(t_saved, 0.0);
+
+  RunOptions second = opt;
+  second.out_dir = dir;
+  second.resume = true;
+  second.on_step = keep_end(end_resumed);
+  const RunResult b = run_scene(s, second);
+  ASSERT_EQ(b.stability, "ok");
+  EXPECT_EQ(b.steps, a.steps);
+  EXPECT_EQ(b.snapshots, a.snapshots);
+  EXPECT_EQ(end_resumed.x, end_whole.x);
+  EXPECT_EQ(end_resumed.rho, end_whole.rho);
+  EXPECT_EQ(file_text(dir + "/gauges.csv"), file_text(whole.out_dir + "/gauges.csv"));
+  EXPECT_EQ(file_text(dir + "/particles.xdmf"), file_text(whole.out_dir + "/particles.xdmf"));
 }
 
 TEST(Resume, ACheckpointOfAnotherSceneIsRefusedNamingTheFile) {
