@@ -6,7 +6,7 @@
 namespace sphflume::app {
 
 WavegenPaddle::WavegenPaddle(const PaddleScene& ps)
-    : scene_(ps), ode_(ps.wave, ps.spec), awas_(ps.spec.awas.enabled), gauge_offset_(ps.spec.awas.gauge_offset) {}
+    : scene_(ps), ode_(ps.wave, ps.spec) {}
 
 MotionState WavegenPaddle::advance_ode(double t, double eta) {
   calls_.push_back(t);
@@ -22,7 +22,7 @@ MotionState WavegenPaddle::advance_ode(double t, double eta) {
 
 MotionState WavegenPaddle::advance_to(double t) {
   double eta = std::numeric_limits<double>::quiet_NaN();
-  if (awas_ && probe_) eta = probe_(x_ + gauge_offset_);
+  if (scene_.spec.awas.enabled && probe_) eta = probe_(x_ + scene_.spec.awas.gauge_offset);
   return advance_ode(t, eta);
 }
 

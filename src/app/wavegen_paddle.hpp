@@ -29,8 +29,6 @@ class WavegenPaddle : public BoundaryMotion {
   wavegen::PaddleIntegrator ode_;
   std::vector<double> calls_;
   ElevationProbe probe_;
-  bool awas_;
-  double gauge_offset_;
   double x_ = 0.0;  // the paddle's displacement at the last call
 };
 
