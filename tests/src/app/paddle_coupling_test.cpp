@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -16,6 +17,22 @@
 namespace sphflume {
 namespace {
 
+// A run with the wavegen paddle and no progress lines.
+RunOptions quiet_paddle_run() {
+  RunOptions opt;
+  opt.progress = false;
+  opt.make_paddle = [](const Scene& sc) -> std::unique_ptr<BoundaryMotion> {
+    return std::make_unique<app::WavegenPaddle>(*sc.paddle);
+  };
+  return opt;
+}
+
+// An on_step that keeps the integrator's state at t_end in `out`.
+std::function<void(const Integrator&)> state_at_end(double t_end, IntegratorState& out) {
+  return [&out, t_end](const Integrator& it) { if (it.time() >= t_end - 1e-9) out = it.state(); };
+}
+
+
 TEST(PaddleCoupling, PaddleParticlesFollowTheCommandAndTheWaveArrivesAtTheGauges) {
   const auto ls = load_scene_file(std::string(SPHFLUME_SOURCE_DIR) + "/cases/examples/paddle_regular_order1.toml",
                                   {"particles.dx=0.04", "time.end=4.0", "paddle.wave.ramp=1.5", "gauges.interval=0.02",
@@ -24,11 +41,7 @@ TEST(PaddleCoupling, PaddleParticlesFollowTheCommandAndTheWaveArrivesAtTheGauges
   // The reference motion: the same ideal paddle integrated on its own.
   wavegen::PaddleIntegrator reference(s.paddle->wave, s.paddle->spec);
   double worst = 0.0, max_x = 0.0;
-  RunOptions opt;
-  opt.progress = false;
-  opt.make_paddle = [](const Scene& sc) -> std::unique_ptr<BoundaryMotion> {
-    return std::make_unique<app::WavegenPaddle>(*sc.paddle);
-  };
+  RunOptions opt = quiet_paddle_run();
   double rest = 1e9;
   bool first = true;
   opt.on_step = [&](const Integrator& it) {
@@ -70,16 +83,10 @@ TEST(Resume, AStoppedRunGoesOnBitForBit) {
   const Scene& s = ls.scene;
   const auto base = std::filesystem::temp_directory_path() / "sphflume_resume_test";
   std::filesystem::remove_all(base);
-  RunOptions opt;
-  opt.progress = false;
-  opt.make_paddle = [](const Scene& sc) -> std::unique_ptr<BoundaryMotion> {
-    return std::make_unique<app::WavegenPaddle>(*sc.paddle);
-  };
+  RunOptions opt = quiet_paddle_run();
   IntegratorState end_whole, end_resumed;
   const double t_end = s.time.end;
-  auto keep_end = [t_end](IntegratorState& out) {
-    return [&out, t_end](const Integrator& it) { if (it.time() >= t_end - 1e-9) out = it.state(); };
-  };
+  auto keep_end = [t_end](IntegratorState& out) { return state_at_end(t_end, out); };
 
   RunOptions whole = opt;
   whole.out_dir = (base / "whole").string();
@@ -136,15 +143,9 @@ TEST(Resume, AKilledRunGoesOnFromItsLastPeriodicCheckpoint) {
   const Scene& s = ls.scene;
   const auto base = std::filesystem::temp_directory_path() / "sphflume_killed_test";
   std::filesystem::remove_all(base);
-  RunOptions opt;
-  opt.progress = false;
-  opt.make_paddle = [](const Scene& sc) -> std::unique_ptr<BoundaryMotion> {
-    return std::make_unique<app::WavegenPaddle>(*sc.paddle);
-  };
+  RunOptions opt = quiet_paddle_run();
   IntegratorState end_whole, end_resumed;
-  auto keep_end = [t_end = s.time.end](IntegratorState& out) {
-    return [&out, t_end](const Integrator& it) { if (it.time() >= t_end - 1e-9) out = it.state(); };
-  };
+  auto keep_end = [t_end = s.time.end](IntegratorState& out) { return state_at_end(t_end, out); };
   RunOptions whole = opt;
   whole.out_dir = (base / "whole").string();
   whole.on_step = keep_end(end_whole);
