@@ -194,8 +194,8 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt) {
       return free_surface_z(probe, integ.particles(), integ.grid(), x, scene.tank.bed_z(x), scene.tank.height) - swl;
     });
   // As at the start of the run: the particles that leaked out before a checkpoint count.
-  res.fluid = P.count(Kind::fluid) + res.removed.size();
-  res.boundary = P.size() + res.removed.size() - res.fluid;
+  res.boundary = P.size() - P.count(Kind::fluid);
+  res.fluid = P.size() - res.boundary + res.removed.size();
 
   const auto t0 = std::chrono::steady_clock::now();
   auto wall_now = [&t0] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
