@@ -146,12 +146,18 @@ std::vector<std::pair<BedPoint, BedPoint>> tank_outline(const Tank& t, double ba
 }
 
 // How far behind its rest position the bed must reach under a paddle: its stroke limit when one is set,
-// else the water depth (far more than any non-breaking wave needs), plus the wall rows.
+// else the water depth (far more than any non-breaking wave needs), plus the wall rows; a whole number of
+// spacings, so that the bed's rows behind the paddle continue the lattice of the rows in front of it. (A
+// fractional length offset the two lattices where the segments' extensions overlap at x = 0: at an offset
+// over the point set's 0.45 dx both were kept, a bed of twice the density under the paddle; under it the
+// seam at x = 3 dx left a hole 1.3-1.5 dx wide. Either let a fluid particle through the paddle-bed corner
+// within 0.05 s at kd 2.5 and dx = 0.00503 m: docs/validation/transfer.md, session 9.)
 double paddle_back_travel(const Scene& s) {
   if (!s.paddle) return 0.0;
-  const double depth = std::max(s.fluid.level.value_or(s.surface_level()) - s.tank.bed_z(0.0), s.numerics.dx);
+  const double dx = s.numerics.dx;
+  const double depth = std::max(s.fluid.level.value_or(s.surface_level()) - s.tank.bed_z(0.0), dx);
   const double stroke = std::min(s.paddle->spec.stroke_limit, depth);
-  return stroke + (s.numerics.boundary_layers + 1) * s.numerics.dx;
+  return std::ceil(stroke / dx - 1e-9) * dx + (s.numerics.boundary_layers + 1) * dx;
 }
 
 // Spatial hash that refuses a point closer than `min_dist` to one already accepted.

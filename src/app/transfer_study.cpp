@@ -87,7 +87,9 @@ TransferCase plan_transfer_case(const Scene& base, double period, int order, con
     s.numerics.h *= dx / s.numerics.dx;
     s.numerics.dx = dx;
   }
-  s.tank.length = row_end + gap + sponge;
+  // a whole number of spacings: the far end's bed and wall rows then lie on one lattice (a fractional length
+  // offsets them in the corner both fill: points 0.5-0.9 dx apart)
+  s.tank.length = std::ceil((row_end + gap + sponge) / s.numerics.dx - 1e-9) * s.numerics.dx;
   const double zb = base.tank.bed.front().z;
   s.tank.bed = {{0.0, zb}, {s.tank.length, zb}};
   DampingZone z;

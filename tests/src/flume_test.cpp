@@ -99,6 +99,33 @@ TEST(Flume, DynamicBoundaryRowsLieBehindTheWalls) {
   EXPECT_GT(nb, 200u);
 }
 
+// The bed behind the paddle's rest position and the bed in front of it are one lattice, whatever the
+// depth's ratio to dx: at dx = 0.00503 m (depth / dx = 99.5) the two overlapped offset by half a spacing and
+// both were kept, and at dx = 0.00402 m the seam left a 1.38 dx hole; either let a fluid particle through the
+// paddle-bed corner (docs/validation/transfer.md, session 9).
+TEST(Flume, TheBedUnderAndBehindThePaddleIsOneLattice) {
+  for (const double dx : {0.00502625, 0.00402, 0.006284, 0.00837758, 0.01}) {
+    const std::string text = "[tank]\nlength = 0.3\nheight = 0.6\n[fluid]\nlevel = 0.5\n[particles]\ndx = " +
+                             std::to_string(dx) + "\n[sph]\nh_over_dx = 2.0\n[time]\nend = 0.1\n[paddle]\n";
+    const Scene s = load_scene_text(text, "f.toml").scene;
+    const Flume f = build_flume(s);
+    const Particles& p = f.particles;
+    const double d = s.numerics.dx;
+    for (int row = 0; row < s.numerics.boundary_layers; ++row) {
+      std::vector<double> xs;
+      for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.kind[i] == Kind::boundary && std::abs(p.z[i] + (row + 0.5) * d) < 1e-9 && std::abs(p.x[i]) < 10 * d)
+          xs.push_back(p.x[i]);
+      std::sort(xs.begin(), xs.end());
+      ASSERT_GT(xs.size(), 15u) << "dx " << dx << " row " << row;
+      for (std::size_t j = 1; j < xs.size(); ++j)
+        EXPECT_NEAR(xs[j] - xs[j - 1], d, 1e-9 * d) << "dx " << dx << " row " << row << " at x = " << xs[j];
+      // the fluid's columns stand at (i + 1/2) dx: the bed continues them
+      EXPECT_NEAR(std::remainder(xs.front() / d - 0.5, 1.0), 0.0, 1e-9) << "dx " << dx;
+    }
+  }
+}
+
 TEST(Flume, RepulsiveWallHasAForceRowWithInwardNormalsAndKernelCompletionRows) {
   const Scene s = tank_scene("[boundary]\nmodel = \"repulsive\"\n");
   // h = 1.3 dx: the first fluid row's support reaches 2h - dx/2 = 2.1 dx behind the wall, two rows fill it

@@ -61,7 +61,11 @@ TEST(PlanTransferCase, PlacesTheRowBeyondTheNearFieldAndTheSpongeBeyondTheRow) {
   EXPECT_NEAR(c.gauge_x[1] - c.gauge_x[0], c.wavelength / 16.0, 1e-12);  // half a wavelength in 8 steps
   ASSERT_TRUE(c.scene.damping);
   EXPECT_GT(c.scene.damping->x_start, c.gauge_x.back());
-  EXPECT_NEAR(c.scene.damping->x_end - c.scene.damping->x_start, 2.0 * c.wavelength, 1e-12);
+  // the sponge covers two wavelengths, lengthened by under a spacing to end the tank on the lattice
+  const double dx = c.scene.numerics.dx;
+  EXPECT_GE(c.scene.damping->x_end - c.scene.damping->x_start, 2.0 * c.wavelength - 1e-12);
+  EXPECT_LT(c.scene.damping->x_end - c.scene.damping->x_start, 2.0 * c.wavelength + dx);
+  EXPECT_NEAR(c.scene.tank.length / dx, std::round(c.scene.tank.length / dx), 1e-9);
   EXPECT_NEAR(c.scene.tank.length, c.scene.damping->x_end, 1e-12);
   EXPECT_EQ(c.scene.tank.bed.back().x, c.scene.tank.length);
   // The window opens after the ramp and the front have crossed the row.
