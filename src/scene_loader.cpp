@@ -487,6 +487,22 @@ const toml::node* node_at(const toml::table& root, const std::string& path) {
   return node_at(root, path, exact);
 }
 
+// A still-water fill against the right wall with a tank length that is not a whole number of spacings: the
+// fill's last column stops (L - floor(L/dx) dx) short of where the lattice would put it, and the still tank
+// starts with that gap at the wall, which the water falls into (at dx = 0.00503 m in a 3 m tank, 0.9 dx:
+// speeds of 0.11 m/s at the wall's surface in the first 0.6 s; docs/validation/transfer.md, session 9).
+void warn_partial_last_column(const Reader& r, const toml::table& root, const Scene& s, std::vector<std::string>& warnings) {
+  if (!s.fluid.level || s.tank.bed_z(s.tank.length) >= *s.fluid.level) return;
+  const double dx = s.numerics.dx, columns = s.tank.length / dx;
+  const double whole = std::floor(columns + 1e-6);
+  if (columns - whole < 1e-6) return;
+  const auto* at = node_at(root, "tank.length");
+  warnings.push_back((at ? r.where(at) : r.file()) + ": key 'tank.length' = " + fmt_num(s.tank.length) + " is " +
+                     fmt_num(columns) + " spacings of particles.dx = " + fmt_num(dx) + ": the still water stops " +
+                     fmt_num(columns - whole) + " dx short of the right wall and falls into the gap at the start; " +
+                     fmt_num(whole * dx) + " or " + fmt_num((whole + 1.0) * dx) + " m starts at rest");
+}
+
 // wavegen::validate's findings as the loader words them: errors stop the load (all of them listed, one a
 // line), warnings are handed back. wavegen knows the keys, the loader knows where they are in the file.
 void report_paddle_issues(const Reader& r, const toml::table& root, const PaddleScene& ps,
@@ -780,6 +796,7 @@ LoadedScene load(toml::table root, const std::string& shown, const std::filesyst
   read_paddle(r, root, s);
   r.reject_unknown(root, "");
   check_paddle(r, root, s, out.warnings);
+  warn_partial_last_column(r, root, s, out.warnings);
   out.keys = r.keys();
   {
     std::ostringstream said;

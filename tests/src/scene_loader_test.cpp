@@ -168,6 +168,20 @@ TEST(SceneLoader, SuspectChoicesAreWarnings) {
   EXPECT_NE(ls.warnings[1].find("c0 = 5"), std::string::npos);
 }
 
+// Still water against the right wall needs a tank of whole spacings, else it starts with a gap at the wall;
+// a dry far end (a beach) does not.
+TEST(SceneLoader, ATankOfPartSpacingsBehindStillWaterIsAWarningNamingTheLengthsThatFit) {
+  const auto ls = load_scene_text(kMinimal, "scene.toml", {"tank.length=1.01"});
+  ASSERT_EQ(ls.warnings.size(), 1u);
+  const std::string& w = ls.warnings[0];
+  EXPECT_NE(w.find("key 'tank.length' = 1.01 is 50.5 spacings of particles.dx = 0.02"), std::string::npos) << w;
+  EXPECT_NE(w.find("0.5 dx short of the right wall"), std::string::npos) << w;
+  EXPECT_NE(w.find("1 or 1.02 m starts at rest"), std::string::npos) << w;
+  EXPECT_TRUE(load_scene_text(kMinimal, "scene.toml", {"tank.length=1.02"}).warnings.empty());
+  EXPECT_TRUE(load_scene_text(kMinimal, "scene.toml", {"tank.length=1.01", "tank.bed=[[0.0, 0.0], [1.01, 0.6]]"})
+                  .warnings.empty());
+}
+
 TEST(SceneLoader, SetOverridesByDottedPath) {
   const auto ls = load_scene_text(kMinimal, "scene.toml",
                                   {"sph.kernel=wendland_c2", "particles.dx=0.01", "time.dt=1e-4", "boundary.model=repulsive"});
