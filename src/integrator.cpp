@@ -10,6 +10,11 @@
 
 namespace sphflume {
 
+// From this h / dx on, the pair sweep takes each particle's pairs in vectorised blocks: measured on the
+// 2-core development machine (docs/validation/performance.md, session 9), blocks are 21% faster at
+// h = 2 dx (about 25 pairs per particle and sweep) and 10% slower at h = 1.39 dx (about 12).
+constexpr double kPairBlocksFromHOverDx = 1.6;
+
 Integrator::Integrator(const Scene& scene, Flume flume, std::unique_ptr<BoundaryMotion> paddle)
     : scene_(scene), P_(std::move(flume.particles)), normal_x_(std::move(flume.normal_x)),
       normal_z_(std::move(flume.normal_z)), paddle_(std::move(paddle)) {
@@ -21,6 +26,7 @@ Integrator::Integrator(const Scene& scene, Flume flume, std::unique_ptr<Boundary
                         2.0 * nm.h);
   rates_ = select_rates(nm.kernel, nm.boundary, nm.diffusion);
   prm_.h = nm.h;
+  prm_.pair_blocks = nm.h / nm.dx >= kPairBlocksFromHOverDx;
   prm_.alpha = nm.alpha;
   prm_.alpha_wall = nm.alpha_wall;
   prm_.xsph_epsilon = nm.xsph_epsilon;

@@ -53,6 +53,7 @@ struct PairLoop {
     float mu = 0.0f;
   };
 
+  bool is_fluid(std::size_t i) const { return kind[i] == Kind::fluid; }
   Acc open(std::size_t i) const { return Acc{u[i], w[i], z[i], rho[i], pr[i], c[i], kind[i] == Kind::fluid}; }
 
   void close(const Acc& a, std::size_t i) {
@@ -120,7 +121,88 @@ struct PairLoop {
     }
   }
 
-  // One pair, r_ij = r_i - r_j, both within the support.
+  // What one pair adds to i and to j, for pair_block.
+  struct Terms {
+    double axi, azi, drhoi, xui, xwi, axj, azj, drhoj, xuj, xwj, amu;
+    double W, F;
+    bool far;  // the hydrostatic difference needs pow (its series out of range)
+  };
+
+  // r_ij = r_i - r_j within the support; fi, fj: 1 for fluid, 0 for wall (not both 0). Branch-free, so
+  // that pair_block's loop over a run of pairs vectorises; the fi / fj masks select what a wall takes.
+  [[gnu::always_inline]] Terms terms(const Acc& a, double fi, double fj, double uj, double wj, double rhoj, double prj,
+                                     double cj, double dx, double dz, double r2) const {
+    Terms t;
+    const double rhoi = a.rho, ui = a.u, wi = a.w, ci = a.c, pri = a.pr;
+    // shared per-pair quantities: one sqrt and one division, 1/(r e s) for the three reciprocals 1/r,
+    // 1/e = 1/(r^2 + 0.01 h^2) and 1/s = 1/(rho_i + rho_j): the divider, not the adders, bounds the pair rate.
+    // Density diffusion also needs 1/rho_i and 1/rho_j (the volumes): the same division then takes them too.
+    const double r = std::sqrt(r2);
+    const double e = r2 + eta2, s = rhoi + rhoj, res = r * e * s;
+    double d, inv_rhoi = 0.0, inv_rhoj = 0.0;
+    if constexpr (DD == DiffusionKind::none) {
+      d = 1.0 / res;
+    } else {
+      const double q = 1.0 / (res * rhoi * rhoj);
+      d = q * rhoi * rhoj;
+      inv_rhoi = q * res * rhoj;
+      inv_rhoj = q * res * rhoi;
+    }
+    const double inv_r = d * e * s;
+    K::template W_and_F<true>(r * inv_h, h * inv_r, kernel_a, kernel_b, t.W, t.F);
+    const double F = t.F;
+    const double duij = ui - uj, dwij = wi - wj;
+    const double udotr = duij * dx + dwij * dz;
+    const double inv_rho_mean = 2.0 * d * r * e;
+    const double mu = h * udotr * (d * r * s);  // monaghan_mu
+    t.amu = std::abs(mu);
+    // continuity: m F u_ij.r_ij for both (symmetric); a dynamic boundary particle takes it from fluid only
+    const double dcont = m * F * udotr;
+    // approaching pairs only (mu < 0), taken without a branch: its sign is a coin toss in moving water
+    const double both = fi * fj;
+    const double pi_ij = monaghan_pi(both * alpha + (1.0 - both) * alpha_wall, 0.5 * (ci + cj),
+                                     negative_part(mu), inv_rho_mean);
+    const double fpair = -m * (pri + prj + pi_ij) * F;
+    t.axi = fi * fpair * dx; t.azi = fi * fpair * dz;
+    t.axj = -fj * fpair * dx; t.azj = -fj * fpair * dz;
+    const double mw = both * m * inv_rho_mean * t.W;
+    t.xui = xsph_pair(mw, -duij, 1.0); t.xwi = xsph_pair(mw, -dwij, 1.0);
+    t.xuj = -t.xui; t.xwj = -t.xwi;
+    t.drhoi = t.drhoj = dcont;
+    t.far = false;
+    if constexpr (DD != DiffusionKind::none) {
+      double drho_ji = rhoj - rhoi;
+      if constexpr (DD == DiffusionKind::fourtakas_2019) {
+        t.far = !hydrostatic.in_series_range(dz);
+        drho_ji -= hydrostatic.series(dz);
+      }
+      // the term is antisymmetric in the density difference; the volume is the other particle's
+      const double r2_guarded = r2 * d * r * s;  // r^2 / e
+      t.drhoi += both * molteni_colagrossi_pair(delta_h_c0, drho_ji, F, r2_guarded, m * inv_rhoj);
+      t.drhoj += both * molteni_colagrossi_pair(delta_h_c0, -drho_ji, F, r2_guarded, m * inv_rhoi);
+    }
+    return t;
+  }
+
+  // The exact terms of one pair: `terms`, with the hydrostatic difference from pow where its series is out
+  // of range (rare: a pair far apart in height at a low c0).
+  Terms exact_terms(const Acc& a, double fi, std::size_t j, double dx, double dz, double r2) const {
+    const double fj = kind[j] == Kind::fluid ? 1.0 : 0.0;
+    Terms t = terms(a, fi, fj, u[j], w[j], rho[j], pr[j], c[j], dx, dz, r2);
+    if constexpr (DD == DiffusionKind::fourtakas_2019) {
+      if (t.far) {
+        const double correction = hydrostatic(dz) - hydrostatic.series(dz);  // drho_ji shifts by -correction
+        const double r2_guarded = r2 / (r2 + eta2);
+        const double both = fi * fj;
+        t.drhoi += both * molteni_colagrossi_pair(delta_h_c0, -correction, t.F, r2_guarded, m / rho[j]);
+        t.drhoj += both * molteni_colagrossi_pair(delta_h_c0, correction, t.F, r2_guarded, m / a.rho);
+      }
+    }
+    return t;
+  }
+
+  // One pair, r_ij = r_i - r_j, both within the support, taken alone: the formula of `terms` with the
+  // branches that pay off one pair at a time (Rates.PairBlocksMatchPairByPair keeps the two equal).
   void pair(Acc& a, std::size_t i, std::size_t j, double dx, double dz, double r2) {
     const bool fi = a.fluid, fj = kind[j] == Kind::fluid;
     if (!fi && !fj) return;
@@ -191,6 +273,50 @@ struct PairLoop {
       }
     }
   }
+
+  // A run of n pairs of i (sphflume/pair_sweep.hpp lists them, none of two walls): the terms of all n in
+  // one loop the compiler vectorises (gathers of j's operands), then added to i and j one by one. Only where
+  // every pair takes the general formula: not with the repulsive wall's force row, nor the shifting sums.
+  static constexpr bool kBlocks = BM != BoundaryModelKind::repulsive && !SH;
+  void pair_block(Acc& a, const std::uint32_t* js, const double* fjs, const double* dxs, const double* dzs,
+                  const double* r2s, std::uint32_t n) requires kBlocks {
+    constexpr std::uint32_t kMax = 64;
+    double taxj[kMax], tazj[kMax], tdrj[kMax], txuj[kMax], txwj[kMax], tmu[kMax];
+    const double fi = a.fluid ? 1.0 : 0.0;
+    const Acc ai{a.u, a.w, a.z, a.rho, a.pr, a.c, a.fluid};
+    // i's sums over the block in vector lanes (a different summation order from pair-by-pair)
+    double sax = 0.0, saz = 0.0, sdrho = 0.0, sxu = 0.0, sxw = 0.0, smu = 0.0;
+#pragma omp simd reduction(+ : sax, saz, sdrho, sxu, sxw) reduction(max : smu)
+    for (std::uint32_t k = 0; k < n; ++k) {
+      const int j = static_cast<int>(js[k]);
+      const Terms t = terms(ai, fi, fjs[k], u[j], w[j], rho[j], pr[j], c[j], dxs[k], dzs[k], r2s[k]);
+      sax += t.axi; saz += t.azi; sdrho += t.drhoi; sxu += t.xui; sxw += t.xwi;
+      smu = smu > t.amu ? smu : t.amu;
+      taxj[k] = t.axj; tazj[k] = t.azj; tdrj[k] = t.drhoj; txuj[k] = t.xuj; txwj[k] = t.xwj; tmu[k] = t.amu;
+    }
+    a.ax += sax; a.az += saz; a.drho += sdrho; a.xu += sxu; a.xw += sxw;
+    a.mu = std::max(a.mu, static_cast<float>(smu));
+    for (std::uint32_t k = 0; k < n; ++k) {
+      const std::uint32_t j = js[k];
+      if constexpr (DD == DiffusionKind::fourtakas_2019) {
+        if (!hydrostatic.in_series_range(dzs[k])) {
+          // the series was out of range: take this pair's block terms back and add its exact ones
+          const Terms block = terms(ai, fi, fjs[k], u[j], w[j], rho[j], pr[j], c[j], dxs[k], dzs[k], r2s[k]);
+          const Terms exact = exact_terms(ai, fi, j, dxs[k], dzs[k], r2s[k]);
+          a.drho += exact.drhoi - block.drhoi;
+          drho[j] += exact.drhoj;
+          ax[j] += exact.axj; az[j] += exact.azj; xu[j] += exact.xuj; xw[j] += exact.xwj;
+          max_mu[j] = std::max(max_mu[j], static_cast<float>(exact.amu));
+          continue;
+        }
+      }
+      const float amu = static_cast<float>(tmu[k]);
+      max_mu[j] = std::max(max_mu[j], amu);
+      drho[j] += tdrj[k];
+      ax[j] += taxj[k]; az[j] += tazj[k];
+      xu[j] += txuj[k]; xw[j] += txwj[k];
+    }
+  }
 };
 
 // Wall particles of the extrapolated model, and the kernel-completion particles of the repulsive wall (those
@@ -249,7 +375,7 @@ void rates_impl(Particles& P, const NeighbourGrid& g, const RateParams& prm) {
   }
   if constexpr (extrapolates_wall_pressure(BM)) extrapolate_wall_pressure<K>(P, g, prm);
   PairLoop<K, BM, DD, SH> loop(P, prm);
-  sweep_pairs(P, g, K::support * K::support * prm.h * prm.h, loop);
+  sweep_pairs(P, g, K::support * K::support * prm.h * prm.h, loop, prm.pair_blocks);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] == Kind::fluid) {

@@ -28,8 +28,13 @@ class FourtakasHydrostatic {
     }
   }
   double operator()(double zi_minus_zj) const {
+    if (!in_series_range(zi_minus_zj)) return rho0_ * (std::pow(1.0 + x_per_dz_ * zi_minus_zj, a_) - 1.0);
+    return series(zi_minus_zj);
+  }
+  // Where the series alone is exact to round-off, and the series itself (branch-free, for a vectorised loop).
+  bool in_series_range(double zi_minus_zj) const { return std::abs(x_per_dz_ * zi_minus_zj) < 0.05; }
+  double series(double zi_minus_zj) const {
     const double x = x_per_dz_ * zi_minus_zj;
-    if (std::abs(x) >= 0.05) return rho0_ * (std::pow(1.0 + x, a_) - 1.0);
     double s = c_[kTerms - 1];
     for (int k = kTerms - 2; k >= 0; --k) s = s * x + c_[k];
     return rho0_ * s * x;

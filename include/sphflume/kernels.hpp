@@ -32,8 +32,9 @@ struct CubicSpline {
   // hoisted by the caller). Written as W = a/6 ((2-q)^3 - 4 (1-q)_+^3), without a branch on q < 1: in a
   // disordered particle cloud that branch is a coin toss per pair, and its mispredictions cost more than the
   // extra multiplications.
+  template <bool Lanes = false>
   static void W_and_F(double q, double inv_q, double a, double b, double& W, double& F) {
-    const double t = branchless_max(2.0 - q, 0.0), s = branchless_max(1.0 - q, 0.0);
+    const double t = clamp_below_at_zero<Lanes>(2.0 - q), s = clamp_below_at_zero<Lanes>(1.0 - q);
     const double t2 = t * t, s2 = s * s;
     W = a * (1.0 / 6.0) * (t2 * t - 4.0 * s2 * s);
     F = 0.5 * b * (4.0 * s2 - t2) * inv_q;
@@ -59,8 +60,9 @@ struct WendlandC2 {
     return -5.0 * norm(h) * t * t * t / (h * h);
   }
   // As CubicSpline::W_and_F (a = norm(h), b = norm(h)/h^2).
+  template <bool Lanes = false>
   static void W_and_F(double q, double /*inv_q*/, double a, double b, double& W, double& F) {
-    const double t = branchless_max(1.0 - 0.5 * q, 0.0), t3 = t * t * t;
+    const double t = clamp_below_at_zero<Lanes>(1.0 - 0.5 * q), t3 = t * t * t;
     W = a * t3 * t * (2.0 * q + 1.0);
     F = -5.0 * b * t3;
   }

@@ -58,13 +58,44 @@ template <class Visitor, class Acc>
   }
 }
 
+// The same for a visitor that takes its pairs in blocks (`kBlocks`): the candidates of both runs of i
+// inside the support, none of two walls, listed with their separations and the fluid flag of j, and handed
+// over 64 at most at a time. One list for both runs: the vectorised block loop wants long blocks.
+template <class Visitor, class Acc>
+[[gnu::always_inline]] inline void visit_runs_in_blocks(Visitor& v, Acc& a, std::uint32_t i, const double* px,
+                                                         const double* pz, const std::uint32_t (&runs)[2][2],
+                                                         double support2) {
+  constexpr std::uint32_t kBlock = 64;
+  std::uint32_t inside[kBlock];
+  double fjs[kBlock], dxs[kBlock], dzs[kBlock], r2s[kBlock];
+  const double xi = px[i], zi = pz[i];
+  const bool fluid_i = v.is_fluid(i);
+  std::uint32_t n = 0;
+  for (const auto& run : runs)
+    for (std::uint32_t j = run[0]; j < run[1]; ++j) {
+      const double dx = xi - px[j], dz = zi - pz[j];
+      const double r2 = dx * dx + dz * dz;
+      const bool fluid_j = v.is_fluid(j);
+      inside[n] = j; fjs[n] = fluid_j ? 1.0 : 0.0; dxs[n] = dx; dzs[n] = dz; r2s[n] = r2;
+      n += static_cast<std::uint32_t>(r2 < support2) & static_cast<std::uint32_t>(r2 > 0.0) &
+           static_cast<std::uint32_t>(fluid_i | fluid_j);
+      if (n == kBlock) {
+        v.pair_block(a, inside, fjs, dxs, dzs, r2s, n);
+        n = 0;
+      }
+    }
+  if (n) v.pair_block(a, inside, fjs, dxs, dzs, r2s, n);
+}
+
 // For each particle i and the run of its later neighbours j closer than sqrt(support2), with r_ij = r_i - r_j:
 //   auto a = v.open(i);  v.pair(a, i, j, dx, dz, r2) ...;  v.close(a, i);
 // The visitor keeps i's sums in `a` (registers) and writes j's directly; j never equals i within a run.
 // Each thread works on its own copy of the visitor: the copy's constants are locals the compiler can keep
-// in registers, since no array store can alias them.
+// in registers, since no array store can alias them. With `blocks` a visitor that has kBlocks gets i's pairs
+// as blocks (visit_runs_in_blocks, v.pair_block) instead.
 template <class Visitor>
-void sweep_pairs(const Particles& P, const NeighbourGrid& g, double support2, const Visitor& prototype) {
+void sweep_pairs(const Particles& P, const NeighbourGrid& g, double support2, const Visitor& prototype,
+                 bool blocks = false) {
   const double* const px = P.x.data();
   const double* const pz = P.z.data();
   const std::vector<int> edges = column_blocks(g, omp_get_max_threads());
@@ -89,8 +120,18 @@ void sweep_pairs(const Particles& P, const NeighbourGrid& g, double support2, co
             }
             for (std::uint32_t i = g.cell_start[c]; i < g.cell_start[c + 1]; ++i) {
               auto a = v.open(i);
-              visit_run(v, a, i, px, pz, i + 1, own_end, support2);
-              visit_run(v, a, i, px, pz, right_begin, right_end, support2);
+              bool done = false;
+              if constexpr (Visitor::kBlocks) {
+                if (blocks) {
+                  const std::uint32_t runs[2][2] = {{i + 1, own_end}, {right_begin, right_end}};
+                  visit_runs_in_blocks(v, a, i, px, pz, runs, support2);
+                  done = true;
+                }
+              }
+              if (!done) {
+                visit_run(v, a, i, px, pz, i + 1, own_end, support2);
+                visit_run(v, a, i, px, pz, right_begin, right_end, support2);
+              }
               v.close(a, i);
             }
           }

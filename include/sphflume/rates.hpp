@@ -40,6 +40,10 @@ struct RateParams {
   double still_water_depth = 1.0;
   double paddle_ax = 0.0, paddle_az = 0.0;  // the paddle's acceleration, for its kernel-completion rows
   ShiftSums shift;  // used by the instantiation with shifting only
+  // Take each particle's pairs as vectorised blocks (sphflume/pair_sweep.hpp) where the pair formula
+  // allows it. Faster with many neighbours, slower with few (measured, docs/validation/performance.md:
+  // +21% at h = 2 dx, -10% at h = 1.39 dx): the integrator sets it from h / dx.
+  bool pair_blocks = false;
 };
 
 using RatesFn = void (*)(Particles&, const NeighbourGrid&, const RateParams&);

@@ -93,6 +93,10 @@ TYPED_TEST(KernelTest, PairLoopFormMatchesWAndDerivative) {
     K::W_and_F(q, 1.0 / q, a, b, W, F);
     EXPECT_NEAR(W, K::W(q * h, h), 1e-12 * a) << "q = " << q;
     EXPECT_NEAR(F, K::dWdr_over_r(q * h, h), 1e-10 * b) << "q = " << q;
+    double Wl, Fl;  // the form the vectorised block of pairs takes: the same numbers
+    K::template W_and_F<true>(q, 1.0 / q, a, b, Wl, Fl);
+    EXPECT_EQ(Wl, W) << "q = " << q;
+    EXPECT_EQ(Fl, F) << "q = " << q;
   }
 }
 

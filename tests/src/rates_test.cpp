@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -41,6 +42,54 @@ double largest_start_acceleration(Integrator& it, double level, double dx) {
   for (std::size_t i = 0; i < P.size(); ++i)
     if (P.kind[i] == Kind::fluid && P.z[i] < level - 2.0 * dx) a = std::max(a, std::hypot(P.ax[i], P.az[i]));
   return a;
+}
+
+// The pair sweep's vectorised blocks (src/rates.cpp pair_block) and its pair-by-pair loop are one formula:
+// three steps of a jittered, moving tank give the same state either way to round-off, with each wall
+// model that takes blocks and each density diffusion, and at a c0 low enough that the Fourtakas series is
+// out of range for pairs far apart in height (the block's exact-pair fallback).
+TEST(Rates, PairBlocksMatchPairByPair) {
+  const std::vector<std::vector<std::string>> variants = {
+      {"boundary.model=\"extrapolated\"", "sph.kernel=\"wendland_c2\"", "sph.h_over_dx=2.0", "boundary.layers=3",
+       "density_diffusion.model=\"fourtakas_2019\"", "eos.c0=3.0"},
+      {"boundary.model=\"dynamic\"", "sph.h_over_dx=1.3", "density_diffusion.model=\"molteni_colagrossi_2009\""},
+      {"boundary.model=\"dynamic\"", "sph.kernel=\"wendland_c2\"", "sph.h_over_dx=2.0", "boundary.layers=4"}};
+  for (const auto& sets : variants) {
+    std::vector<std::string> all = sets;
+    all.push_back("particles.jitter=0.3");
+    const Scene s = load_scene_text(R"(
+[tank]
+length = 0.6
+height = 0.4
+[fluid]
+level = 0.2
+[particles]
+dx = 0.02
+[time]
+end = 0.1
+)", "r.toml", all).scene;
+    Integrator a(s, build_flume(s)), b(s, build_flume(s));
+    a.set_pair_blocks(false);
+    b.set_pair_blocks(true);
+    for (Integrator* it : {&a, &b})  // a shear flow, so that every term of the pair acts
+      for (std::size_t i = 0; i < it->particles().size(); ++i)
+        if (it->particles().kind[i] == Kind::fluid) {
+          it->particles().u[i] = 0.3 * it->particles().z[i];
+          it->particles().w[i] = 0.1 * std::sin(20.0 * it->particles().x[i]);
+        }
+    for (int k = 0; k < 3; ++k) { a.step(2e-4); b.step(2e-4); }
+    const Particles &P = a.particles(), &Q = b.particles();
+    ASSERT_EQ(P.size(), Q.size());
+    double du = 0.0, drho = 0.0, dpos = 0.0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      du = std::max(du, std::hypot(P.u[i] - Q.u[i], P.w[i] - Q.w[i]));
+      drho = std::max(drho, std::abs(P.rho[i] - Q.rho[i]));
+      dpos = std::max(dpos, std::hypot(P.x[i] - Q.x[i], P.z[i] - Q.z[i]));
+    }
+    EXPECT_LT(du, 1e-12) << sets[0] << " " << sets[1];
+    EXPECT_LT(drho, 1e-9) << sets[0] << " " << sets[1];
+    EXPECT_LT(dpos, 1e-15) << sets[0] << " " << sets[1];
+  }
 }
 
 // The repulsive wall's kernel-completion rows take the pressure of the fluid continued hydrostatically
