@@ -14,7 +14,7 @@
 namespace sphflume {
 namespace {
 
-Scene tank(const std::string& model, int layers) {
+Scene tank(const std::string& model, int layers, const std::vector<std::string>& sets = {}) {
   return load_scene_text(R"(
 [tank]
 length = 0.6
@@ -28,7 +28,7 @@ model = ")" + model + R"("
 layers = )" + std::to_string(layers) + R"(
 [time]
 end = 0.1
-)", "r.toml").scene;
+)", "r.toml", sets).scene;
 }
 
 Scene repulsive_tank(int layers) { return tank("repulsive", layers); }
@@ -49,25 +49,19 @@ double largest_start_acceleration(Integrator& it, double level, double dx) {
 // model that takes blocks and each density diffusion, and at a c0 low enough that the Fourtakas series is
 // out of range for pairs far apart in height (the block's exact-pair fallback).
 TEST(Rates, PairBlocksMatchPairByPair) {
-  const std::vector<std::vector<std::string>> variants = {
-      {"boundary.model=\"extrapolated\"", "sph.kernel=\"wendland_c2\"", "sph.h_over_dx=2.0", "boundary.layers=3",
-       "density_diffusion.model=\"fourtakas_2019\"", "eos.c0=3.0"},
-      {"boundary.model=\"dynamic\"", "sph.h_over_dx=1.3", "density_diffusion.model=\"molteni_colagrossi_2009\""},
-      {"boundary.model=\"dynamic\"", "sph.kernel=\"wendland_c2\"", "sph.h_over_dx=2.0", "boundary.layers=4"}};
-  for (const auto& sets : variants) {
-    std::vector<std::string> all = sets;
-    all.push_back("particles.jitter=0.3");
-    const Scene s = load_scene_text(R"(
-[tank]
-length = 0.6
-height = 0.4
-[fluid]
-level = 0.2
-[particles]
-dx = 0.02
-[time]
-end = 0.1
-)", "r.toml", all).scene;
+  struct Variant {
+    std::string model;
+    int layers;
+    std::vector<std::string> sets;
+  };
+  const std::vector<Variant> variants = {
+      {"extrapolated", 3, {"sph.kernel=\"wendland_c2\"", "sph.h_over_dx=2.0", "density_diffusion.model=\"fourtakas_2019\"", "eos.c0=3.0"}},
+      {"dynamic", 2, {"sph.h_over_dx=1.3", "density_diffusion.model=\"molteni_colagrossi_2009\""}},
+      {"dynamic", 4, {"sph.kernel=\"wendland_c2\"", "sph.h_over_dx=2.0"}}};
+  for (const auto& v : variants) {
+    std::vector<std::string> sets = v.sets;
+    sets.push_back("particles.jitter=0.3");
+    const Scene s = tank(v.model, v.layers, sets);
     Integrator a(s, build_flume(s)), b(s, build_flume(s));
     a.set_pair_blocks(false);
     b.set_pair_blocks(true);
@@ -86,9 +80,9 @@ end = 0.1
       drho = std::max(drho, std::abs(P.rho[i] - Q.rho[i]));
       dpos = std::max(dpos, std::hypot(P.x[i] - Q.x[i], P.z[i] - Q.z[i]));
     }
-    EXPECT_LT(du, 1e-12) << sets[0] << " " << sets[1];
-    EXPECT_LT(drho, 1e-9) << sets[0] << " " << sets[1];
-    EXPECT_LT(dpos, 1e-15) << sets[0] << " " << sets[1];
+    EXPECT_LT(du, 1e-12) << v.model << " " << v.sets[0];
+    EXPECT_LT(drho, 1e-9) << v.model << " " << v.sets[0];
+    EXPECT_LT(dpos, 1e-15) << v.model << " " << v.sets[0];
   }
 }
 
