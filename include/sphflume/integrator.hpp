@@ -49,8 +49,7 @@ class Integrator {
   const Particles& particles() const { return P_; }
   Particles& particles() { return P_; }
   const NeighbourGrid& grid() const { return grid_; }
-  // Whether the pair sweep takes vectorised blocks (set from h / dx; a test compares both ways).
-  bool pair_blocks() const { return prm_.pair_blocks; }
+  // The pair sweep takes vectorised blocks from h / dx = 1.6 on; a test compares both ways.
   void set_pair_blocks(bool on) { prm_.pair_blocks = on; }
   IntegratorState state() const;
   // Continue from another run's state() of the same scene (this integrator just built). Throws

@@ -120,18 +120,16 @@ void sweep_pairs(const Particles& P, const NeighbourGrid& g, double support2, co
             }
             for (std::uint32_t i = g.cell_start[c]; i < g.cell_start[c + 1]; ++i) {
               auto a = v.open(i);
-              bool done = false;
               if constexpr (Visitor::kBlocks) {
                 if (blocks) {
                   const std::uint32_t runs[2][2] = {{i + 1, own_end}, {right_begin, right_end}};
                   visit_runs_in_blocks(v, a, i, px, pz, runs, support2);
-                  done = true;
+                  v.close(a, i);
+                  continue;
                 }
               }
-              if (!done) {
-                visit_run(v, a, i, px, pz, i + 1, own_end, support2);
-                visit_run(v, a, i, px, pz, right_begin, right_end, support2);
-              }
+              visit_run(v, a, i, px, pz, i + 1, own_end, support2);
+              visit_run(v, a, i, px, pz, right_begin, right_end, support2);
               v.close(a, i);
             }
           }
