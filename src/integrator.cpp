@@ -11,8 +11,8 @@
 namespace sphflume {
 
 // From this h / dx on, the pair sweep takes each particle's pairs in vectorised blocks: measured on the
-// 2-core development machine (docs/validation/performance.md, session 9), blocks are 21% faster at
-// h = 2 dx (about 25 pairs per particle and sweep) and 10% slower at h = 1.39 dx (about 12).
+// 2-core development machine (docs/validation/performance.md, session 9), blocks are 16-31% faster at
+// h = 2 dx (about 25 pairs per particle and sweep) and 8-16% slower at h = 1.39 dx (about 12).
 constexpr double kPairBlocksFromHOverDx = 1.6;
 
 Integrator::Integrator(const Scene& scene, Flume flume, std::unique_ptr<BoundaryMotion> paddle)

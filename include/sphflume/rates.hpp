@@ -42,7 +42,7 @@ struct RateParams {
   ShiftSums shift;  // used by the instantiation with shifting only
   // Take each particle's pairs as vectorised blocks (sphflume/pair_sweep.hpp) where the pair formula
   // allows it. Faster with many neighbours, slower with few (measured, docs/validation/performance.md:
-  // +21% at h = 2 dx, -10% at h = 1.39 dx): the integrator sets it from h / dx.
+  // 16-31% faster at h = 2 dx, 8-16% slower at h = 1.39 dx): the integrator sets it from h / dx.
   bool pair_blocks = false;
 };
 
