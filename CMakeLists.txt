@@ -48,9 +48,6 @@ set(SPHFLUME_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
 if(SPHFLUME_NATIVE)
   add_compile_options(-march=native)
 endif()
-# sqrt without errno: nothing reads errno, and a sqrt that may set it is a branch and a call, which keeps the
-# pair loop's block of pairs from vectorising (src/rates.cpp)
-add_compile_options(-fno-math-errno)
 
 if(SPHFLUME_BUILD_WAVEGEN)
   add_subdirectory(wavegen)

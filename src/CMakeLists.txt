@@ -20,6 +20,10 @@ target_include_directories(sphflume_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(sphflume_core PUBLIC OpenMP::OpenMP_CXX wavegen
   PRIVATE tomlplusplus::tomlplusplus hdf5::hdf5 nlohmann_json::nlohmann_json)
 target_compile_options(sphflume_core PRIVATE ${SPHFLUME_WARNINGS})
+# sqrt without errno in the rates: a sqrt that may set errno is a branch and a call, which keeps the pair
+# loop's block of pairs from vectorising. Only there: elsewhere the flag measured 3-5% slower
+# (docs/validation/performance.md, session 9).
+set_source_files_properties(rates.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 target_compile_definitions(sphflume_core PRIVATE
   SPHFLUME_BUILD_TYPE="${CMAKE_BUILD_TYPE}" SPHFLUME_VERSION="${PROJECT_VERSION}")
 
