@@ -123,9 +123,7 @@ struct PairLoop {
 
   // What one pair adds to i and to j, for pair_block.
   struct Terms {
-    double axi, azi, drhoi, xui, xwi, axj, azj, drhoj, xuj, xwj, amu;
-    double W, F;
-    bool far;  // the hydrostatic difference needs pow (its series out of range)
+    double axi, azi, drhoi, xui, xwi, axj, azj, drhoj, xuj, xwj, amu, F;
   };
 
   // r_ij = r_i - r_j within the support; fi, fj: 1 for fluid, 0 for wall (not both 0). Branch-free, so
@@ -149,8 +147,9 @@ struct PairLoop {
       inv_rhoj = q * res * rhoi;
     }
     const double inv_r = d * e * s;
-    K::template W_and_F<true>(r * inv_h, h * inv_r, kernel_a, kernel_b, t.W, t.F);
-    const double F = t.F;
+    double W, F;
+    K::template W_and_F<true>(r * inv_h, h * inv_r, kernel_a, kernel_b, W, F);
+    t.F = F;
     const double duij = ui - uj, dwij = wi - wj;
     const double udotr = duij * dx + dwij * dz;
     const double inv_rho_mean = 2.0 * d * r * e;
@@ -165,17 +164,13 @@ struct PairLoop {
     const double fpair = -m * (pri + prj + pi_ij) * F;
     t.axi = fi * fpair * dx; t.azi = fi * fpair * dz;
     t.axj = -fj * fpair * dx; t.azj = -fj * fpair * dz;
-    const double mw = both * m * inv_rho_mean * t.W;
+    const double mw = both * m * inv_rho_mean * W;
     t.xui = xsph_pair(mw, -duij, 1.0); t.xwi = xsph_pair(mw, -dwij, 1.0);
     t.xuj = -t.xui; t.xwj = -t.xwi;
     t.drhoi = t.drhoj = dcont;
-    t.far = false;
     if constexpr (DD != DiffusionKind::none) {
       double drho_ji = rhoj - rhoi;
-      if constexpr (DD == DiffusionKind::fourtakas_2019) {
-        t.far = !hydrostatic.in_series_range(dz);
-        drho_ji -= hydrostatic.series(dz);
-      }
+      if constexpr (DD == DiffusionKind::fourtakas_2019) drho_ji -= hydrostatic.series(dz);
       // the term is antisymmetric in the density difference; the volume is the other particle's
       const double r2_guarded = r2 * d * r * s;  // r^2 / e
       t.drhoi += both * molteni_colagrossi_pair(delta_h_c0, drho_ji, F, r2_guarded, m * inv_rhoj);
@@ -184,21 +179,16 @@ struct PairLoop {
     return t;
   }
 
-  // The exact terms of one pair: `terms`, with the hydrostatic difference from pow where its series is out
-  // of range (rare: a pair far apart in height at a low c0).
-  Terms exact_terms(const Acc& a, double fi, std::size_t j, double dx, double dz, double r2) const {
-    const double fj = kind[j] == Kind::fluid ? 1.0 : 0.0;
-    Terms t = terms(a, fi, fj, u[j], w[j], rho[j], pr[j], c[j], dx, dz, r2);
-    if constexpr (DD == DiffusionKind::fourtakas_2019) {
-      if (t.far) {
-        const double correction = hydrostatic(dz) - hydrostatic.series(dz);  // drho_ji shifts by -correction
-        const double r2_guarded = r2 / (r2 + eta2);
-        const double both = fi * fj;
-        t.drhoi += both * molteni_colagrossi_pair(delta_h_c0, -correction, t.F, r2_guarded, m / rho[j]);
-        t.drhoj += both * molteni_colagrossi_pair(delta_h_c0, correction, t.F, r2_guarded, m / a.rho);
-      }
-    }
-    return t;
+  // Where the Fourtakas series is out of range (a pair far apart in height at a low c0): what the exact
+  // hydrostatic difference (pow) adds to i's and j's diffusion terms over the series' (`terms` took the
+  // series; the term is linear in the density difference).
+  void hydrostatic_series_correction(double fi, double fj, double rhoi, double rhoj, double F, double dz,
+                                     double r2, double& to_i, double& to_j) const {
+    const double correction = hydrostatic(dz) - hydrostatic.series(dz);  // drho_ji shifts by -correction
+    const double r2_guarded = r2 / (r2 + eta2);
+    const double both = fi * fj;
+    to_i = both * molteni_colagrossi_pair(delta_h_c0, -correction, F, r2_guarded, m / rhoj);
+    to_j = both * molteni_colagrossi_pair(delta_h_c0, correction, F, r2_guarded, m / rhoi);
   }
 
   // One pair, r_ij = r_i - r_j, both within the support, taken alone: the formula of `terms` with the
@@ -300,14 +290,11 @@ struct PairLoop {
       const std::uint32_t j = js[k];
       if constexpr (DD == DiffusionKind::fourtakas_2019) {
         if (!hydrostatic.in_series_range(dzs[k])) {
-          // the series was out of range: take this pair's block terms back and add its exact ones
-          const Terms block = terms(ai, fi, fjs[k], u[j], w[j], rho[j], pr[j], c[j], dxs[k], dzs[k], r2s[k]);
-          const Terms exact = exact_terms(ai, fi, j, dxs[k], dzs[k], r2s[k]);
-          a.drho += exact.drhoi - block.drhoi;
-          drho[j] += exact.drhoj;
-          ax[j] += exact.axj; az[j] += exact.azj; xu[j] += exact.xuj; xw[j] += exact.xwj;
-          max_mu[j] = std::max(max_mu[j], static_cast<float>(exact.amu));
-          continue;
+          const Terms t = terms(ai, fi, fjs[k], u[j], w[j], rho[j], pr[j], c[j], dxs[k], dzs[k], r2s[k]);
+          double to_i, to_j;
+          hydrostatic_series_correction(fi, fjs[k], ai.rho, rho[j], t.F, dzs[k], r2s[k], to_i, to_j);
+          a.drho += to_i;
+          tdrj[k] += to_j;
         }
       }
       const float amu = static_cast<float>(tmu[k]);
