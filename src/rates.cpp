@@ -53,7 +53,6 @@ struct PairLoop {
     float mu = 0.0f;
   };
 
-  bool is_fluid(std::size_t i) const { return kind[i] == Kind::fluid; }
   Acc open(std::size_t i) const { return Acc{u[i], w[i], z[i], rho[i], pr[i], c[i], kind[i] == Kind::fluid}; }
 
   void close(const Acc& a, std::size_t i) {

@@ -3,7 +3,7 @@ sphflume_add_gtest(core_unit_tests
           density_diffusion_test.cpp scene_loader_test.cpp scene_loader_paddle_test.cpp neighbour_grid_test.cpp
           flume_test.cpp probes_test.cpp damping_test.cpp gauge_recorder_test.cpp
           shifting_test.cpp integrator_test.cpp rates_test.cpp checkpoint_test.cpp
-          break_point_test.cpp
+          break_point_test.cpp support_list_test.cpp
   LIBS sphflume_core)
 gtest_discover_tests(core_unit_tests PROPERTIES LABELS unit)
 
