@@ -123,6 +123,7 @@ struct PairLoop {
   // What one pair adds to i and to j, for pair_block.
   struct Terms {
     double axi, azi, drhoi, xui, xwi, axj, azj, drhoj, xuj, xwj, amu, F;
+    double W, inv_rhoj, duij, dwij;  // for the shifting sums
   };
 
   // r_ij = r_i - r_j within the support; fi, fj: 1 for fluid, 0 for wall (not both 0). Branch-free, so
@@ -134,10 +135,11 @@ struct PairLoop {
     // shared per-pair quantities: one sqrt and one division, 1/(r e s) for the three reciprocals 1/r,
     // 1/e = 1/(r^2 + 0.01 h^2) and 1/s = 1/(rho_i + rho_j): the divider, not the adders, bounds the pair rate.
     // Density diffusion also needs 1/rho_i and 1/rho_j (the volumes): the same division then takes them too.
+    // The shifting sums need 1/rho_j (j's volume) as well.
     const double r = std::sqrt(r2);
     const double e = r2 + eta2, s = rhoi + rhoj, res = r * e * s;
     double d, inv_rhoi = 0.0, inv_rhoj = 0.0;
-    if constexpr (DD == DiffusionKind::none) {
+    if constexpr (DD == DiffusionKind::none && !SH) {
       d = 1.0 / res;
     } else {
       const double q = 1.0 / (res * rhoi * rhoj);
@@ -149,7 +151,11 @@ struct PairLoop {
     double W, F;
     K::template W_and_F<true>(r * inv_h, h * inv_r, kernel_a, kernel_b, W, F);
     t.F = F;
+    t.W = W;
+    t.inv_rhoj = inv_rhoj;
     const double duij = ui - uj, dwij = wi - wj;
+    t.duij = duij;
+    t.dwij = dwij;
     const double udotr = duij * dx + dwij * dz;
     const double inv_rho_mean = 2.0 * d * r * e;
     const double mu = h * udotr * (d * r * s);  // monaghan_mu
@@ -264,13 +270,18 @@ struct PairLoop {
   }
 
   // A run of n pairs of i (sphflume/pair_sweep.hpp lists them, none of two walls): the terms of all n in
-  // one loop the compiler vectorises (gathers of j's operands), then added to i and j one by one. Only where
-  // every pair takes the general formula: not with the repulsive wall's force row, nor the shifting sums.
-  static constexpr bool kBlocks = BM != BoundaryModelKind::repulsive && !SH;
+  // one loop the compiler vectorises (gathers of j's operands), the shifting sums in a second, then added to
+  // i and j one by one. Only where every pair takes the general formula: not with the repulsive wall's force
+  // row.
+  static constexpr bool kBlocks = BM != BoundaryModelKind::repulsive;
   void pair_block(Acc& a, const std::uint32_t* js, const double* fjs, const double* dxs, const double* dzs,
                   const double* r2s, std::uint32_t n) requires kBlocks {
     constexpr std::uint32_t kMax = 64;
     double taxj[kMax], tazj[kMax], tdrj[kMax], txuj[kMax], txwj[kMax], tmu[kMax];
+    // with SH: what the first loop passes to the second, and j's shifting sums
+    double tW[SH ? kMax : 1], tF[SH ? kMax : 1], tvj[SH ? kMax : 1], tdu[SH ? kMax : 1], tdw[SH ? kMax : 1];
+    double tgx[SH ? kMax : 1], tgz[SH ? kMax : 1], tdiv[SH ? kMax : 1], tudx[SH ? kMax : 1], tudz[SH ? kMax : 1],
+        twdx[SH ? kMax : 1], twdz[SH ? kMax : 1], tlxx[SH ? kMax : 1], tlxz[SH ? kMax : 1];
     const double fi = a.fluid ? 1.0 : 0.0;
     const Acc ai{a.u, a.w, a.z, a.rho, a.pr, a.c, a.fluid};
     // i's sums over the block in vector lanes (a different summation order from pair-by-pair)
@@ -282,9 +293,33 @@ struct PairLoop {
       sax += t.axi; saz += t.azi; sdrho += t.drhoi; sxu += t.xui; sxw += t.xwi;
       smu = smu > t.amu ? smu : t.amu;
       taxj[k] = t.axj; tazj[k] = t.azj; tdrj[k] = t.drhoj; txuj[k] = t.xuj; txwj[k] = t.xwj; tmu[k] = t.amu;
+      if constexpr (SH) { tW[k] = t.W; tF[k] = t.F; tvj[k] = m * t.inv_rhoj; tdu[k] = t.duij; tdw[k] = t.dwij; }
     }
     a.ax += sax; a.az += saz; a.drho += sdrho; a.xu += sxu; a.xw += sxw;
     a.mu = std::max(a.mu, static_cast<float>(smu));
+    if constexpr (SH) {
+      // shifting_pair's sums, i's taken only when i is fluid, j's (in the arrays) only when j is
+      const double vi = m / a.rho, W_dx = shift.W_dx;
+      double sgx = 0.0, sgz = 0.0, sdiv = 0.0, sudx = 0.0, sudz = 0.0, swdx = 0.0, swdz = 0.0, slxx = 0.0, slxz = 0.0;
+#pragma omp simd reduction(+ : sgx, sgz, sdiv, sudx, sudz, swdx, swdz, slxx, slxz)
+      for (std::uint32_t k = 0; k < n; ++k) {
+        const double F = tF[k], dx = dxs[k], dz = dzs[k], vj = tvj[k], vij = fjs[k] * vi;
+        const double t = shifting_tensile_weight(tW[k], W_dx) * F;
+        const double fux = -tdu[k] * F * dx, fuz = -tdu[k] * F * dz, fwx = -tdw[k] * F * dx, fwz = -tdw[k] * F * dz;
+        const double fr2 = F * r2s[k], fxx = F * dx * dx, fxz = F * dx * dz;
+        sgx += vj * t * dx; sgz += vj * t * dz; sdiv -= vj * fr2;
+        sudx += vj * fux; sudz += vj * fuz; swdx += vj * fwx; swdz += vj * fwz;
+        slxx -= vj * fxx; slxz -= vj * fxz;
+        tgx[k] = -vij * t * dx; tgz[k] = -vij * t * dz; tdiv[k] = -vij * fr2;
+        tudx[k] = vij * fux; tudz[k] = vij * fuz; twdx[k] = vij * fwx; twdz[k] = vij * fwz;
+        tlxx[k] = -vij * fxx; tlxz[k] = -vij * fxz;
+      }
+      if (a.fluid) {
+        a.gx += sgx; a.gz += sgz; a.div += sdiv;
+        a.udx += sudx; a.udz += sudz; a.wdx += swdx; a.wdz += swdz;
+        a.lxx += slxx; a.lxz += slxz;
+      }
+    }
     for (std::uint32_t k = 0; k < n; ++k) {
       const std::uint32_t j = js[k];
       if constexpr (DD == DiffusionKind::fourtakas_2019) {
@@ -301,6 +336,17 @@ struct PairLoop {
       drho[j] += tdrj[k];
       ax[j] += taxj[k]; az[j] += tazj[k];
       xu[j] += txuj[k]; xw[j] += txwj[k];
+      if constexpr (SH) {
+        shift.grad_x[j] += static_cast<float>(tgx[k]);
+        shift.grad_z[j] += static_cast<float>(tgz[k]);
+        shift.div[j] += static_cast<float>(tdiv[k]);
+        shift.dudx[j] += static_cast<float>(tudx[k]);
+        shift.dudz[j] += static_cast<float>(tudz[k]);
+        shift.dwdx[j] += static_cast<float>(twdx[k]);
+        shift.dwdz[j] += static_cast<float>(twdz[k]);
+        shift.lxx[j] += static_cast<float>(tlxx[k]);
+        shift.lxz[j] += static_cast<float>(tlxz[k]);
+      }
     }
   }
 };

@@ -46,7 +46,7 @@ double largest_start_acceleration(Integrator& it, double level, double dx) {
 
 // The pair sweep's vectorised blocks (src/rates.cpp pair_block) and its pair-by-pair loop are one formula:
 // three steps of a jittered, moving tank give the same state either way to round-off, with each wall
-// model that takes blocks and each density diffusion, and at a c0 low enough that the Fourtakas series is
+// model that takes blocks and each density diffusion, with the shifting sums, and at a c0 low enough that the Fourtakas series is
 // out of range for pairs far apart in height (the block's exact-pair fallback).
 TEST(Rates, PairBlocksMatchPairByPair) {
   struct Variant {
@@ -57,7 +57,10 @@ TEST(Rates, PairBlocksMatchPairByPair) {
   const std::vector<Variant> variants = {
       {"extrapolated", 3, {"sph.kernel=\"wendland_c2\"", "sph.h_over_dx=2.0", "density_diffusion.model=\"fourtakas_2019\"", "eos.c0=3.0"}},
       {"dynamic", 2, {"sph.h_over_dx=1.3", "density_diffusion.model=\"molteni_colagrossi_2009\""}},
-      {"dynamic", 4, {"sph.kernel=\"wendland_c2\"", "sph.h_over_dx=2.0"}}};
+      {"dynamic", 4, {"sph.kernel=\"wendland_c2\"", "sph.h_over_dx=2.0"}},
+      {"dynamic", 4, {"sph.kernel=\"wendland_c2\"", "sph.h_over_dx=1.75", "shifting.every=1", "shifting.correct_velocity=true"}},
+      {"extrapolated", 3, {"sph.kernel=\"wendland_c2\"", "sph.h_over_dx=1.6", "shifting.every=1",
+                           "density_diffusion.model=\"molteni_colagrossi_2009\""}}};
   for (const auto& v : variants) {
     std::vector<std::string> sets = v.sets;
     sets.push_back("particles.jitter=0.3");
