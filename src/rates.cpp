@@ -198,9 +198,9 @@ struct PairLoop {
 
   // One pair, r_ij = r_i - r_j, both within the support, taken alone: the formula of `terms` with the
   // branches that pay off one pair at a time (Rates.PairBlocksMatchPairByPair keeps the two equal).
+  // No two walls: sphflume/support_list.hpp leaves those pairs out.
   void pair(Acc& a, std::size_t i, std::size_t j, double dx, double dz, double r2) {
     const bool fi = a.fluid, fj = kind[j] == Kind::fluid;
-    if (!fi && !fj) return;
     if constexpr (BM == BoundaryModelKind::repulsive) {
       // wall particles: the force row has a normal; the kernel-completion rows have none and take the
       // general pair below with the pressure extrapolate_wall_pressure gave them
