@@ -31,6 +31,8 @@ def timeseries(run, cols, scene, t0, t1, out):
             axes[r, c].set_ylabel(f"{comp} [m/s]")
             if axes[r, c].lines:
                 axes[r, c].legend(fontsize=7, loc="upper right")
+            else:  # an elevation-only gauge
+                axes[r, c].set_visible(False)
     for a in axes.flat:
         a.grid(alpha=0.3)
     for c in range(3):
