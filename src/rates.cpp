@@ -92,31 +92,40 @@ struct PairLoop {
     fz = force * nz + visc * dw;
   }
 
+  // What one pair puts into the shifting sums before the other particle's volume and the sign: t dx, t dz
+  // (t = tensile weight F), F r^2, -(u_ij) F r_ij and -(w_ij) F r_ij (the velocity gradient), F dx^2, F dx dz.
+  struct ShiftTerms {
+    double tx, tz, fr2, fux, fuz, fwx, fwz, fxx, fxz;
+  };
+  [[gnu::always_inline]] static ShiftTerms shifting_terms(double W, double W_dx, double F, double dx, double dz,
+                                                         double r2, double duij, double dwij) {
+    const double t = shifting_tensile_weight(W, W_dx) * F;
+    return {t * dx, t * dz, F * r2, -duij * F * dx, -duij * F * dz, -dwij * F * dx, -dwij * F * dz,
+            F * dx * dx, F * dx * dz};
+  }
+
   // grad_i W_ij = F r_ij; grad C_i = sum_j V_j w_ij grad_i W_ij, div r_i = -sum_j V_j r_ij . grad_i W_ij,
   // grad u_i = sum_j V_j (u_j - u_i) grad_i W_ij (the same for j, with u_i - u_j and grad_j W_ji = -F r_ij)
   void shifting_pair(Acc& a, std::size_t j, bool fj, double rhoj, double dx, double dz, double r2, double W,
                      double F, double duij, double dwij) {
-    const double t = shifting_tensile_weight(W, shift.W_dx) * F;
-    const double fux = -duij * F * dx, fuz = -duij * F * dz, fwx = -dwij * F * dx, fwz = -dwij * F * dz;
+    const ShiftTerms q = shifting_terms(W, shift.W_dx, F, dx, dz, r2, duij, dwij);
     if (a.fluid) {
       const double vj = m / rhoj;
-      a.gx += vj * t * dx;
-      a.gz += vj * t * dz;
-      a.div -= vj * F * r2;
-      a.udx += vj * fux; a.udz += vj * fuz; a.wdx += vj * fwx; a.wdz += vj * fwz;
-      a.lxx -= vj * F * dx * dx; a.lxz -= vj * F * dx * dz;
+      a.gx += vj * q.tx; a.gz += vj * q.tz; a.div -= vj * q.fr2;
+      a.udx += vj * q.fux; a.udz += vj * q.fuz; a.wdx += vj * q.fwx; a.wdz += vj * q.fwz;
+      a.lxx -= vj * q.fxx; a.lxz -= vj * q.fxz;
     }
     if (fj) {
       const double vi = m / a.rho;
-      shift.grad_x[j] -= static_cast<float>(vi * t * dx);
-      shift.grad_z[j] -= static_cast<float>(vi * t * dz);
-      shift.div[j] -= static_cast<float>(vi * F * r2);
-      shift.dudx[j] += static_cast<float>(vi * fux);
-      shift.dudz[j] += static_cast<float>(vi * fuz);
-      shift.dwdx[j] += static_cast<float>(vi * fwx);
-      shift.dwdz[j] += static_cast<float>(vi * fwz);
-      shift.lxx[j] -= static_cast<float>(vi * F * dx * dx);
-      shift.lxz[j] -= static_cast<float>(vi * F * dx * dz);
+      shift.grad_x[j] -= static_cast<float>(vi * q.tx);
+      shift.grad_z[j] -= static_cast<float>(vi * q.tz);
+      shift.div[j] -= static_cast<float>(vi * q.fr2);
+      shift.dudx[j] += static_cast<float>(vi * q.fux);
+      shift.dudz[j] += static_cast<float>(vi * q.fuz);
+      shift.dwdx[j] += static_cast<float>(vi * q.fwx);
+      shift.dwdz[j] += static_cast<float>(vi * q.fwz);
+      shift.lxx[j] -= static_cast<float>(vi * q.fxx);
+      shift.lxz[j] -= static_cast<float>(vi * q.fxz);
     }
   }
 
@@ -303,16 +312,14 @@ struct PairLoop {
       double sgx = 0.0, sgz = 0.0, sdiv = 0.0, sudx = 0.0, sudz = 0.0, swdx = 0.0, swdz = 0.0, slxx = 0.0, slxz = 0.0;
 #pragma omp simd reduction(+ : sgx, sgz, sdiv, sudx, sudz, swdx, swdz, slxx, slxz)
       for (std::uint32_t k = 0; k < n; ++k) {
-        const double F = tF[k], dx = dxs[k], dz = dzs[k], vj = tvj[k], vij = fjs[k] * vi;
-        const double t = shifting_tensile_weight(tW[k], W_dx) * F;
-        const double fux = -tdu[k] * F * dx, fuz = -tdu[k] * F * dz, fwx = -tdw[k] * F * dx, fwz = -tdw[k] * F * dz;
-        const double fr2 = F * r2s[k], fxx = F * dx * dx, fxz = F * dx * dz;
-        sgx += vj * t * dx; sgz += vj * t * dz; sdiv -= vj * fr2;
-        sudx += vj * fux; sudz += vj * fuz; swdx += vj * fwx; swdz += vj * fwz;
-        slxx -= vj * fxx; slxz -= vj * fxz;
-        tgx[k] = -vij * t * dx; tgz[k] = -vij * t * dz; tdiv[k] = -vij * fr2;
-        tudx[k] = vij * fux; tudz[k] = vij * fuz; twdx[k] = vij * fwx; twdz[k] = vij * fwz;
-        tlxx[k] = -vij * fxx; tlxz[k] = -vij * fxz;
+        const double vj = tvj[k], vij = fjs[k] * vi;
+        const ShiftTerms q = shifting_terms(tW[k], W_dx, tF[k], dxs[k], dzs[k], r2s[k], tdu[k], tdw[k]);
+        sgx += vj * q.tx; sgz += vj * q.tz; sdiv -= vj * q.fr2;
+        sudx += vj * q.fux; sudz += vj * q.fuz; swdx += vj * q.fwx; swdz += vj * q.fwz;
+        slxx -= vj * q.fxx; slxz -= vj * q.fxz;
+        tgx[k] = -vij * q.tx; tgz[k] = -vij * q.tz; tdiv[k] = -vij * q.fr2;
+        tudx[k] = vij * q.fux; tudz[k] = vij * q.fuz; twdx[k] = vij * q.fwx; twdz[k] = vij * q.fwz;
+        tlxx[k] = -vij * q.fxx; tlxz[k] = -vij * q.fxz;
       }
       if (a.fluid) {
         a.gx += sgx; a.gz += sgz; a.div += sdiv;
