@@ -649,6 +649,21 @@ void read_paddle(Reader& r, const toml::table& root, Scene& s) {
   s.paddle = ps;
 }
 
+// The paddle's wave height (regular: H, spectra: Hs) in particle spacings. Under 5 the SPH wave loses a
+// visible share of its height to the numerics: 7-15% under Biesel along the row at 3.2 per height against
+// 2-7% at 8 (docs/validation/transfer.md).
+void warn_few_particles_per_height(const Reader& r, const toml::table& root, const wavegen::WaveInput& in, double dx,
+                                   std::vector<std::string>& warnings) {
+  const double H = wavegen::characteristic_height(in);
+  if (H / dx >= 5.0 - 1e-9) return;
+  const std::string key = std::holds_alternative<wavegen::RegularWave>(in.wave) ? "paddle.wave.height" : "paddle.wave.Hs";
+  bool exact = false;
+  const toml::node* n = node_at(root, key, exact);
+  warnings.push_back(r.where(n) + ": key '" + key + "' = " + fmt_num(H) + (exact ? "" : " (default)") + " is " +
+                     fmt_num(H / dx) + " spacings of particles.dx = " + fmt_num(dx) +
+                     ": fewer than 5 particles per wave height, the wave loses height to the numerics along the tank");
+}
+
 // After the unknown-key pass (a misspelt key must not surface as a range error of its default): the
 // paddle's cross-key checks, as errors with the key's line, or warnings.
 void check_paddle(const Reader& r, const toml::table& root, Scene& s, std::vector<std::string>& warnings) {
@@ -674,6 +689,7 @@ void check_paddle(const Reader& r, const toml::table& root, Scene& s, std::vecto
                        fmt_num(2.0 * s.numerics.h) +
                        " m: the SPH surface next to the paddle reads low and the absorption can run away");
   report_paddle_issues(r, root, ps, wavegen::validate(ps.wave, ps.spec, s.time.end), warnings);
+  warn_few_particles_per_height(r, root, ps.wave, s.numerics.dx, warnings);
   // 20 samples per period of the highest frequency in the signal, and at least 100 a second.
   if (ps.output_interval == 0.0) ps.output_interval = std::min(0.01, 1.0 / (20.0 * highest_frequency(ps.wave)));
   // The paddle must not run into the beach or the far wall: its largest forward excursion stays short of the

@@ -26,7 +26,7 @@ height = 0.8
 [fluid]
 level = 0.5
 [particles]
-dx = 0.05
+dx = 0.02
 [time]
 end = 10.0
 )";
@@ -231,6 +231,22 @@ TEST(ScenePaddle, PhysicalWarningsKeepTheirLine) {
   const auto ls = load_scene_text(std::string(kTank) + "[paddle]\n[paddle.wave]\nramp = 2.0\nheight = 0.3\nperiod = 2.5\n",
                                   "scene.toml");
   EXPECT_TRUE(has(all(ls.warnings), "scene.toml:14:10: key 'paddle.wave.height' = 0.3: advised Ursell number")) << all(ls.warnings);
+}
+
+// Under 5 particles per wave height the SPH wave loses height to the numerics: a warning naming the key
+// (Hs for a spectrum), with its line, or its table's where the default is taken.
+TEST(ScenePaddle, FewerThanFiveParticlesPerWaveHeightWarns) {
+  const std::string regular = std::string(kTank) + "[paddle]\n[paddle.wave]\nramp = 2.0\nheight = 0.06\n";
+  auto ls = load_scene_text(regular, "scene.toml");
+  ASSERT_EQ(ls.warnings.size(), 1u) << all(ls.warnings);
+  EXPECT_TRUE(has(ls.warnings[0], "scene.toml:14:10: key 'paddle.wave.height' = 0.06 is 3 spacings of particles.dx = "
+                                  "0.02: fewer than 5 particles per wave height")) << ls.warnings[0];
+  EXPECT_TRUE(load_scene_text(regular, "scene.toml", {"paddle.wave.height=0.1"}).warnings.empty());
+  const std::string jonswap = std::string(kTank) + "[paddle]\n[paddle.wave]\nkind = \"jonswap\"\nramp = 2.0\n";
+  ls = load_scene_text(jonswap, "scene.toml", {"particles.dx=0.025"});
+  ASSERT_EQ(ls.warnings.size(), 1u) << all(ls.warnings);
+  EXPECT_TRUE(has(ls.warnings[0], "scene.toml:12:1: key 'paddle.wave.Hs' = 0.1 (default) is 4 spacings")) << ls.warnings[0];
+  EXPECT_TRUE(load_scene_text(jonswap, "scene.toml").warnings.empty()) << all(load_scene_text(jonswap, "scene.toml").warnings);
 }
 
 TEST(ScenePaddle, DepthOrGravityUnlikeTheTankWarns) {

@@ -69,3 +69,19 @@ TEST(Wavemaker, IrregularSecondOrderBuilds) {
   const double h = 1e-5, t = 2.5;
   EXPECT_NEAR((c.displacement(t + h) - c.displacement(t - h)) / (2 * h), c.velocity(t), 1e-8);
 }
+
+TEST(Wavemaker, CharacteristicHeightAndPeriodAreTheWavesOwn) {
+  const WaveInput r = regular(4.0, true);
+  EXPECT_DOUBLE_EQ(characteristic_height(r), 0.08);
+  EXPECT_DOUBLE_EQ(characteristic_period(r), 2.0);
+  WaveInput j = r;
+  JonswapWave jw;
+  jw.Hs = 0.05;
+  jw.Tp = 1.6;
+  j.wave = jw;
+  EXPECT_DOUBLE_EQ(characteristic_height(j), 0.05);
+  EXPECT_DOUBLE_EQ(characteristic_period(j), 1.6);
+  WaveInput pm = r;
+  pm.wave = PiersonMoskowitzWave{0.04, 1.4, {}};
+  EXPECT_DOUBLE_EQ(characteristic_height(pm), 0.04);
+}

@@ -19,6 +19,18 @@ double characteristic_period(const WaveInput& input) {
       input.wave);
 }
 
+double characteristic_height(const WaveInput& input) {
+  return std::visit(
+      [](const auto& w) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(w)>, RegularWave>) {
+          return w.height;
+        } else {
+          return w.Hs;
+        }
+      },
+      input.wave);
+}
+
 int wave_order(const WaveInput& input) {
   return std::visit(
       [](const auto& w) {

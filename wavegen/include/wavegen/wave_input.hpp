@@ -64,6 +64,8 @@ ResolvedBand resolve_band(const SpectralBand& band, double Tp);
 
 // Peak (regular: the) period of the input.
 double characteristic_period(const WaveInput& input);
+// Height of the input: H of a regular wave, Hs (Hm0) of a spectrum.
+double characteristic_height(const WaveInput& input);
 // Wave order of the input (1 or 2).
 int wave_order(const WaveInput& input);
 
