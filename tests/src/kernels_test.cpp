@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -73,15 +74,26 @@ TYPED_TEST(KernelTest, LatticeSumIsOneAtHOverDx2) {
   EXPECT_NEAR(sW, 1.0, 0.01);
 }
 
+// grad_i W_ij = F r_ij (F = dW/dr / r) against central differences of W(|r_i - r_j|) in r_i, and
+// grad_j W_ji from the same differences in r_j: equal and opposite, for pairs inside and outside q = 1.
 TYPED_TEST(KernelTest, GradientIsAntisymmetric) {
-  const double h = 0.025;
-  const double xi = 0.011, zi = -0.004, xj = -0.013, zj = 0.017;
-  const double rij_x = xi - xj, rij_z = zi - zj, r = std::hypot(rij_x, rij_z);
-  const double F = TypeParam::dWdr_over_r(r, h);
-  // grad_i W_ij = F r_ij, grad_j W_ji = F r_ji: equal and opposite
-  EXPECT_DOUBLE_EQ(F * rij_x, -(F * -rij_x));
-  EXPECT_DOUBLE_EQ(F * rij_z, -(F * -rij_z));
-  EXPECT_LT(F, 0.0);  // W decreases outwards, so grad_i W_ij points from i to j
+  using K = TypeParam;
+  const double h = 0.025, e = 1e-7;
+  const double xi = 0.011, zi = -0.004;
+  const auto W_at = [h](double ax, double az, double bx, double bz) { return K::W(std::hypot(ax - bx, az - bz), h); };
+  for (const auto& [xj, zj] : {std::pair{-0.013, 0.017}, std::pair{0.02, 0.001}, std::pair{0.0, -0.03}}) {
+    const double rij_x = xi - xj, rij_z = zi - zj, F = K::dWdr_over_r(std::hypot(rij_x, rij_z), h);
+    const double gi_x = (W_at(xi + e, zi, xj, zj) - W_at(xi - e, zi, xj, zj)) / (2 * e);
+    const double gi_z = (W_at(xi, zi + e, xj, zj) - W_at(xi, zi - e, xj, zj)) / (2 * e);
+    const double gj_x = (W_at(xj + e, zj, xi, zi) - W_at(xj - e, zj, xi, zi)) / (2 * e);
+    const double gj_z = (W_at(xj, zj + e, xi, zi) - W_at(xj, zj - e, xi, zi)) / (2 * e);
+    const double scale = std::abs(F) * h;
+    EXPECT_NEAR(F * rij_x, gi_x, 1e-6 * scale) << "q = " << std::hypot(rij_x, rij_z) / h;
+    EXPECT_NEAR(F * rij_z, gi_z, 1e-6 * scale);
+    EXPECT_NEAR(gj_x, -gi_x, 1e-6 * scale);
+    EXPECT_NEAR(gj_z, -gi_z, 1e-6 * scale);
+    EXPECT_LT(F, 0.0);  // W decreases outwards, so grad_i W_ij points from i to j
+  }
 }
 
 // The pair loop's branch-free form against the plain W and dW/dr / r, on both sides of q = 1 and at the edge.

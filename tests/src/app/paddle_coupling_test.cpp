@@ -33,10 +33,13 @@ std::function<void(const Integrator&)> state_at_end(double t_end, IntegratorStat
 }
 
 
-TEST(PaddleCoupling, PaddleParticlesFollowTheCommandAndTheWaveArrivesAtTheGauges) {
+// The regular example, coarse and short, with the boundary model `boundary`: the paddle's particles follow
+// the command and the wave reaches the first gauge, not yet the last.
+void paddle_follows_command_and_makes_a_wave(const std::string& boundary) {
+  SCOPED_TRACE(boundary);
   const auto ls = load_scene_file(std::string(SPHFLUME_SOURCE_DIR) + "/cases/examples/paddle_regular_order1.toml",
                                   {"particles.dx=0.04", "time.end=4.0", "paddle.wave.ramp=1.5", "gauges.interval=0.02",
-                                   "gauges.analysis_start=2", "gauges.analysis_end=4"});
+                                   "gauges.analysis_start=2", "gauges.analysis_end=4", "boundary.model=" + boundary});
   const Scene& s = ls.scene;
   // The reference motion: the same ideal paddle integrated on its own.
   wavegen::PaddleIntegrator reference(s.paddle->wave, s.paddle->spec);
@@ -63,6 +66,13 @@ TEST(PaddleCoupling, PaddleParticlesFollowTheCommandAndTheWaveArrivesAtTheGauges
   EXPECT_GT(r.gauges[0].std, 0.002) << "no wave at g1";
   EXPECT_LT(r.gauges[2].std, 0.1 * r.gauges[0].std) << "g3 moved before the wave could reach it";
 }
+
+TEST(PaddleCoupling, PaddleParticlesFollowTheCommandAndTheWaveArrivesAtTheGauges) {
+  paddle_follows_command_and_makes_a_wave("dynamic");
+}
+
+// The paddle is a wall of either boundary model: the repulsive one's force row moves with it.
+TEST(PaddleCoupling, TheRepulsiveWallMakesAPaddleToo) { paddle_follows_command_and_makes_a_wave("repulsive"); }
 
 std::string file_text(const std::string& path) {
   std::ifstream in(path);
