@@ -28,7 +28,7 @@ endmacro()
 
 sphflume_require(Eigen3 libeigen3-dev NO_MODULE)
 sphflume_require(SUNDIALS libsundials-dev)
-sphflume_require(OpenMP libomp-dev)
+sphflume_require(OpenMP g++)  # with g++, OpenMP (libgomp) comes with the compiler
 find_package(PkgConfig QUIET)
 if(NOT PkgConfig_FOUND)
   message(FATAL_ERROR "sphflume needs pkg-config: install the Debian package 'pkg-config'")
