@@ -20,15 +20,9 @@ double characteristic_period(const WaveInput& input) {
 }
 
 double characteristic_height(const WaveInput& input) {
-  return std::visit(
-      [](const auto& w) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(w)>, RegularWave>) {
-          return w.height;
-        } else {
-          return w.Hs;
-        }
-      },
-      input.wave);
+  if (const auto* r = std::get_if<RegularWave>(&input.wave)) return r->height;
+  if (const auto* j = std::get_if<JonswapWave>(&input.wave)) return j->Hs;
+  return std::get<PiersonMoskowitzWave>(input.wave).Hs;
 }
 
 int wave_order(const WaveInput& input) {
