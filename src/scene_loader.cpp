@@ -650,8 +650,8 @@ void read_paddle(Reader& r, const toml::table& root, Scene& s) {
 }
 
 // The paddle's wave height (regular: H, spectra: Hs) in particle spacings. Under 5 the SPH wave loses a
-// visible share of its height to the numerics: 7-15% under Biesel along the row at 3.2 per height against
-// 2-7% at 8 (docs/validation/transfer.md).
+// visible share of its height to the numerics: the mean along the transfer study's gauge row is 7-15% under
+// Biesel at 3.2 per height, 4.6-6.8% at 8 (docs/validation/transfer.md).
 void warn_few_particles_per_height(const Reader& r, const toml::table& root, const wavegen::WaveInput& in, double dx,
                                    std::vector<std::string>& warnings) {
   const double H = wavegen::characteristic_height(in);
