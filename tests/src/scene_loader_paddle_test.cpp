@@ -246,7 +246,8 @@ TEST(ScenePaddle, FewerThanFiveParticlesPerWaveHeightWarns) {
   ls = load_scene_text(jonswap, "scene.toml", {"particles.dx=0.025"});
   ASSERT_EQ(ls.warnings.size(), 1u) << all(ls.warnings);
   EXPECT_TRUE(has(ls.warnings[0], "scene.toml:12:1: key 'paddle.wave.Hs' = 0.1 (default) is 4 spacings")) << ls.warnings[0];
-  EXPECT_TRUE(load_scene_text(jonswap, "scene.toml").warnings.empty()) << all(load_scene_text(jonswap, "scene.toml").warnings);
+  const auto fine = load_scene_text(jonswap, "scene.toml").warnings;
+  EXPECT_TRUE(fine.empty()) << all(fine);
 }
 
 TEST(ScenePaddle, DepthOrGravityUnlikeTheTankWarns) {
