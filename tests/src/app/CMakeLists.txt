@@ -3,6 +3,8 @@ add_test(NAME app.check_still_water COMMAND sphflume check ${CMAKE_SOURCE_DIR}/c
 set_tests_properties(app.check_still_water PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "particles +fluid 1250")
 add_test(NAME app.check_dam_break COMMAND sphflume check ${CMAKE_SOURCE_DIR}/cases/dam_break.toml)
 set_tests_properties(app.check_dam_break PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "fluid 1711")
+add_test(NAME app.check_dam_break_lobovsky COMMAND sphflume check ${CMAKE_SOURCE_DIR}/cases/dam_break_lobovsky.toml)
+set_tests_properties(app.check_dam_break_lobovsky PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "fluid 7200")
 # Every shipped flume case loads and resolves its paddle (a case that no longer parses is caught here).
 foreach(c regular_slope_test1 regular_slope_test2 regular_slope_test3 regular_slope_test1_coarse regular_slope
           hansen_svendsen_031041 transfer_flat awas_check)

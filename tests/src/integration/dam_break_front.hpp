@@ -1,6 +1,7 @@
 #pragma once
-// Runs cases/dam_break.toml and records the surge front x/a against T = t sqrt(2 g / a), the front being the
-// largest fluid-particle x plus dx/2 (the edge of the particle's cell).
+// Runs a dam-break case and records its surge front at every step: in metres against seconds, and as x/a
+// against T = t sqrt(2 g / a) (a = the column's width, Martin & Moyce's scaling). The front is the largest
+// fluid-particle x plus dx/2 (the edge of the particle's cell).
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -15,9 +16,16 @@
 namespace sphflume::testing {
 
 struct FrontHistory {
-  std::vector<double> T, Z;
+  std::vector<double> t, x;  // seconds, metres
+  std::vector<double> T, Z;  // t sqrt(2 g / a), x / a
   RunResult run;
-  double a = 0.0;
+  double a = 0.0, dx = 0.0, tank_length = 0.0;
+  // The first time the front comes within `gap` of x_reached; NaN when it never does.
+  double first_time_at(double x_reached, double gap) const {
+    for (std::size_t k = 0; k < x.size(); ++k)
+      if (x[k] >= x_reached - gap) return t[k];
+    return std::nan("");
+  }
   double at(double Tq) const {  // linear interpolation
     auto it = std::lower_bound(T.begin(), T.end(), Tq);
     if (it == T.begin()) return Z.front();
@@ -27,11 +35,14 @@ struct FrontHistory {
   }
 };
 
-inline FrontHistory run_dam_break(const std::vector<std::string>& sets = {}) {
-  const auto ls = load_scene_file(std::string(SPHFLUME_SOURCE_DIR) + "/cases/dam_break.toml", sets);
+inline FrontHistory run_dam_break(const std::string& case_name = "dam_break",
+                                  const std::vector<std::string>& sets = {}) {
+  const auto ls = load_scene_file(std::string(SPHFLUME_SOURCE_DIR) + "/cases/" + case_name + ".toml", sets);
   const Scene& s = ls.scene;
   FrontHistory f;
   f.a = s.fluid.blocks.at(0).x_max - s.fluid.blocks.at(0).x_min;
+  f.dx = s.numerics.dx;
+  f.tank_length = s.tank.length;
   const double scale = std::sqrt(2.0 * s.fluid.gravity / f.a), dx = s.numerics.dx;
   RunOptions opt;
   opt.progress = false;
@@ -40,6 +51,8 @@ inline FrontHistory run_dam_break(const std::vector<std::string>& sets = {}) {
     double xmax = -1e9;
     for (std::size_t i = 0; i < p.size(); ++i)
       if (p.kind[i] == Kind::fluid) xmax = std::max(xmax, p.x[i]);
+    f.t.push_back(it.time());
+    f.x.push_back(xmax + 0.5 * dx);
     f.T.push_back(it.time() * scale);
     f.Z.push_back((xmax + 0.5 * dx) / f.a);
   };
@@ -47,7 +60,7 @@ inline FrontHistory run_dam_break(const std::vector<std::string>& sets = {}) {
   return f;
 }
 
-// Reads "T,Z" pairs (one header line) from a CSV of ../shared/data; empty when the file is absent.
+// Reads the first two columns (one header line) of a CSV of ../shared/data; empty when the file is absent.
 inline std::vector<std::pair<double, double>> read_front_data(const std::string& relative) {
   std::vector<std::pair<double, double>> out;
   std::ifstream in(std::string(SPHFLUME_DATA_DIR) + "/" + relative);

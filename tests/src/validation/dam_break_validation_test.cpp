@@ -1,5 +1,8 @@
 // Validation (ctest -L validation): the dam-break surge front against the digitised experiments in
-// ../shared/data. Reported in docs/validation/dam_break.md.
+// ../shared/data (Martin & Moyce 1952, Koshizuka & Oka 1996, Lobovsky et al. 2014). Reported in
+// docs/validation/dam_break.md.
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -39,6 +42,32 @@ TEST_F(DamBreakValidation, MartinMoyceSmallColumnWithin8Percent) {
 }
 TEST_F(DamBreakValidation, KoshizukaOkaWithin8Percent) {
   compare(*front_, "dambreak_koshizuka_oka_1996/pysph_koshizuka_oka_exp.csv", 0.08);
+}
+
+// Lobovsky et al. (2014), H = 300 mm: the surge's arrival at the far wall, where their sensor P1 (3 mm above
+// the bed) jumps from its baseline (under 0.025 rho g H) to the impact. The experiment's arrival is the first
+// digitised sample above 0.1 rho g H; the SPH arrival the first time the front comes within dx of the wall.
+// Bar: 5% of the arrival time. Near the wall the front moves at about 0.8 of its mean speed from x = 0, so
+// 5% in time is about 4% in position, inside the 8% for the front position.
+TEST(DamBreakLobovskyValidation, SurgeReachesTheFarWallWithinFivePercentOfTheExperimentsTime) {
+  const auto p1 = testing::read_front_data("dambreak_lobovsky_2014_pressure/pysph_lobovsky_p1.csv");
+  if (p1.empty()) GTEST_SKIP() << "skipped: data not found (" << SPHFLUME_DATA_DIR << ")";
+  double arrival_exp = std::nan("");
+  for (const auto& [tnd, p] : p1)
+    if (p > 0.1) {
+      arrival_exp = tnd;
+      break;
+    }
+  ASSERT_TRUE(std::isfinite(arrival_exp));
+  const auto f = testing::run_dam_break("dam_break_lobovsky");
+  const double H = 0.3, g = 9.81;
+  const double arrival_sph = f.first_time_at(f.tank_length, f.dx) * std::sqrt(g / H);
+  std::printf("Lobovsky P1 arrival t sqrt(g/H): experiment %.3f sph %.3f (%+.1f%%), %ld steps, %.1f s wall, %.3g "
+              "particle-steps/s\n",
+              arrival_exp, arrival_sph, 100.0 * (arrival_sph - arrival_exp) / arrival_exp, f.run.steps,
+              f.run.wall_seconds, f.run.particle_steps_per_second);
+  ASSERT_EQ(f.run.stability, "ok");
+  EXPECT_NEAR(arrival_sph, arrival_exp, 0.05 * arrival_exp);
 }
 
 }  // namespace
