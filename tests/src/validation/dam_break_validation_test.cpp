@@ -60,8 +60,7 @@ TEST(DamBreakLobovskyValidation, SurgeReachesTheFarWallWithinFivePercentOfTheExp
     }
   ASSERT_TRUE(std::isfinite(arrival_exp));
   const auto f = testing::run_dam_break("dam_break_lobovsky");
-  const double H = 0.3, g = 9.81;
-  const double arrival_sph = f.first_time_at(f.tank_length, f.dx) * std::sqrt(g / H);
+  const double arrival_sph = f.first_time_at(f.tank_length, f.dx) * std::sqrt(f.gravity / f.column_height);
   std::printf("Lobovsky P1 arrival t sqrt(g/H): experiment %.3f sph %.3f (%+.1f%%), %ld steps, %.1f s wall, %.3g "
               "particle-steps/s\n",
               arrival_exp, arrival_sph, 100.0 * (arrival_sph - arrival_exp) / arrival_exp, f.run.steps,
