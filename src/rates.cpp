@@ -20,7 +20,8 @@ namespace {
 // fluid, in the same pass, from the same kernel values.
 // The loop holds raw array pointers and its constants by value: sweep_pairs gives each thread a copy, so the
 // constants stay in registers. Particle i's operands and sums live in an Acc for the whole run of its pairs.
-template <class K, BoundaryModelKind BM, DiffusionKind DD, bool SH>
+// XS: the XSPH sums (Monaghan 1989); a scene with xsph_epsilon = 0 takes the loop without them.
+template <class K, BoundaryModelKind BM, DiffusionKind DD, bool SH, bool XS>
 struct PairLoop {
   const double *u, *w, *z, *rho, *pr, *c;
   const Kind* kind;
@@ -178,9 +179,13 @@ struct PairLoop {
     const double fpair = -m * (pri + prj + pi_ij) * F;
     t.axi = fi * fpair * dx; t.azi = fi * fpair * dz;
     t.axj = -fj * fpair * dx; t.azj = -fj * fpair * dz;
-    const double mw = both * m * inv_rho_mean * W;
-    t.xui = xsph_pair(mw, -duij, 1.0); t.xwi = xsph_pair(mw, -dwij, 1.0);
-    t.xuj = -t.xui; t.xwj = -t.xwi;
+    if constexpr (XS) {
+      const double mw = both * m * inv_rho_mean * W;
+      t.xui = xsph_pair(mw, -duij, 1.0); t.xwi = xsph_pair(mw, -dwij, 1.0);
+      t.xuj = -t.xui; t.xwj = -t.xwi;
+    } else {
+      t.xui = t.xwi = t.xuj = t.xwj = 0.0;
+    }
     t.drhoi = t.drhoj = dcont;
     if constexpr (DD != DiffusionKind::none) {
       double drho_ji = rhoj - rhoi;
@@ -262,11 +267,13 @@ struct PairLoop {
     if (fi) { a.ax += fpair * dx; a.az += fpair * dz; }
     if (fj) { ax[j] -= fpair * dx; az[j] -= fpair * dz; }
     if (fi && fj) {
-      const double mw = m * inv_rho_mean * W;
-      a.xu += xsph_pair(mw, -duij, 1.0);
-      a.xw += xsph_pair(mw, -dwij, 1.0);
-      xu[j] += xsph_pair(mw, duij, 1.0);
-      xw[j] += xsph_pair(mw, dwij, 1.0);
+      if constexpr (XS) {
+        const double mw = m * inv_rho_mean * W;
+        a.xu += xsph_pair(mw, -duij, 1.0);
+        a.xw += xsph_pair(mw, -dwij, 1.0);
+        xu[j] += xsph_pair(mw, duij, 1.0);
+        xw[j] += xsph_pair(mw, dwij, 1.0);
+      }
       if constexpr (DD != DiffusionKind::none) {
         double drho_ji = rhoj - a.rho;
         if constexpr (DD == DiffusionKind::fourtakas_2019) drho_ji -= hydrostatic(a.z - z[j]);
@@ -342,7 +349,7 @@ struct PairLoop {
       max_mu[j] = std::max(max_mu[j], amu);
       drho[j] += tdrj[k];
       ax[j] += taxj[k]; az[j] += tazj[k];
-      xu[j] += txuj[k]; xw[j] += txwj[k];
+      if constexpr (XS) { xu[j] += txuj[k]; xw[j] += txwj[k]; }
       if constexpr (SH) {
         shift.grad_x[j] += static_cast<float>(tgx[k]);
         shift.grad_z[j] += static_cast<float>(tgz[k]);
@@ -394,7 +401,7 @@ void extrapolate_wall_pressure(Particles& P, const NeighbourGrid& g, const RateP
   }
 }
 
-template <class K, BoundaryModelKind BM, DiffusionKind DD, bool SH>
+template <class K, BoundaryModelKind BM, DiffusionKind DD, bool SH, bool XS>
 void rates_impl(Particles& P, const NeighbourGrid& g, const RateParams& prm) {
   const std::size_t n = P.size();
   const TaitEos eos = prm.eos;
@@ -413,7 +420,7 @@ void rates_impl(Particles& P, const NeighbourGrid& g, const RateParams& prm) {
     }
   }
   if constexpr (extrapolates_wall_pressure(BM)) extrapolate_wall_pressure<K>(P, g, prm);
-  PairLoop<K, BM, DD, SH> loop(P, prm);
+  PairLoop<K, BM, DD, SH, XS> loop(P, prm);
   sweep_pairs(P, g, K::support * K::support * prm.h * prm.h, loop, prm.pair_blocks);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -430,31 +437,37 @@ void rates_impl(Particles& P, const NeighbourGrid& g, const RateParams& prm) {
   }
 }
 
-template <class K, BoundaryModelKind BM, bool SH>
+template <class K, BoundaryModelKind BM, bool SH, bool XS>
 RatesFn pick_diffusion(DiffusionKind d) {
   switch (d) {
-    case DiffusionKind::molteni_colagrossi_2009: return &rates_impl<K, BM, DiffusionKind::molteni_colagrossi_2009, SH>;
-    case DiffusionKind::fourtakas_2019: return &rates_impl<K, BM, DiffusionKind::fourtakas_2019, SH>;
-    default: return &rates_impl<K, BM, DiffusionKind::none, SH>;
+    case DiffusionKind::molteni_colagrossi_2009: return &rates_impl<K, BM, DiffusionKind::molteni_colagrossi_2009, SH, XS>;
+    case DiffusionKind::fourtakas_2019: return &rates_impl<K, BM, DiffusionKind::fourtakas_2019, SH, XS>;
+    default: return &rates_impl<K, BM, DiffusionKind::none, SH, XS>;
   }
 }
 
 // Shifting needs the walls in the concentration: wall-particle models only (the loader refuses the repulsive one).
-template <class K>
+template <class K, bool XS>
 RatesFn pick_boundary(BoundaryModelKind b, DiffusionKind d, bool shifting) {
-  if (b == BoundaryModelKind::repulsive) return shifting ? nullptr : pick_diffusion<K, BoundaryModelKind::repulsive, false>(d);
+  if (b == BoundaryModelKind::repulsive)
+    return shifting ? nullptr : pick_diffusion<K, BoundaryModelKind::repulsive, false, XS>(d);
   if (b == BoundaryModelKind::extrapolated)
-    return shifting ? pick_diffusion<K, BoundaryModelKind::extrapolated, true>(d)
-                    : pick_diffusion<K, BoundaryModelKind::extrapolated, false>(d);
-  return shifting ? pick_diffusion<K, BoundaryModelKind::dynamic, true>(d)
-                  : pick_diffusion<K, BoundaryModelKind::dynamic, false>(d);
+    return shifting ? pick_diffusion<K, BoundaryModelKind::extrapolated, true, XS>(d)
+                    : pick_diffusion<K, BoundaryModelKind::extrapolated, false, XS>(d);
+  return shifting ? pick_diffusion<K, BoundaryModelKind::dynamic, true, XS>(d)
+                  : pick_diffusion<K, BoundaryModelKind::dynamic, false, XS>(d);
+}
+
+template <class K>
+RatesFn pick_xsph(BoundaryModelKind b, DiffusionKind d, bool shifting, bool xsph) {
+  return xsph ? pick_boundary<K, true>(b, d, shifting) : pick_boundary<K, false>(b, d, shifting);
 }
 
 }  // namespace
 
-RatesFn select_rates(KernelKind k, BoundaryModelKind b, DiffusionKind d, bool shifting) {
-  return k == KernelKind::wendland_c2 ? pick_boundary<WendlandC2>(b, d, shifting)
-                                      : pick_boundary<CubicSpline>(b, d, shifting);
+RatesFn select_rates(KernelKind k, BoundaryModelKind b, DiffusionKind d, bool shifting, bool xsph) {
+  return k == KernelKind::wendland_c2 ? pick_xsph<WendlandC2>(b, d, shifting, xsph)
+                                      : pick_xsph<CubicSpline>(b, d, shifting, xsph);
 }
 
 }  // namespace sphflume

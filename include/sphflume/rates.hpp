@@ -49,6 +49,7 @@ struct RateParams {
 using RatesFn = void (*)(Particles&, const NeighbourGrid&, const RateParams&);
 
 // With `shifting` the pass also fills RateParams::shift (wall-particle boundaries only; nullptr for repulsive).
-RatesFn select_rates(KernelKind k, BoundaryModelKind b, DiffusionKind d, bool shifting = false);
+// Without `xsph` (a scene with xsph_epsilon = 0) it leaves out the XSPH sums: the particles then move with u.
+RatesFn select_rates(KernelKind k, BoundaryModelKind b, DiffusionKind d, bool shifting = false, bool xsph = true);
 
 }  // namespace sphflume

@@ -89,6 +89,47 @@ TEST(Rates, PairBlocksMatchPairByPair) {
   }
 }
 
+// A scene with xsph_epsilon = 0 takes the pair loop without the XSPH sums: the same accelerations and density
+// rates as the loop with them, and the particles move with their own velocity. Both pair paths (blocks and
+// pair by pair), on a jittered tank in shear flow, where the XSPH sums are not zero.
+TEST(Rates, WithoutXsphTheSameRatesAndTheParticlesMoveWithU) {
+  for (const bool blocks : {false, true}) {
+    const Scene s = tank("dynamic", 4, {"sph.kernel=\"wendland_c2\"", "sph.h_over_dx=1.75", "particles.jitter=0.3"});
+    Integrator it(s, build_flume(s));
+    it.step(1e-8);  // sorts the particles into the grid
+    Particles P = it.particles();
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.kind[i] == Kind::fluid) {
+        P.u[i] = 0.3 * P.z[i];
+        P.w[i] = 0.1 * std::sin(20.0 * P.x[i]);
+      }
+    RateParams prm;
+    prm.h = s.numerics.h;
+    prm.alpha = 0.05;
+    prm.eos = TaitEos{1000.0, 20.0, 7.0};
+    prm.pair_blocks = blocks;
+    Particles with = P, without = P, smoothed = P;
+    const auto rates = [&](bool xsph, double epsilon, Particles& Q) {
+      prm.xsph_epsilon = epsilon;
+      select_rates(KernelKind::wendland_c2, BoundaryModelKind::dynamic, DiffusionKind::none, false, xsph)(Q, it.grid(), prm);
+    };
+    rates(true, 0.0, with);
+    rates(false, 0.0, without);
+    rates(true, 0.5, smoothed);
+    double da = 0.0, ddrho = 0.0, dx_without = 0.0, dx_smoothed = 0.0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      da = std::max(da, std::hypot(with.ax[i] - without.ax[i], with.az[i] - without.az[i]));
+      ddrho = std::max(ddrho, std::abs(with.drho[i] - without.drho[i]));
+      dx_without = std::max(dx_without, std::hypot(without.xu[i] - P.u[i], without.xw[i] - P.w[i]));
+      dx_smoothed = std::max(dx_smoothed, std::hypot(smoothed.xu[i] - P.u[i], smoothed.xw[i] - P.w[i]));
+    }
+    EXPECT_LT(da, 1e-9) << blocks;
+    EXPECT_LT(ddrho, 1e-9) << blocks;
+    EXPECT_EQ(dx_without, 0.0) << blocks;
+    EXPECT_GT(dx_smoothed, 1e-3) << blocks;  // the sums the loop left out are not zero here
+  }
+}
+
 // The repulsive wall's kernel-completion rows take the pressure of the fluid continued hydrostatically
 // behind the wall (Adami et al. 2012), and none above the water line.
 TEST(Rates, RepulsiveCompletionRowsCarryTheFluidsHydrostaticPressure) {

@@ -11,6 +11,10 @@ foreach(c regular_slope_test1 regular_slope_test2 regular_slope_test3 regular_sl
   add_test(NAME app.check_case_${c} COMMAND sphflume check ${CMAKE_SOURCE_DIR}/cases/${c}.toml)
   set_tests_properties(app.check_case_${c} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "paddle +piston at x = 0")
 endforeach()
+# A scene without XSPH (the preset) builds no XSPH sums, and says so.
+add_test(NAME app.check_preset_lists_no_xsph COMMAND sphflume check ${CMAKE_SOURCE_DIR}/cases/regular_slope.toml)
+set_tests_properties(app.check_preset_lists_no_xsph PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "modules +kernel, eos, artificial viscosity, particle shifting, boundary")
 add_test(NAME app.bad_set_is_refused COMMAND sphflume check ${CMAKE_SOURCE_DIR}/cases/still_water.toml --set particles.dx=-1)
 set_tests_properties(app.bad_set_is_refused PROPERTIES LABELS unit WILL_FAIL TRUE)
 add_test(NAME app.bad_set_message COMMAND sphflume check ${CMAKE_SOURCE_DIR}/cases/still_water.toml --set particles.dx=-1)
