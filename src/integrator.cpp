@@ -24,7 +24,7 @@ Integrator::Integrator(const Scene& scene, Flume flume, std::unique_ptr<Boundary
   for (const auto& b : scene.tank.bed) zlo = std::min(zlo, b.z);
   grid_ = NeighbourGrid(-margin, scene.tank.length + margin, zlo - margin, scene.tank.height + margin,
                         2.0 * nm.h);
-  rates_ = select_rates(nm.kernel, nm.boundary, nm.diffusion, false, nm.xsph_epsilon > 0.0);
+  rates_ = select_rates(nm.kernel, nm.boundary, nm.diffusion, false, nm.xsph());
   prm_.h = nm.h;
   prm_.pair_blocks = nm.h / nm.dx >= kPairBlocksFromHOverDx;
   prm_.alpha = nm.alpha;
@@ -40,7 +40,7 @@ Integrator::Integrator(const Scene& scene, Flume flume, std::unique_ptr<Boundary
   if (nm.shifting) {
     shifter_.emplace(ShiftParams{nm.h, nm.dx, nm.shift_coefficient, nm.shift_surface_threshold, nm.kernel,
                                  nm.shift_correct_velocity});
-    rates_with_shift_sums_ = select_rates(nm.kernel, nm.boundary, nm.diffusion, true, nm.xsph_epsilon > 0.0);
+    rates_with_shift_sums_ = select_rates(nm.kernel, nm.boundary, nm.diffusion, true, nm.xsph());
     prm_.shift = shifter_->sums(P_.size());
   }
   if (paddle_) {

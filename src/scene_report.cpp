@@ -141,7 +141,7 @@ std::string scene_report(const Scene& s, const Flume& f) {
       o << (i ? ", " : " ") << s.gauges[i].name << " (x = " << s.gauges[i].x << " m)";
     o << "\n";
   }
-  o << "modules          kernel, eos, artificial viscosity, " << (s.numerics.xsph_epsilon > 0.0 ? "xsph, " : "")
+  o << "modules          kernel, eos, artificial viscosity, " << (s.numerics.xsph() ? "xsph, " : "")
     << (s.numerics.diffusion != DiffusionKind::none ? "density diffusion, " : "")
     << (s.numerics.shifting ? "particle shifting, " : "")
     << "boundary, integrator, stability watch"

@@ -52,6 +52,7 @@ struct Numerics {
   double alpha = 0.01;
   double alpha_wall = 0.01;     // artificial viscosity of fluid-wall pairs (the dynamic boundary's bed friction)
   double xsph_epsilon = 0.5;
+  bool xsph() const { return xsph_epsilon > 0.0; }  // at 0 the pair loop is built without the XSPH sums
   DiffusionKind diffusion = DiffusionKind::none;
   double delta = 0.1;
   BoundaryModelKind boundary = BoundaryModelKind::dynamic;
