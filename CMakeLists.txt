@@ -54,6 +54,9 @@ if(SPHFLUME_BUILD_WAVEGEN)
 endif()
 if(SPHFLUME_BUILD_CORE)
   add_subdirectory(src)
+  add_subdirectory(coupling)
+  add_subdirectory(src/app)
+  # include(cmake/layers.cmake)  TEMP
 endif()
 
 if(SPHFLUME_BUILD_TESTS)

@@ -1,48 +1,59 @@
-add_library(sphflume_core STATIC
-  scene.cpp
-  scene_loader.cpp
-  flume.cpp
-  neighbour_grid.cpp
-  rates.cpp
-  integrator.cpp
-  stability.cpp
-  particle_writer.cpp
-  simulation.cpp
-  scene_report.cpp
-  shifting.cpp
-  probes.cpp
-  gauge_recorder.cpp
-  checkpoint.cpp
-  break_point.cpp
+# The SPH core in layers, each a library that links only downward (docs/architecture.md):
+#   kern <- sweep <- solver <- io <- (coupling, top level) <- run <- app
+# cmake/check_layers.cmake fails the build on an include that points up.
+set(SPHFLUME_INCLUDE ${CMAKE_SOURCE_DIR}/include)
+
+# kern: pure per-pair and per-particle math, header only, no dependencies.
+add_library(sphflume_kern INTERFACE)
+target_include_directories(sphflume_kern INTERFACE ${SPHFLUME_INCLUDE})
+target_compile_features(sphflume_kern INTERFACE cxx_std_20)
+
+# sweep: the particle arrays, the neighbour grid and the pair sweep.
+add_library(sphflume_sweep STATIC sweep/neighbour_grid.cpp)
+target_link_libraries(sphflume_sweep PUBLIC sphflume_kern OpenMP::OpenMP_CXX)
+target_compile_options(sphflume_sweep PRIVATE ${SPHFLUME_WARNINGS})
+
+# solver: rates, time stepping, shifting, the stability watch and the flume builder, on resolved parameters.
+add_library(sphflume_solver STATIC
+  solver/flume_parameters.cpp
+  solver/flume.cpp
+  solver/rates.cpp
+  solver/integrator.cpp
+  solver/shifting.cpp
+  solver/stability.cpp
 )
-add_library(sphflume::core ALIAS sphflume_core)
-target_include_directories(sphflume_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
-# wavegen is public: scene.hpp holds the paddle's wavegen structs (sphflume/paddle_scene.hpp).
-target_link_libraries(sphflume_core PUBLIC OpenMP::OpenMP_CXX wavegen
-  PRIVATE tomlplusplus::tomlplusplus hdf5::hdf5 nlohmann_json::nlohmann_json)
-target_compile_options(sphflume_core PRIVATE ${SPHFLUME_WARNINGS})
+target_link_libraries(sphflume_solver PUBLIC sphflume_sweep)
+target_compile_options(sphflume_solver PRIVATE ${SPHFLUME_WARNINGS})
 # sqrt without errno in the rates: a sqrt that may set errno is a branch and a call, which keeps the pair
 # loop's block of pairs from vectorising. Only there: elsewhere the flag measured 3-5% slower
-# (docs/validation/performance.md, session 9).
-set_source_files_properties(rates.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
-target_compile_definitions(sphflume_core PRIVATE
+# (docs/validation/performance.md).
+set_source_files_properties(solver/rates.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+
+# io: the scene model and its loader, the scene report, probes, gauges, particle files and checkpoints.
+# wavegen's plain-struct headers only (the paddle's wave input is part of the scene model).
+add_library(sphflume_io STATIC
+  io/scene.cpp
+  io/scene_loader.cpp
+  io/scene_fingerprint.cpp
+  io/scene_report.cpp
+  io/probes.cpp
+  io/gauge_recorder.cpp
+  io/break_point.cpp
+  io/particle_writer.cpp
+  io/checkpoint.cpp
+)
+target_link_libraries(sphflume_io PUBLIC sphflume_solver wavegen
+  PRIVATE tomlplusplus::tomlplusplus hdf5::hdf5)
+target_compile_options(sphflume_io PRIVATE ${SPHFLUME_WARNINGS})
+
+# run: the time loop, its outputs and run.json.
+add_library(sphflume_run STATIC run/simulation.cpp)
+target_link_libraries(sphflume_run PUBLIC sphflume_io PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(sphflume_run PRIVATE ${SPHFLUME_WARNINGS})
+target_compile_definitions(sphflume_run PRIVATE
   SPHFLUME_BUILD_TYPE="${CMAKE_BUILD_TYPE}" SPHFLUME_VERSION="${PROJECT_VERSION}")
 
-# What the commands do beyond parsing options (paddle motion, record analysis, CSV records), kept out of
-# main.cpp so that the tests can call it.
-add_library(sphflume_app STATIC
-  app/csv_table.cpp
-  app/paddle_run.cpp
-  app/record_analysis.cpp
-  app/wavegen_paddle.cpp
-  app/transfer_study.cpp
-)
-target_include_directories(sphflume_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sphflume_app PUBLIC sphflume_core wavegen PRIVATE nlohmann_json::nlohmann_json)
-target_compile_options(sphflume_app PRIVATE ${SPHFLUME_WARNINGS})
-
-add_executable(sphflume app/main.cpp)
-target_link_libraries(sphflume PRIVATE sphflume_app CLI11::CLI11)
-target_compile_definitions(sphflume PRIVATE SPHFLUME_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
-target_compile_options(sphflume PRIVATE ${SPHFLUME_WARNINGS})
-set_target_properties(sphflume PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# Every core layer at once, for the tests and benchmarks.
+add_library(sphflume_core INTERFACE)
+add_library(sphflume::core ALIAS sphflume_core)
+target_link_libraries(sphflume_core INTERFACE sphflume_run)

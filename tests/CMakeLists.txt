@@ -15,5 +15,33 @@ if(SPHFLUME_BUILD_WAVEGEN AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/wavegen/CMakeLi
   add_subdirectory(wavegen)
 endif()
 if(SPHFLUME_BUILD_CORE)
-  add_subdirectory(src)
+  # The unit tier of the core's layers, one binary; each test file sits in the folder of the layer it tests.
+  sphflume_add_gtest(core_unit_tests
+    SOURCES kern/kernels_test.cpp kern/eos_test.cpp kern/artificial_viscosity_test.cpp kern/timestep_test.cpp
+            kern/boundary_force_test.cpp kern/density_diffusion_test.cpp kern/damping_test.cpp
+            sweep/neighbour_grid_test.cpp sweep/support_list_test.cpp
+            solver/flume_test.cpp solver/shifting_test.cpp solver/integrator_test.cpp solver/rates_test.cpp
+            io/scene_loader_test.cpp io/scene_loader_paddle_test.cpp io/probes_test.cpp io/gauge_recorder_test.cpp
+            io/checkpoint_test.cpp io/break_point_test.cpp io/scene_fingerprint_test.cpp
+    LIBS sphflume_core)
+  target_include_directories(core_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(core_unit_tests PROPERTIES LABELS unit)
+
+  sphflume_add_gtest(core_integration_tests
+    SOURCES integration/still_water_test.cpp integration/dam_break_test.cpp integration/stability_test.cpp
+    LIBS sphflume_core hdf5::hdf5)
+  target_include_directories(core_integration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(core_integration_tests PROPERTIES LABELS integration TIMEOUT 600)
+
+  sphflume_add_gtest(coupling_integration_tests SOURCES coupling/paddle_coupling_test.cpp LIBS sphflume_coupling sphflume_run)
+  gtest_discover_tests(coupling_integration_tests TEST_PREFIX app. PROPERTIES LABELS integration TIMEOUT 600)
+
+  sphflume_add_gtest(core_validation_tests
+    SOURCES validation/dam_break_validation_test.cpp LIBS sphflume_core sphflume_app)
+  target_include_directories(core_validation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(core_validation_tests PROPERTIES LABELS validation TIMEOUT 3600)
+  sphflume_add_gtest(app_validation_tests SOURCES validation/regular_slope_validation_test.cpp LIBS sphflume_app)
+  gtest_discover_tests(app_validation_tests TEST_PREFIX app. PROPERTIES LABELS validation TIMEOUT 3600)
+
+  add_subdirectory(app)
 endif()

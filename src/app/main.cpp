@@ -14,14 +14,15 @@
 #include <CLI/CLI.hpp>
 
 #include "app/csv_table.hpp"
-#include "app/paddle_run.hpp"
+#include "sphflume/coupling/paddle_run.hpp"
 #include "app/record_analysis.hpp"
 #include "app/transfer_study.hpp"
-#include "sphflume/flume.hpp"
-#include "sphflume/scene_loader.hpp"
-#include "sphflume/scene_report.hpp"
-#include "sphflume/simulation.hpp"
-#include "wavegen_paddle.hpp"
+#include "sphflume/solver/flume.hpp"
+#include "sphflume/io/scene_loader.hpp"
+#include "sphflume/io/scene_fingerprint.hpp"
+#include "sphflume/io/scene_report.hpp"
+#include "sphflume/run/simulation.hpp"
+#include "sphflume/coupling/wavegen_paddle.hpp"
 
 namespace {
 std::atomic<bool> g_stop{false};
@@ -120,7 +121,7 @@ PeriodOnDisk period_on_disk(const std::string& dir, const sphflume::Scene& scene
   try {
     sphflume::app::read_run_cost(dir + "/run.json", p);
     if (p.stability != "stopped by user" &&
-        p.fingerprint == sphflume::scene_fingerprint(scene, sphflume::build_flume(scene)))
+        p.fingerprint == sphflume::scene_fingerprint(scene))
       return PeriodOnDisk::finished;
   } catch (const std::runtime_error&) {
     // no run.json (a period stopped by a kill, or never run)

@@ -13,7 +13,7 @@
 #include <wavegen/harmonic_analysis.hpp>
 #include <wavegen/transfer_function.hpp>
 
-#include "sphflume/scene_loader.hpp"
+#include "sphflume/io/scene_loader.hpp"
 
 namespace sphflume::app {
 namespace {

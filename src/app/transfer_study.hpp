@@ -9,7 +9,7 @@
 #include <wavegen/harmonic_analysis.hpp>
 
 #include "app/csv_table.hpp"
-#include "sphflume/scene.hpp"
+#include "sphflume/io/scene.hpp"
 
 namespace sphflume::app {
 

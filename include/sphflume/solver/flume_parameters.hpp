@@ -1,0 +1,108 @@
+#pragma once
+// What the solver needs of a scene, resolved and checked by the loader (io/scene.hpp extends it with what
+// the outputs, the gauges and the paddle's wave need): the tank, the water at rest, the numerics, time
+// control, the stability watch's settings, a piston paddle's stroke and a damping zone. Plain structs in SI
+// units; nothing here knows the TOML reader or wave theory.
+#include <cmath>
+#include <optional>
+#include <vector>
+
+#include "sphflume/kern/damping.hpp"
+#include "sphflume/kern/density_diffusion.hpp"
+#include "sphflume/kern/kernels.hpp"
+
+namespace sphflume {
+
+// dynamic: wall particles whose density follows the continuity equation (Dalrymple & Knio 2000);
+// extrapolated: the same particles with the pressure extrapolated from the fluid (Adami, Hu & Adams 2012);
+// repulsive: a force row (Monaghan & Kos 1999) with optional kernel-completion rows.
+enum class BoundaryModelKind { dynamic, extrapolated, repulsive };
+// The wall is rows of particles on the fluid's lattice (built, shifted and time-stepped alike).
+constexpr bool has_wall_rows(BoundaryModelKind b) { return b != BoundaryModelKind::repulsive; }
+// The wall's particles (all, or the repulsive wall's completion rows) take their pressure from the fluid.
+constexpr bool extrapolates_wall_pressure(BoundaryModelKind b) { return b != BoundaryModelKind::dynamic; }
+// Dynamic boundary rows: `lattice` continues the fluid lattice (rows (k+1/2) dx behind the wall);
+// `staggered` is the SPHysics arrangement (rows (k+1) dx/2 behind the wall, shifted dx/2 along it).
+enum class BoundaryArrangement { lattice, staggered };
+enum class IntegratorKind { predictor_corrector, symplectic };
+
+struct BedPoint { double x, z; };
+
+struct Tank {
+  double length = 1.0;   // end walls at x = 0 and x = length
+  double height = 1.0;   // top of the walls, above z = 0
+  std::vector<BedPoint> bed;  // piecewise linear, x increasing, covering [0, length]
+  double bed_z(double x) const;  // bed elevation at x (constant extrapolation)
+};
+
+struct FluidBlock { double x_min, x_max, z_min, z_max; };
+
+struct Fluid {
+  std::optional<double> level;      // still-water level: fill the whole tank below it
+  std::vector<FluidBlock> blocks;   // or boxes (a dam-break column), above the bed
+  double rho0 = 1000.0;
+  double gravity = 9.81;
+};
+
+struct Numerics {
+  double dx = 0.02;
+  double jitter = 0.0;        // random displacement of the level fill, a fraction of dx (robustness tests)
+  KernelKind kernel = KernelKind::cubic_spline;
+  double h = 0.0;             // resolved smoothing length
+  double gamma = 7.0;
+  double c0 = 0.0;            // resolved sound speed
+  double alpha = 0.01;
+  double alpha_wall = 0.01;     // artificial viscosity of fluid-wall pairs (the dynamic boundary's bed friction)
+  double xsph_epsilon = 0.5;
+  bool xsph() const { return xsph_epsilon > 0.0; }  // at 0 the pair loop is built without the XSPH sums
+  DiffusionKind diffusion = DiffusionKind::none;
+  double delta = 0.1;
+  BoundaryModelKind boundary = BoundaryModelKind::dynamic;
+  int boundary_layers = 2;
+  BoundaryArrangement arrangement = BoundaryArrangement::lattice;
+  double wall_viscosity = 2e-4;  // repulsive model: kinematic viscosity of the wall friction [m^2/s]
+  // [shifting] (present = on): Fickian particle shifting, solver/shifting.hpp
+  bool shifting = false;
+  double shift_coefficient = 2.0;        // A in D = A h |u| dt
+  double shift_surface_threshold = 1.5;  // divergence of position below which a particle is on the surface
+  int shift_every = 1;                   // steps between shifts (each shift uses the time since the last)
+  bool shift_correct_velocity = false;   // carry the velocity to the shifted position (Taylor step)
+};
+
+struct TimeControl {
+  double end = 1.0;
+  IntegratorKind integrator = IntegratorKind::predictor_corrector;
+  double cfl = 0.2;
+  std::optional<double> fixed_dt;
+  double dt_min = 1e-7;   // stability floor
+};
+
+// What the watch does with a fluid particle that has left the fluid region (outside the tank or inside the
+// bed): stop the run (the default), or take the particle out and go on, as DualSPHysics does with its
+// "excluded" particles; each one taken out is reported in run.json.
+enum class LeakAction { stop, remove };
+
+struct Stability {
+  double density_band = 0.3;  // allowed rho in [rho0 (1 - band), rho0 (1 + band)]
+  LeakAction leaked = LeakAction::stop;
+};
+
+// A piston paddle at the offshore end instead of a wall, x = 0 at rest, moving in +x (its motion is a
+// BoundaryMotion). The bed reaches behind its rest position by its stroke limit (inf: none given).
+struct PistonPaddle {
+  double stroke_limit = INFINITY;
+};
+
+struct FlumeParameters {
+  Tank tank;
+  Fluid fluid;
+  Numerics numerics;
+  TimeControl time;
+  Stability stability;
+  std::optional<PistonPaddle> piston;  // set with the scene's [paddle]
+  std::optional<DampingZone> damping;  // [damping]: a sponge layer at the far end
+  double max_depth() const;      // deepest fluid column at rest, for c0 and the Monaghan-Kos depth scale
+  double surface_level() const;  // highest still-water / block top
+};
+
+}  // namespace sphflume

@@ -1,0 +1,95 @@
+#pragma once
+// Time stepping: the predictor-corrector of Monaghan (1989) as used in SPHysics, and the symplectic
+// position-Verlet scheme (Monaghan 2005; DualSPHysics form), each with the variable time step of
+// Monaghan & Kos (1999) or a fixed one. Both evaluate the rates twice per step.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "sphflume/solver/boundary_motion.hpp"
+#include "sphflume/kern/damping.hpp"
+#include "sphflume/solver/flume.hpp"
+#include "sphflume/sweep/neighbour_grid.hpp"
+#include "sphflume/solver/rates.hpp"
+#include "sphflume/solver/flume_parameters.hpp"
+#include "sphflume/solver/shifting.hpp"
+
+namespace sphflume {
+
+// The state between two steps from which a run goes on bit for bit (what checkpoint.hpp stores): the
+// particles in storage order, their wall data, the grid as the last sort left it (the next sort and the
+// probes before it depend on it) and the paddle.
+struct IntegratorState {
+  double t = 0.0;
+  long steps = 0;
+  double unshifted_time = 0.0;
+  std::vector<double> x, z, u, w, rho;
+  std::vector<Kind> kind;
+  std::vector<std::int32_t> id;
+  std::vector<double> normal_x, normal_z, rest_x, rest_z;  // empty when the scene has none
+  std::vector<std::uint32_t> cell_of, cell_start;
+  MotionState paddle;
+  std::vector<double> paddle_record;  // BoundaryMotion::restart_record()
+};
+
+struct StepReport {
+  double dt = 0.0;       // the step just taken
+  bool resorted = false;
+};
+
+class Integrator {
+ public:
+  Integrator(const FlumeParameters& par, Flume flume, std::unique_ptr<BoundaryMotion> paddle = nullptr);
+
+  // Advance one step; the state before it stays in the *0 arrays (the last good state).
+  StepReport step(double dt_max = 1e300);
+  double time() const { return t_; }
+  long steps() const { return steps_; }
+  const Particles& particles() const { return P_; }
+  Particles& particles() { return P_; }
+  const NeighbourGrid& grid() const { return grid_; }
+  // The pair sweep takes vectorised blocks from h / dx = 1.6 on; a test compares both ways.
+  void set_pair_blocks(bool on) { prm_.pair_blocks = on; }
+  IntegratorState state() const;
+  // Continue from another run's state() of the same scene (this integrator just built). Throws
+  // std::runtime_error when the arrays do not fit this scene's particles or grid.
+  void resume(IntegratorState s);
+  // Restore the state saved at the start of the last step (for the last good snapshot).
+  void restore_step_start();
+  // Take fluid particles out (indices into the current arrays): they leave every array, the rest keep their
+  // order; the next step re-sorts.
+  void remove_particles(const std::vector<std::size_t>& indices);
+  bool has_paddle() const { return paddle_ != nullptr; }
+  const MotionState& paddle_state() const { return paddle_state_; }
+  BoundaryMotion* paddle() { return paddle_.get(); }
+  // Heap bytes held by the particle arrays, the wall data and the neighbour grid.
+  std::size_t bytes() const;
+  // The time step the scene's rule gives for the current rates.
+  double time_step_limit() const;
+
+ private:
+  void evaluate(bool with_shift_sums = false);
+  void advance_from_step_start(double tau);
+  // Cell-sort the particles and their per-particle wall data (and the step-start copies when asked).
+  bool sort(bool with_step_start = false);
+  void move_boundaries(double t);
+  void clamp_boundary_density();
+
+  const FlumeParameters par_;
+  Particles P_;
+  std::vector<double> normal_x_, normal_z_;
+  std::vector<double> rest_x_, rest_z_;  // paddle rest positions (only with a paddle)
+  NeighbourGrid grid_;
+  RatesFn rates_ = nullptr;
+  RatesFn rates_with_shift_sums_ = nullptr;
+  RateParams prm_;
+  std::unique_ptr<BoundaryMotion> paddle_;
+  MotionState paddle_state_;
+  std::optional<ParticleShifter> shifter_;
+  double unshifted_time_ = 0.0;  // simulated time since the last shift: its amount
+  double t_ = 0.0, t_start_ = 0.0;
+  long steps_ = 0;
+};
+
+}  // namespace sphflume

@@ -1,0 +1,55 @@
+#pragma once
+// The SPH rates of one evaluation: continuity, momentum (pressure, artificial viscosity, gravity, boundary
+// force), XSPH velocity, optional density diffusion, and the per-particle terms of the time-step limit.
+// The pair loop is specialised at compile time on kernel, boundary model and density diffusion; the
+// scene's choice picks one instantiation once, outside the particle loop.
+#include "sphflume/kern/eos.hpp"
+#include "sphflume/sweep/neighbour_grid.hpp"
+#include "sphflume/sweep/particles.hpp"
+#include "sphflume/solver/flume_parameters.hpp"
+
+namespace sphflume {
+
+// Where the pass that also gathers the particle-shifting sums writes them (one float per particle each).
+struct ShiftSums {
+  float* grad_x = nullptr;
+  float* grad_z = nullptr;
+  float* div = nullptr;
+  // velocity gradient, sum_j V_j (u_j - u_i) grad_i W_ij: carries the velocity with the shift
+  float *dudx = nullptr, *dudz = nullptr, *dwdx = nullptr, *dwdz = nullptr;
+  // and the two entries of the kernel-gradient matrix sum_j V_j (r_j - r_i) (x) grad_i W_ij that div does not
+  // hold (L_zz = div - L_xx), to renormalise it (Bonet & Lok 1999)
+  float *lxx = nullptr, *lxz = nullptr;
+  double W_dx = 1.0;  // the kernel at the particle spacing, for the close-pair weight
+};
+
+struct RateParams {
+  double h = 0.0;
+  double alpha = 0.0;
+  double alpha_wall = 0.0;  // for fluid-wall pairs
+  double xsph_epsilon = 0.0;
+  double gravity = 9.81;
+  double delta = 0.0;      // density diffusion coefficient
+  TaitEos eos;
+  // repulsive boundary model (normal_x/z: the force row's normals, nullptr for the other models)
+  const double* normal_x = nullptr;
+  const double* normal_z = nullptr;
+  double wall_spacing = 0.0;
+  double wall_viscosity = 0.0;
+  double still_water_level = 0.0;  // z of the still-water surface, for eps(z) of Monaghan & Kos
+  double still_water_depth = 1.0;
+  double paddle_ax = 0.0, paddle_az = 0.0;  // the paddle's acceleration, for its kernel-completion rows
+  ShiftSums shift;  // used by the instantiation with shifting only
+  // Take each particle's pairs as vectorised blocks (sphflume/pair_sweep.hpp) where the pair formula
+  // allows it. Faster with many neighbours, slower with few (measured, docs/validation/performance.md:
+  // 16-31% faster at h = 2 dx, 8-16% slower at h = 1.39 dx): the integrator sets it from h / dx.
+  bool pair_blocks = false;
+};
+
+using RatesFn = void (*)(Particles&, const NeighbourGrid&, const RateParams&);
+
+// With `shifting` the pass also fills RateParams::shift (wall-particle boundaries only; nullptr for repulsive).
+// Without `xsph` (a scene with xsph_epsilon = 0) it leaves out the XSPH sums: the particles then move with u.
+RatesFn select_rates(KernelKind k, BoundaryModelKind b, DiffusionKind d, bool shifting = false, bool xsph = true);
+
+}  // namespace sphflume

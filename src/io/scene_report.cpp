@@ -1,0 +1,163 @@
+#include "sphflume/io/scene_report.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <variant>
+
+#include <wavegen/dispersion.hpp>
+
+#include "sphflume/kern/kernels.hpp"
+
+namespace sphflume {
+
+double estimated_first_dt(const Scene& s) {
+  if (s.time.fixed_dt) return *s.time.fixed_dt;
+  const double h = s.numerics.h;
+  const double g = std::max(s.fluid.gravity, 1e-12);
+  return s.time.cfl * std::min(h / s.numerics.c0, std::sqrt(h / g));
+}
+
+namespace {
+const char* name(KernelKind k) { return k == KernelKind::wendland_c2 ? WendlandC2::name : CubicSpline::name; }
+const char* name(BoundaryModelKind b) {
+  switch (b) {
+    case BoundaryModelKind::dynamic: return "dynamic boundary particles (Dalrymple & Knio 2000)";
+    case BoundaryModelKind::extrapolated: return "wall particles, pressure extrapolated from the fluid (Adami et al. 2012)";
+    default: return "repulsive boundary force (Monaghan & Kos 1999)";
+  }
+}
+const char* name(DiffusionKind d) {
+  switch (d) {
+    case DiffusionKind::molteni_colagrossi_2009: return "Molteni & Colagrossi (2009)";
+    case DiffusionKind::fourtakas_2019: return "Fourtakas et al. (2019)";
+    default: return "off";
+  }
+}
+const char* name(IntegratorKind i) {
+  return i == IntegratorKind::predictor_corrector ? "predictor-corrector (Monaghan 1989)" : "symplectic position Verlet";
+}
+const char* name(wavegen::OdeMethod m) {
+  switch (m) {
+    case wavegen::OdeMethod::bdf: return "BDF";
+    case wavegen::OdeMethod::adams: return "Adams";
+    default: return "auto";
+  }
+}
+
+std::string limit_text(double v, const char* unit) {
+  std::ostringstream o;
+  if (std::isinf(v)) o << "none";
+  else o << v << " " << unit;
+  return o.str();
+}
+
+std::string band_text(const wavegen::SpectralBand& b, double Tp) {
+  const auto rb = wavegen::resolve_band(b, Tp);
+  std::ostringstream o;
+  o << b.n_components << " components in [" << rb.f_min << ", " << rb.f_max << "] Hz ("
+    << (b.spacing == wavegen::Spacing::equal ? "equal" : "stretched") << " bins, "
+    << (b.amplitudes == wavegen::AmplitudeMode::deterministic ? "deterministic" : "Rayleigh") << " amplitudes, seed "
+    << b.seed << ")";
+  return o.str();
+}
+
+// The paddle module and its wave, as `sphflume check` shows them.
+void paddle_report(std::ostream& o, const PaddleScene& ps) {
+  const wavegen::PaddleSpec& sp = ps.spec;
+  const wavegen::WaveInput& in = ps.wave;
+  o << "paddle           piston at x = 0, ";
+  if (sp.model == wavegen::PaddleModel::servo) o << "servo (omega_n " << sp.omega_n << " rad/s, zeta " << sp.zeta << ")";
+  else o << "ideal actuator";
+  o << ", CVODE " << name(sp.method) << " -> " << name(wavegen::resolve_method(sp)) << ", rtol " << sp.rtol
+    << "\n                 stroke limit " << limit_text(sp.stroke_limit, "m") << ", velocity limit "
+    << limit_text(sp.velocity_limit, "m/s") << ", AWAS ";
+  if (sp.awas.enabled) o << "on (gain " << sp.awas.gain << ", gauge offset " << sp.awas.gauge_offset << " m)";
+  else o << "off";
+  o << "\nwave             ";
+  const int order = wavegen::wave_order(in);
+  if (const auto* rw = std::get_if<wavegen::RegularWave>(&in.wave)) {
+    o << "regular, order " << order << ", H " << rw->height << " m, T " << rw->period << " s";
+  } else if (const auto* jw = std::get_if<wavegen::JonswapWave>(&in.wave)) {
+    o << "JONSWAP, order " << order << ", Hs " << jw->Hs << " m, Tp " << jw->Tp << " s, gamma " << jw->gamma
+      << "\n                 " << band_text(jw->band, jw->Tp);
+  } else {
+    const auto& pm = std::get<wavegen::PiersonMoskowitzWave>(in.wave);
+    o << "Pierson-Moskowitz, order " << order << ", Hs " << pm.Hs << " m, Tp " << pm.Tp << " s"
+      << "\n                 " << band_text(pm.band, pm.Tp);
+  }
+  const double T = wavegen::characteristic_period(in);
+  const double k = wavegen::wavenumber(2.0 * wavegen::pi / T, in.depth, in.gravity);
+  o << "\n                 depth " << in.depth << " m" << (ps.depth_from_tank ? " (tank at x = 0)" : "") << ", kd "
+    << k * in.depth << ", L " << 2.0 * wavegen::pi / k << " m, ramp " << in.ramp_duration << " s, drift removal "
+    << (in.drift_removal ? "on" : "off") << "\n"
+    << "paddle output    every " << ps.output_interval << " s (sphflume paddle: paddle.csv, target.csv)\n";
+}
+}  // namespace
+
+std::string scene_report(const Scene& s, const Flume& f) {
+  const Particles& p = f.particles;
+  const std::size_t nf = p.count(Kind::fluid), nb = p.count(Kind::boundary), np = p.count(Kind::paddle);
+  const double dt = estimated_first_dt(s);
+  const double steps = s.time.end / dt;
+  std::ostringstream o;
+  o << "scene            " << s.name << "  (" << s.file << ")\n"
+    << "tank             length " << s.tank.length << " m, height " << s.tank.height << " m, bed "
+    << s.tank.bed.size() << " points\n"
+    << "particles        fluid " << nf << ", boundary " << nb << ", paddle " << np << ", total " << p.size() << "\n"
+    << "dx               " << s.numerics.dx << " m\n"
+    << "kernel           " << name(s.numerics.kernel) << ", h = " << s.numerics.h << " m (h/dx = "
+    << s.numerics.h / s.numerics.dx << ")\n"
+    << "eos              Tait, gamma = " << s.numerics.gamma << ", c0 = " << s.numerics.c0 << " m/s (c0 / sqrt(g d_max) = "
+    << s.numerics.c0 / std::sqrt(s.fluid.gravity * s.max_depth()) << ")\n"
+    << "viscosity        Monaghan (1992) artificial, alpha = " << s.numerics.alpha << "\n"
+    << "xsph             epsilon = " << s.numerics.xsph_epsilon << "\n"
+    << "density diff.    " << name(s.numerics.diffusion);
+  if (s.numerics.diffusion != DiffusionKind::none) o << ", delta = " << s.numerics.delta;
+  o << "\nshifting         ";
+  if (s.numerics.shifting)
+    o << "Lind et al. (2012), D = A h |u| dt with A = " << s.numerics.shift_coefficient << ", free surface below div r = "
+      << s.numerics.shift_surface_threshold << ", every " << s.numerics.shift_every << " steps";
+  else
+    o << "none";
+  o << "\nboundary         " << name(s.numerics.boundary);
+  if (has_wall_rows(s.numerics.boundary)) o << ", " << s.numerics.boundary_layers << " layers";
+  else if (s.numerics.boundary_layers > 0)
+    o << ", wall viscosity " << s.numerics.wall_viscosity << " m^2/s, " << s.numerics.boundary_layers
+      << " kernel-completion rows (pressure extrapolated from the fluid, Adami et al. 2012)";
+  else o << ", wall viscosity " << s.numerics.wall_viscosity << " m^2/s, force only (truncated kernel)";
+  o << "\nintegrator       " << name(s.time.integrator) << ", "
+    << (s.time.fixed_dt ? "fixed dt" : "variable dt (Monaghan & Kos 1999), CFL " + std::to_string(s.time.cfl)) << "\n"
+    << "first dt         " << dt << " s (estimate)\n"
+    << "end time         " << s.time.end << " s, about " << static_cast<long>(std::ceil(steps)) << " steps, "
+    << static_cast<double>(p.size()) * steps << " particle-steps\n"
+    << "memory           " << p.size() * p.bytes_per_particle() / 1048576.0 << " MiB ("
+    << p.bytes_per_particle() << " bytes/particle, particle arrays)\n"
+    << "output           every " << s.output.interval << " s" << (s.output.particles ? ", particles.h5 + xdmf" : "")
+    << ", run.json\n";
+  if (s.paddle) paddle_report(o, *s.paddle);
+  if (!s.gauges.empty()) {
+    o << "gauges           " << s.gauges.size() << ":";
+    for (std::size_t i = 0; i < s.gauges.size(); ++i)
+      o << (i ? ", " : " ") << s.gauges[i].name << " (x = " << s.gauges[i].x << " m)";
+    o << "\n";
+  }
+  if (!s.pressure_sensors.empty()) {
+    o << "pressure sensors " << s.pressure_sensors.size() << ":";
+    for (std::size_t i = 0; i < s.pressure_sensors.size(); ++i)
+      o << (i ? ", " : " ") << s.pressure_sensors[i].name << " (x = " << s.pressure_sensors[i].x
+        << " m, z = " << s.pressure_sensors[i].z << " m)";
+    o << "\n";
+  }
+  if (!s.gauges.empty() || !s.pressure_sensors.empty())
+    o << "gauges.csv       every " << s.gauge_settings.interval << " s\n";
+  o << "modules          kernel, eos, artificial viscosity, " << (s.numerics.xsph() ? "xsph, " : "")
+    << (s.numerics.diffusion != DiffusionKind::none ? "density diffusion, " : "")
+    << (s.numerics.shifting ? "particle shifting, " : "")
+    << "boundary, integrator, stability watch"
+    << (s.stability.leaked == LeakAction::remove ? " (removes leaked particles)" : "")
+    << (s.paddle ? ", paddle" : "") << (s.damping ? ", damping zone" : "") << (s.gauges.empty() ? "" : ", gauges")
+    << (s.pressure_sensors.empty() ? "" : ", pressure sensors") << "\n";
+  return o.str();
+}
+
+}  // namespace sphflume

@@ -1,0 +1,268 @@
+#include "sphflume/solver/integrator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "sphflume/kern/timestep.hpp"
+
+namespace sphflume {
+
+// From this h / dx on, the pair sweep takes each particle's pairs in vectorised blocks: measured on the
+// 2-core development machine (docs/validation/performance.md, session 9), blocks are 16-31% faster at
+// h = 2 dx (about 25 pairs per particle and sweep) and 8-16% slower at h = 1.39 dx (about 12).
+constexpr double kPairBlocksFromHOverDx = 1.6;
+
+Integrator::Integrator(const FlumeParameters& par, Flume flume, std::unique_ptr<BoundaryMotion> paddle)
+    : par_(par), P_(std::move(flume.particles)), normal_x_(std::move(flume.normal_x)),
+      normal_z_(std::move(flume.normal_z)), paddle_(std::move(paddle)) {
+  const Numerics& nm = par.numerics;
+  const double margin = (nm.boundary_layers + 2) * nm.dx + 2.0 * nm.h;
+  double zlo = 0.0;
+  for (const auto& b : par.tank.bed) zlo = std::min(zlo, b.z);
+  grid_ = NeighbourGrid(-margin, par.tank.length + margin, zlo - margin, par.tank.height + margin,
+                        2.0 * nm.h);
+  rates_ = select_rates(nm.kernel, nm.boundary, nm.diffusion, false, nm.xsph());
+  prm_.h = nm.h;
+  prm_.pair_blocks = nm.h / nm.dx >= kPairBlocksFromHOverDx;
+  prm_.alpha = nm.alpha;
+  prm_.alpha_wall = nm.alpha_wall;
+  prm_.xsph_epsilon = nm.xsph_epsilon;
+  prm_.gravity = par.fluid.gravity;
+  prm_.delta = nm.diffusion == DiffusionKind::none ? 0.0 : nm.delta;
+  prm_.eos = flume.eos;
+  prm_.wall_spacing = flume.wall_spacing;
+  prm_.wall_viscosity = nm.wall_viscosity;
+  prm_.still_water_level = par.surface_level();
+  prm_.still_water_depth = std::max(par.max_depth(), nm.dx);
+  if (nm.shifting) {
+    shifter_.emplace(ShiftParams{nm.h, nm.dx, nm.shift_coefficient, nm.shift_surface_threshold, nm.kernel,
+                                 nm.shift_correct_velocity});
+    rates_with_shift_sums_ = select_rates(nm.kernel, nm.boundary, nm.diffusion, true, nm.xsph());
+    prm_.shift = shifter_->sums(P_.size());
+  }
+  if (paddle_) {
+    rest_x_ = P_.x;
+    rest_z_ = P_.z;
+    move_boundaries(0.0);
+  }
+  sort();  // probes may read the state before the first step
+}
+
+void Integrator::move_boundaries(double t) {
+  if (!paddle_) return;
+  const MotionState s = paddle_->advance_to(t);
+  paddle_state_ = s;
+  for (std::size_t i = 0; i < P_.size(); ++i)
+    if (P_.kind[i] == Kind::paddle) {
+      P_.x[i] = rest_x_[i] + s.x;
+      P_.z[i] = rest_z_[i] + s.z;
+      P_.u[i] = s.u;
+      P_.w[i] = s.w;
+    }
+}
+
+// Dynamic boundary densities are kept at or above rho0 so that a wall never pulls fluid towards it
+// (the same guard DualSPHysics applies to its boundary particles).
+void Integrator::clamp_boundary_density() {
+  const double rho0 = par_.fluid.rho0;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < P_.size(); ++i)
+    if (P_.kind[i] != Kind::fluid && P_.rho[i] < rho0) P_.rho[i] = rho0;
+}
+
+void Integrator::evaluate(bool with_shift_sums) {
+  prm_.normal_x = normal_x_.empty() ? nullptr : normal_x_.data();
+  prm_.normal_z = normal_z_.empty() ? nullptr : normal_z_.data();
+  prm_.paddle_ax = paddle_state_.ax;
+  prm_.paddle_az = paddle_state_.az;
+  (with_shift_sums ? rates_with_shift_sums_ : rates_)(P_, grid_, prm_);
+}
+
+double Integrator::time_step_limit() const {
+  if (par_.time.fixed_dt) return *par_.time.fixed_dt;
+  const double h = par_.numerics.h;
+  double dtf = std::numeric_limits<double>::infinity(), dtcv = dtf;
+  // the sound speeds of the last evaluation (P_.c), as the accelerations and max_mu
+#pragma omp parallel for reduction(min : dtf, dtcv) schedule(static)
+  for (std::size_t i = 0; i < P_.size(); ++i) {
+    if (P_.kind[i] == Kind::fluid)
+      dtf = std::min(dtf, dt_force(h, std::hypot(P_.ax[i], P_.az[i])));
+    if (P_.kind[i] == Kind::fluid || has_wall_rows(par_.numerics.boundary))
+      dtcv = std::min(dtcv, dt_courant_viscous(h, P_.c[i], P_.max_mu[i]));
+  }
+  return monaghan_kos_dt(par_.time.cfl, dtf, dtcv);
+}
+
+std::size_t Integrator::bytes() const {
+  std::size_t b = grid_.bytes() + (shifter_ ? shifter_->bytes() : 0);
+  for (const auto* v : {&P_.x, &P_.z, &P_.u, &P_.w, &P_.rho, &P_.x0, &P_.z0, &P_.u0, &P_.w0, &P_.rho0, &P_.ax, &P_.az,
+                        &P_.drho, &P_.xu, &P_.xw, &P_.p, &P_.pr, &P_.c, &normal_x_, &normal_z_, &rest_x_, &rest_z_})
+    b += v->capacity() * sizeof(double);
+  b += P_.max_mu.capacity() * sizeof(float) + P_.kind.capacity() * sizeof(Kind) + P_.id.capacity() * sizeof(std::int32_t);
+  return b;
+}
+
+IntegratorState Integrator::state() const {
+  IntegratorState s;
+  s.t = t_;
+  s.steps = steps_;
+  s.unshifted_time = unshifted_time_;
+  s.x = P_.x; s.z = P_.z; s.u = P_.u; s.w = P_.w; s.rho = P_.rho;
+  s.kind = P_.kind;
+  s.id = P_.id;
+  s.normal_x = normal_x_; s.normal_z = normal_z_; s.rest_x = rest_x_; s.rest_z = rest_z_;
+  s.cell_of = grid_.cell_of;
+  s.cell_start = grid_.cell_start;
+  s.paddle = paddle_state_;
+  if (paddle_) s.paddle_record = paddle_->restart_record();
+  return s;
+}
+
+void Integrator::resume(IntegratorState s) {
+  const std::size_t n = s.x.size();
+  auto need = [](bool ok, const std::string& what) {
+    if (!ok) throw std::runtime_error("the saved state does not fit this scene: " + what);
+  };
+  for (const auto* v : {&s.z, &s.u, &s.w, &s.rho})
+    need(v->size() == n, "particle arrays of unequal length");
+  need(s.kind.size() == n && s.id.size() == n && s.cell_of.size() == n, "particle arrays of unequal length");
+  // Leaked particles may have left the run, never joined it; the walls are the scene's.
+  need(n <= P_.size(), std::to_string(n) + " particles saved, the scene builds " + std::to_string(P_.size()));
+  std::size_t walls = 0;
+  for (Kind k : s.kind) walls += k != Kind::fluid;
+  need(walls == P_.size() - P_.count(Kind::fluid),
+       std::to_string(walls) + " wall particles saved, the scene builds " + std::to_string(P_.size() - P_.count(Kind::fluid)));
+  need(s.normal_x.size() == (normal_x_.empty() ? 0 : n) && s.normal_z.size() == s.normal_x.size(), "wall normals");
+  need(s.rest_x.size() == (rest_x_.empty() ? 0 : n) && s.rest_z.size() == s.rest_x.size(), "paddle rest positions");
+  need(s.cell_start.size() == grid_.cell_start.size(), "the neighbour grid has another size");
+  P_.x = std::move(s.x); P_.z = std::move(s.z); P_.u = std::move(s.u); P_.w = std::move(s.w);
+  P_.rho = std::move(s.rho);
+  P_.kind = std::move(s.kind);
+  P_.id = std::move(s.id);
+  P_.finalise();
+  normal_x_ = std::move(s.normal_x); normal_z_ = std::move(s.normal_z);
+  rest_x_ = std::move(s.rest_x); rest_z_ = std::move(s.rest_z);
+  grid_.cell_of = std::move(s.cell_of);
+  grid_.cell_start = std::move(s.cell_start);
+  t_ = t_start_ = s.t;
+  steps_ = s.steps;
+  unshifted_time_ = s.unshifted_time;
+  paddle_state_ = s.paddle;
+  if (paddle_) paddle_->restore(s.paddle_record);
+}
+
+void Integrator::restore_step_start() {
+  P_.x = P_.x0; P_.z = P_.z0; P_.u = P_.u0; P_.w = P_.w0; P_.rho = P_.rho0;
+  t_ = t_start_;
+}
+
+void Integrator::remove_particles(const std::vector<std::size_t>& indices) {
+  if (indices.empty()) return;
+  std::vector<char> drop(P_.size(), 0);
+  for (std::size_t i : indices) drop[i] = 1;
+  for (auto* v : {&normal_x_, &normal_z_, &rest_x_, &rest_z_}) erase_flagged(*v, drop);
+  P_.erase(drop);
+  prm_.normal_x = normal_x_.empty() ? nullptr : normal_x_.data();
+  prm_.normal_z = normal_z_.empty() ? nullptr : normal_z_.data();
+  // The grid must index the shorter arrays at once (gauges and probes read it before the next step), and
+  // the step-start copies must follow the permutation (restore_step_start may come before that step).
+  sort(true);
+}
+
+bool Integrator::sort(bool with_step_start) {
+  std::vector<std::vector<double>*> extra;
+  if (with_step_start) extra = {&P_.x0, &P_.z0, &P_.u0, &P_.w0, &P_.rho0};
+  if (!normal_x_.empty()) { extra.push_back(&normal_x_); extra.push_back(&normal_z_); }
+  if (!rest_x_.empty()) { extra.push_back(&rest_x_); extra.push_back(&rest_z_); }
+  return grid_.sort(P_, extra);
+}
+
+// phi = phi(step start) + tau * rate for the fluid, and the density of dynamic boundary particles.
+void Integrator::advance_from_step_start(double tau) {
+  const bool dynamic = par_.numerics.boundary == BoundaryModelKind::dynamic;
+  const std::size_t n = P_.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P_.kind[i] == Kind::fluid) {
+      P_.x[i] = P_.x0[i] + tau * P_.xu[i];
+      P_.z[i] = P_.z0[i] + tau * P_.xw[i];
+      P_.u[i] = P_.u0[i] + tau * P_.ax[i];
+      P_.w[i] = P_.w0[i] + tau * P_.az[i];
+      P_.rho[i] = P_.rho0[i] + tau * P_.drho[i];
+    } else if (dynamic) {
+      P_.rho[i] = P_.rho0[i] + tau * P_.drho[i];
+    }
+  }
+}
+
+StepReport Integrator::step(double dt_max) {
+  StepReport rep;
+  rep.resorted = sort();
+  evaluate();
+  const double dt = std::min(time_step_limit(), dt_max);
+  rep.dt = dt;
+  t_start_ = t_;
+  P_.x0 = P_.x; P_.z0 = P_.z; P_.u0 = P_.u; P_.w0 = P_.w; P_.rho0 = P_.rho;
+  const bool dynamic = par_.numerics.boundary == BoundaryModelKind::dynamic;
+  const std::size_t n = P_.size();
+  const double half = 0.5 * dt;
+  // Shifting (every `shift_every` steps): its sums come with the half-step rates, the shift follows the
+  // corrector and covers the time since the last one.
+  const bool shift_now = shifter_ && (steps_ + 1) % par_.numerics.shift_every == 0;
+
+  // predictor: half step with the rates at t
+  advance_from_step_start(half);
+  if (dynamic) clamp_boundary_density();
+  move_boundaries(t_ + half);
+  evaluate(shift_now);
+
+  if (par_.time.integrator == IntegratorKind::predictor_corrector) {
+    // corrector and extrapolation phi^{n+1} = 2 phi^{n+1/2} - phi^n, i.e. phi^n + dt * rate(n+1/2)
+    advance_from_step_start(dt);
+  } else {
+    // symplectic corrector: kick with the half-step forces, drift the second half with the new velocity
+    // (plus the XSPH correction of the half step); density by the exact solution of d rho/dt = -rho div u.
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (P_.kind[i] == Kind::fluid || dynamic) {
+        const double eps = -P_.drho[i] / P_.rho[i] * dt;
+        P_.rho[i] = P_.rho0[i] * (2.0 - eps) / (2.0 + eps);
+      }
+      if (P_.kind[i] == Kind::fluid) {
+        const double un = P_.u0[i] + dt * P_.ax[i], wn = P_.w0[i] + dt * P_.az[i];
+        P_.x[i] += half * (un + P_.xu[i] - P_.u[i]);
+        P_.z[i] += half * (wn + P_.xw[i] - P_.w[i]);
+        P_.u[i] = un;
+        P_.w[i] = wn;
+      }
+    }
+  }
+  if (dynamic) clamp_boundary_density();
+  if (shifter_) {
+    unshifted_time_ += dt;
+    if (shift_now) {
+      shifter_->apply(P_, grid_, unshifted_time_);
+      unshifted_time_ = 0.0;
+    }
+  }
+  if (par_.damping) {
+    // the sponge layer (kern/damping.hpp) on the fluid velocity after every step
+    const DampingZone d = *par_.damping;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      if (P_.kind[i] == Kind::fluid) {
+        const double f = sponge_factor(d, P_.x[i], dt);
+        P_.u[i] *= f;
+        P_.w[i] *= f;
+      }
+  }
+  t_ += dt;
+  move_boundaries(t_);
+  ++steps_;
+  return rep;
+}
+
+}  // namespace sphflume

@@ -1,0 +1,72 @@
+#include "sphflume/solver/stability.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace sphflume {
+
+StabilityWatch::StabilityWatch(const FlumeParameters& s)
+    : par_(s), bed_(s.tank, 0.25 * s.numerics.dx),
+      rho_lo_(s.fluid.rho0 * (1.0 - s.stability.density_band)),
+      rho_hi_(s.fluid.rho0 * (1.0 + s.stability.density_band)) {}
+
+namespace {
+enum Fault : int { none = 0, non_finite, density, outside, in_bed };
+const char* fault_text(int f) {
+  switch (f) {
+    case non_finite: return "non-finite state (NaN/Inf)";
+    case density: return "density outside the band";
+    case outside: return "fluid particle outside the tank";
+    case in_bed: return "fluid particle inside the bed";
+    default: return "";
+  }
+}
+}  // namespace
+
+// The one place that says what is wrong with a particle (none, or the first fault in this order).
+int StabilityWatch::fault_of(const Particles& p, std::size_t i) const {
+  const double dx = par_.numerics.dx, L = par_.tank.length, H = par_.tank.height;
+  if (!(std::isfinite(p.x[i]) && std::isfinite(p.z[i]) && std::isfinite(p.u[i]) && std::isfinite(p.w[i]) &&
+        std::isfinite(p.rho[i])))
+    return non_finite;
+  if (p.kind[i] != Kind::fluid) return none;
+  if (p.rho[i] < rho_lo_ || p.rho[i] > rho_hi_) return density;
+  if (p.x[i] < left_ - 0.5 * dx || p.x[i] > L + 0.5 * dx || p.z[i] > H) return outside;
+  if (p.z[i] < bed_.at(p.x[i]) - 0.5 * dx) return in_bed;
+  return none;
+}
+
+std::vector<Leak> StabilityWatch::leaked(const Particles& p) const {
+  std::vector<Leak> out;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const int f = fault_of(p, i);
+    if (f == outside || f == in_bed) out.push_back({i, f == outside ? "outside the tank" : "inside the bed"});
+  }
+  return out;
+}
+
+std::optional<Instability> StabilityWatch::check(const Particles& p, double dt, long step, double t) const {
+  char buf[512];
+  if (!(dt >= par_.time.dt_min)) {
+    std::snprintf(buf, sizeof buf, "time step %.3g s below the floor time.dt_min = %.3g s at step %ld, t = %.6f s", dt,
+                  par_.time.dt_min, step, t);
+    return Instability{buf};
+  }
+  const std::size_t n = p.size();
+  std::size_t first = std::numeric_limits<std::size_t>::max();
+  // First offending index in memory order: deterministic whatever the thread count.
+#pragma omp parallel for reduction(min : first) schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (fault_of(p, i) != none && i < first) first = i;
+  if (first == std::numeric_limits<std::size_t>::max()) return std::nullopt;
+  const std::size_t i = first;
+  const int fault = fault_of(p, i);
+  std::snprintf(buf, sizeof buf,
+                "%s at step %ld, t = %.6f s: particle id %d at (x, z) = (%.5f, %.5f) m, rho = %.2f kg/m^3 "
+                "(band [%.1f, %.1f])",
+                fault_text(fault), step, t, p.id[i], p.x[i], p.z[i], p.rho[i], rho_lo_, rho_hi_);
+  return Instability{buf};
+}
+
+}  // namespace sphflume

@@ -1,0 +1,109 @@
+# The command line, exercised as a user would: exit codes and messages.
+add_test(NAME app.check_still_water COMMAND sphflume check ${CMAKE_SOURCE_DIR}/cases/still_water.toml)
+set_tests_properties(app.check_still_water PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "particles +fluid 1250")
+add_test(NAME app.check_dam_break COMMAND sphflume check ${CMAKE_SOURCE_DIR}/cases/dam_break.toml)
+set_tests_properties(app.check_dam_break PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "fluid 1800")
+add_test(NAME app.check_dam_break_lobovsky COMMAND sphflume check ${CMAKE_SOURCE_DIR}/cases/dam_break_lobovsky.toml)
+set_tests_properties(app.check_dam_break_lobovsky PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "fluid 7200")
+# Buchner's case is Lobovsky's at twice the size: the same 7,200 fluid particles, and its two sensors.
+add_test(NAME app.check_dam_break_buchner COMMAND sphflume check ${CMAKE_SOURCE_DIR}/cases/dam_break_buchner.toml)
+set_tests_properties(app.check_dam_break_buchner PROPERTIES LABELS unit
+                     PASS_REGULAR_EXPRESSION "fluid 7200.*pressure sensors 2: P1_020H \\(x = 3.22 m, z = 0.12 m\\)")
+# Every shipped flume case loads and resolves its paddle (a case that no longer parses is caught here).
+foreach(c regular_slope_test1 regular_slope_test2 regular_slope_test3 regular_slope_test1_coarse regular_slope
+          hansen_svendsen_031041 transfer_flat awas_check bed_pressure_flat)
+  add_test(NAME app.check_case_${c} COMMAND sphflume check ${CMAKE_SOURCE_DIR}/cases/${c}.toml)
+  set_tests_properties(app.check_case_${c} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "paddle +piston at x = 0")
+endforeach()
+# A scene without XSPH (the preset) builds no XSPH sums, and says so.
+add_test(NAME app.check_preset_lists_no_xsph COMMAND sphflume check ${CMAKE_SOURCE_DIR}/cases/regular_slope.toml)
+set_tests_properties(app.check_preset_lists_no_xsph PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "modules +kernel, eos, artificial viscosity, particle shifting, boundary")
+add_test(NAME app.bad_set_is_refused COMMAND sphflume check ${CMAKE_SOURCE_DIR}/cases/still_water.toml --set particles.dx=-1)
+set_tests_properties(app.bad_set_is_refused PROPERTIES LABELS unit WILL_FAIL TRUE)
+add_test(NAME app.bad_set_message COMMAND sphflume check ${CMAKE_SOURCE_DIR}/cases/still_water.toml --set particles.dx=-1)
+set_tests_properties(app.bad_set_message PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "still_water.toml \\(--set\\): key 'particles.dx' = -1: allowed")
+add_test(NAME app.short_run_writes_outputs
+  COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/dam_break.toml
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/short_run -P ${CMAKE_CURRENT_SOURCE_DIR}/short_run.cmake)
+set_tests_properties(app.short_run_writes_outputs PROPERTIES LABELS integration)
+add_test(NAME app.ctrl_c_stops_cleanly
+  COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/still_water.toml
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/sigint_run -P ${CMAKE_CURRENT_SOURCE_DIR}/sigint_run.cmake)
+set_tests_properties(app.ctrl_c_stops_cleanly PROPERTIES LABELS integration)
+
+# ---- the paddle and spectrum commands ------------------------------------------------------------------
+sphflume_add_gtest(app_unit_tests SOURCES app_commands_test.cpp transfer_study_test.cpp LIBS sphflume_app nlohmann_json::nlohmann_json)
+gtest_discover_tests(app_unit_tests TEST_PREFIX app. PROPERTIES LABELS unit)
+
+set(EXAMPLES ${CMAKE_SOURCE_DIR}/cases/examples)
+foreach(ex paddle_regular_order1 paddle_regular_order2 paddle_jonswap paddle_pierson_moskowitz)
+  add_test(NAME app.check_${ex} COMMAND sphflume check ${EXAMPLES}/${ex}.toml)
+  set_tests_properties(app.check_${ex} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "paddle +piston at x = 0")
+endforeach()
+
+# `sphflume paddle` on the regular example writes paddle.csv and target.csv; `sphflume spectrum` reads
+# target.csv back (the generated CSV of the next tests).
+set(PADDLE_OUT ${CMAKE_CURRENT_BINARY_DIR}/paddle_regular)
+add_test(NAME app.paddle_writes_csv
+  COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${EXAMPLES}/paddle_regular_order1.toml
+          -DOUT=${PADDLE_OUT} -P ${CMAKE_CURRENT_SOURCE_DIR}/paddle_outputs.cmake)
+set_tests_properties(app.paddle_writes_csv PROPERTIES LABELS unit FIXTURES_SETUP paddle_csv)
+add_test(NAME app.paddle_prints_maxima_and_cvode COMMAND sphflume paddle ${EXAMPLES}/paddle_regular_order1.toml
+         --out ${CMAKE_CURRENT_BINARY_DIR}/paddle_regular_print)
+set_tests_properties(app.paddle_prints_maxima_and_cvode PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "max \\|X\\| 0.023[0-9]* m.*max \\|U\\|.*max \\|A\\|.*CVODE Adams: [0-9]+ steps")
+add_test(NAME app.spectrum_prints_Hm0
+  COMMAND sphflume spectrum ${PADDLE_OUT}/target.csv --column eta_paddle --start 5 --out ${PADDLE_OUT})
+set_tests_properties(app.spectrum_prints_Hm0 PROPERTIES LABELS unit FIXTURES_REQUIRED paddle_csv
+  PASS_REGULAR_EXPRESSION "\"Hm0\": 0.0707")
+
+# Refusals: each one both fails (WILL_FAIL) and says why, naming the key (PASS_REGULAR_EXPRESSION).
+function(sphflume_refusal name regex)
+  add_test(NAME app.${name}_is_refused COMMAND sphflume ${ARGN})
+  set_tests_properties(app.${name}_is_refused PROPERTIES LABELS unit WILL_FAIL TRUE ${fixture})
+  add_test(NAME app.${name}_message COMMAND sphflume ${ARGN})
+  set_tests_properties(app.${name}_message PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "${regex}" ${fixture})
+endfunction()
+set(REGULAR ${EXAMPLES}/paddle_regular_order1.toml)
+sphflume_refusal(paddle_negative_height "paddle_regular_order1.toml \\(--set\\): key 'paddle.wave.height' = -0.1: allowed > 0"
+  check ${REGULAR} --set paddle.wave.height=-0.1)
+sphflume_refusal(paddle_band_edges "key 'paddle.wave.f_min' = 2.0: allowed < f_max = 1 Hz"
+  check ${EXAMPLES}/paddle_jonswap.toml --set paddle.wave.f_min=2.0 --set paddle.wave.f_max=1.0)
+sphflume_refusal(paddle_servo_zeta "key 'paddle.servo.zeta' = 0.0: allowed > 0"
+  check ${EXAMPLES}/paddle_regular_order2.toml --set paddle.servo.zeta=0.0)
+sphflume_refusal(paddle_stroke_over_limit "key 'paddle.stroke_limit' = 0.01: allowed >= the commanded \\|X\\| = 0.023"
+  paddle ${REGULAR} --set paddle.stroke_limit=0.01 --out ${CMAKE_CURRENT_BINARY_DIR}/refused)
+# The command keeps within the limit, the soft servo does not: found by the integration, exit 3.
+sphflume_refusal(paddle_servo_overshoot "paddle.stroke_limit: paddle \\|X\\| = 0.03[0-9]* at t = "
+  paddle ${REGULAR} --set paddle.model=servo --set paddle.servo.omega_n=5 --set paddle.servo.zeta=0.05
+  --set paddle.stroke_limit=0.03 --out ${CMAKE_CURRENT_BINARY_DIR}/overshoot)
+sphflume_refusal(paddle_needs_a_paddle "no \\[paddle\\] table" paddle ${CMAKE_SOURCE_DIR}/cases/still_water.toml
+  --out ${CMAKE_CURRENT_BINARY_DIR}/no_paddle)
+add_test(NAME app.run_with_paddle_writes_gauges
+  COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${REGULAR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_paddle -P ${CMAKE_CURRENT_SOURCE_DIR}/paddle_run.cmake)
+set_tests_properties(app.run_with_paddle_writes_gauges PROPERTIES LABELS integration)
+sphflume_refusal(spectrum_uneven "uneven.csv:7: t = 0.5 follows t = 0.3 \\(line 6\\)"
+  spectrum ${CMAKE_CURRENT_SOURCE_DIR}/data/uneven.csv --column eta --out ${CMAKE_CURRENT_BINARY_DIR}/uneven)
+set(fixture FIXTURES_REQUIRED paddle_csv)
+sphflume_refusal(spectrum_missing_column "target.csv: no column 'eta_g9'; the header has: t, eta_paddle, eta_g1"
+  spectrum ${PADDLE_OUT}/target.csv --column eta_g9)
+
+
+# ---- the transfer study -------------------------------------------------------------------------------
+add_test(NAME app.transfer_writes_csv_and_plot
+  COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/transfer_flat.toml
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/transfer -P ${CMAKE_CURRENT_SOURCE_DIR}/transfer_run.cmake)
+set_tests_properties(app.transfer_writes_csv_and_plot PROPERTIES LABELS integration TIMEOUT 600)
+unset(fixture)
+sphflume_refusal(transfer_sloping_bed "key 'tank.bed' has z = .*needs a flat bed"
+  transfer ${CMAKE_SOURCE_DIR}/cases/regular_slope_test1_coarse.toml --periods 2 --out ${CMAKE_CURRENT_BINARY_DIR}/refused_t)
+sphflume_refusal(transfer_bad_kd "option --kd = '2:1:3': allowed FROM:TO:N"
+  transfer ${CMAKE_SOURCE_DIR}/cases/transfer_flat.toml --kd 2:1:3 --out ${CMAKE_CURRENT_BINARY_DIR}/refused_t)
+
+
+# ---- checkpoints: `run --resume` without one is bad input naming the file ---------------------------------
+sphflume_refusal(run_resume_without_checkpoint "no_checkpoint/checkpoint.h5: no checkpoint \\(nothing to resume\\)"
+  run ${CMAKE_SOURCE_DIR}/cases/still_water.toml --resume --out ${CMAKE_CURRENT_BINARY_DIR}/no_checkpoint)

@@ -1,0 +1,20 @@
+#pragma once
+// The SceneError message a scene text gives, or "no error": what the scene-loader tests compare against.
+#include <string>
+#include <vector>
+
+#include "sphflume/io/scene_loader.hpp"
+
+namespace sphflume::testing {
+
+inline std::string scene_error_of(const std::string& text, const std::string& name = "scene.toml",
+                                  const std::vector<std::string>& sets = {}) {
+  try {
+    load_scene_text(text, name, sets);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace sphflume::testing

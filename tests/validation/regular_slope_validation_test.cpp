@@ -1,0 +1,69 @@
+// Validation (ctest -L validation, about 10 minutes on 2 cores): sphflume's preset for the paper's
+// regular-wave flume (cases/regular_slope.toml) against the target: wave heights at sections 76,
+// 55 and 49 within 10% of linear shoaling (H = H0 sqrt(cg0 / cg), CASES.md depths), breaking starting
+// between sections 49 and 47 (the break point: where the period height peaks along sections 51-44, placed
+// between them by a parabola, in x = 12.38-13.26 m), and no instability.
+// Reported in docs/validation/regular_slope.md.
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <wavegen/dispersion.hpp>
+
+#include "sphflume/coupling/wavegen_paddle.hpp"
+#include "sphflume/io/break_point.hpp"
+#include "sphflume/io/scene_loader.hpp"
+#include "sphflume/run/simulation.hpp"
+
+namespace sphflume {
+namespace {
+
+double linear_shoaling_height(double h0, double period, double d0, double d) {
+  return h0 * std::sqrt(wavegen::group_speed(period, d0) / wavegen::group_speed(period, d));
+}
+
+TEST(RegularSlopePreset, HeightsWithin10PercentOfLinearShoalingAtSections76To49) {
+  const auto ls = load_scene_file(std::string(SPHFLUME_SOURCE_DIR) + "/cases/regular_slope.toml", {"output.particles=false"});
+  RunOptions opt;
+  opt.progress = false;
+  opt.make_paddle = [](const Scene& sc) -> std::unique_ptr<BoundaryMotion> {
+    return std::make_unique<app::WavegenPaddle>(*sc.paddle);
+  };
+  const RunResult r = run_scene(ls.scene, opt);
+  ASSERT_EQ(r.stability, "ok");
+  std::printf("regular_slope preset: %.0f s wall, %.3g particle-steps/s\n", r.wall_seconds, r.particle_steps_per_second);
+  const std::map<std::string, double> depth{{"s76", 0.70}, {"s55", 0.31}, {"s49", 0.165}};
+  int compared = 0;
+  for (const auto& g : r.gauges) {
+    const auto it = depth.find(g.name);
+    if (it == depth.end()) continue;
+    const double theory = linear_shoaling_height(0.11, 2.0, 0.70, it->second);
+    std::printf("%s: H = %.4f m, linear shoaling %.4f m, ratio %.3f\n", g.name.c_str(), g.wave_height, theory,
+                g.wave_height / theory);
+    EXPECT_NEAR(g.wave_height / theory, 1.0, 0.10) << g.name;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 3);
+  // the break point: where the period height peaks along sections 51-44, placed between the sections by the
+  // parabola through the largest and its neighbours (sphflume/break_point.hpp); between s49 and s47 in x
+  std::vector<GaugeStatistics> row;
+  for (const auto& g : r.gauges) {
+    const int section = std::stoi(g.name.substr(1));
+    if (section > 51 || section < 44) continue;
+    std::printf("%s: x = %.2f m, period height %.4f m\n", g.name.c_str(), g.x, g.period_height);
+    row.push_back(g);
+  }
+  const auto b = break_point(row);
+  ASSERT_TRUE(b.has_value());
+  std::printf("break point: x = %.3f m (largest at %s), still-water depth there %.3f m (the paper's s49 / s47: "
+              "0.165 / 0.113 m)\n", b->x, row[b->gauge].name.c_str(), ls.scene.surface_level() - ls.scene.tank.bed_z(b->x));
+  EXPECT_TRUE(b->bracketed);
+  EXPECT_GE(b->x, 12.38) << "break point before section 49";
+  EXPECT_LE(b->x, 13.26) << "break point past section 47";
+}
+
+}  // namespace
+}  // namespace sphflume
