@@ -14,6 +14,6 @@ for c in "${cases[@]}"; do
   "$build/sphflume" run "$here/cases/$c.toml" --out "$out/$c" --set output.interval=5.0 > "$out/$c.log" 2>&1 || true
   tail -8 "$out/$c.log" | grep -v '^t = '
 done
-# Depths at the sections as the paper gives them (CASES.md); H_0 = 0.11 m at the paddle, T = 2 s.
+# Depths at the sections as the paper gives them (docs/cases.md); H_0 = 0.11 m at the paddle, T = 2 s.
 /usr/bin/python3 "$here/tools/shoaling_report.py" --period 2 --depth0 0.7 --height0 0.11 \
   --depths s76=0.7,s55=0.31,s49=0.165,s47=0.113,s45=0.085 "${cases[@]/#/$out/}" | tee "$out/report.md"

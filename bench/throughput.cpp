@@ -15,9 +15,9 @@
 #include <nlohmann/json.hpp>
 #include <omp.h>
 
-#include "sphflume/flume.hpp"
-#include "sphflume/integrator.hpp"
-#include "sphflume/scene_loader.hpp"
+#include "sphflume/solver/flume.hpp"
+#include "sphflume/solver/integrator.hpp"
+#include "sphflume/io/scene_loader.hpp"
 
 namespace {
 const char* kScene = R"(name = "paper_regular_wave_tank"

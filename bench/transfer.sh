@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
-# The paddle transfer-function study (issue 4): Biesel sweep over kd 0.5-2.5 and the second-order check,
-# on cases/transfer_flat.toml (or SCENE), then the report lines of both.
+# The paddle transfer-function study (docs/validation/transfer.md): Biesel sweep over kd 0.5-2.5 and the
+# second-order check, on cases/transfer_flat.toml (or SCENE), then the report lines of both.
 # usage: bench/transfer.sh [BUILD_DIR] [OUT_DIR] [--set key=value ...]
-# Long at dx = 0.025 with the case's numerics since session 7 (h = 2 dx, extrapolated wall, diffusion): the
-# sweep's five periods took 67 min as 1-thread runs beside another run; the second-harmonic pair 12.5 min on
-# 2 cores.
+# Long at dx = 0.025 with the case's numerics (h = 2 dx, extrapolated wall, density diffusion): the
+# sweep's five periods (with --max-steepness 0.032) took 67 min as 1-thread runs beside another run; the
+# second-harmonic pair 12.5 min on 2 cores.
 # The acceptance sweep (small steepness, 8 particles per height) is hours on 2 cores: pass
 #   --max-steepness 0.032 --per-height 8
-# after the directories (applied to both runs). Interrupted (Ctrl-C, or a killed session), the same command
+# after the directories (applied to both runs). Interrupted (Ctrl-C, or a killed process), the same command
 # with --resume goes on: each period from its checkpoint (written every 10 min of wall time), finished ones
 # analysed again.
 set -euo pipefail

@@ -3,9 +3,11 @@
 
 usage: dam_break_pressure_report.py [--case lobovsky|buchner] [--data DIR] [--png OUT.png] RUN_DIR [RUN_DIR ...]
 lobovsky: cases/dam_break_lobovsky.toml (H = 0.3 m; gauges.csv columns p_P1, p_P3, p_P4) against Lobovsky et
-al. (2014), ../shared/data/dambreak_lobovsky_2014_pressure. buchner: cases/dam_break_buchner.toml (H = 0.6 m;
-p_P1_020H, p_P1_027H) against Buchner (2002) as digitised by pysph (sensor at 0.2 H) and by TrixiParticles
-(0.267 H), ../shared/data/dambreak_buchner_2002_pressure. Time is scaled to t sqrt(g/H) and pressure to
+al. (2014) as digitised by pysph (folder dambreak_lobovsky_2014_pressure). buchner: cases/dam_break_buchner.toml
+(H = 0.6 m; p_P1_020H, p_P1_027H) against Buchner (2002) as digitised by pysph (sensor at 0.2 H) and by
+TrixiParticles (0.267 H) (folder dambreak_buchner_2002_pressure). The sources: docs/cases.md. --data DIR
+gives the folder; by default it is looked for in the reference-data directory beside the repository
+(../shared/data/<folder>), which is not part of it. Time is scaled to t sqrt(g/H) and pressure to
 p / (rho g H), as the records are. Prints per sensor and run: the arrival (first reading above a threshold:
 0.1 for Lobovsky, 0.2 for Buchner, over each record's noise before the impact), the largest reading, and the means over t sqrt(g/H) in [2.6, 3.2] (after the impact) and [3.5, 5.5] (the
 quasi-static stage); with --png, plots the records over the data.

@@ -3,7 +3,7 @@
 
 usage: hansen_svendsen_report.py [--toe 2.0] [--data FILE] [--png OUT.png] [--height period|zero_crossing] RUN_DIR
 RUN_DIR holds the run.json of cases/hansen_svendsen_031041.toml (its gauges' statistics). The data's x is
-measured from the toe of the slope (../shared/data/hansen_svendsen_1979/SOURCE.md); the tank's is from the
+measured from the toe of the slope (docs/cases.md); the tank's is from the
 paddle, so x_data = x_tank - toe. SPH values are interpolated linearly between gauges to the data's x. --height period (the default) uses the mean max - min
 over whole wave periods (run.json's period_height, or computed from gauges.csv over the analysis window for
 runs that predate it); zero_crossing the mean zero-down-crossing height.
