@@ -56,7 +56,7 @@ if(SPHFLUME_BUILD_CORE)
   add_subdirectory(src)
   add_subdirectory(coupling)
   add_subdirectory(src/app)
-  # include(cmake/layers.cmake)  TEMP
+  include(cmake/layers.cmake)
 endif()
 
 if(SPHFLUME_BUILD_TESTS)

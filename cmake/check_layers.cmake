@@ -4,7 +4,9 @@
 # file formats and no printing (progress and messages belong to run and app); io only wavegen's plain-struct
 # headers (the paddle's wave input is part of the scene model) and its record statistics (a gauge's wave
 # heights); wavegen nothing of sphflume.
+# And no source file over 500 lines.
 # Usage: cmake -DROOT=<tree> -P check_layers.cmake   (fails with every violation listed)
+cmake_policy(SET CMP0007 NEW)
 if(NOT ROOT)
   message(FATAL_ERROR "check_layers.cmake: give -DROOT=<source tree>")
 endif()
@@ -43,6 +45,13 @@ foreach(f ${files})
     continue()
   endif()
   list(FIND order ${layer} rank)
+  # files that each hold one idea, read top to bottom
+  file(READ ${ROOT}/${f} content)
+  string(REGEX MATCHALL "\n" newlines "${content}")
+  list(LENGTH newlines n_lines)
+  if(n_lines GREATER 500)
+    string(APPEND problems "  ${f}: ${n_lines} lines (at most 500: split it by what it does)\n")
+  endif()
   file(STRINGS ${ROOT}/${f} lines REGEX "^[ \t]*#[ \t]*include|isatty|printf|std::cout|std::cerr")
   foreach(line ${lines})
     if(line MATCHES "#[ \t]*include[ \t]*[<\"]sphflume/([a-z_]+)/")

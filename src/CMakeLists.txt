@@ -29,11 +29,22 @@ target_compile_options(sphflume_solver PRIVATE ${SPHFLUME_WARNINGS})
 # (docs/validation/performance.md).
 set_source_files_properties(solver/rates.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 
-# io: the scene model and its loader, the scene report, probes, gauges, particle files and checkpoints.
-# wavegen's plain-struct headers only (the paddle's wave input is part of the scene model).
+# io: the scene model, its key table and loader, the scene report, probes, gauges, particle files and
+# checkpoints. wavegen's plain-struct headers only (the paddle's wave input is part of the scene model).
+# toml++ is public: the scene reader's header (scene_reader.hpp) is what a section outside io (coupling/)
+# reads its keys with.
 add_library(sphflume_io STATIC
   io/scene.cpp
+  io/scene_keys.cpp
+  io/scene_core_keys.cpp
+  io/scene_key_text.cpp
+  io/scene_reader.cpp
   io/scene_loader.cpp
+  io/scene_tank.cpp
+  io/scene_fluid.cpp
+  io/scene_numerics.cpp
+  io/scene_time.cpp
+  io/scene_gauges.cpp
   io/scene_fingerprint.cpp
   io/scene_report.cpp
   io/probes.cpp
@@ -42,12 +53,12 @@ add_library(sphflume_io STATIC
   io/particle_writer.cpp
   io/checkpoint.cpp
 )
-target_link_libraries(sphflume_io PUBLIC sphflume_solver wavegen
-  PRIVATE tomlplusplus::tomlplusplus hdf5::hdf5)
+target_link_libraries(sphflume_io PUBLIC sphflume_solver wavegen tomlplusplus::tomlplusplus
+  PRIVATE hdf5::hdf5)
 target_compile_options(sphflume_io PRIVATE ${SPHFLUME_WARNINGS})
 
 # run: the time loop, its outputs and run.json.
-add_library(sphflume_run STATIC run/simulation.cpp)
+add_library(sphflume_run STATIC run/run_scene.cpp run/run_summary.cpp run/progress.cpp)
 target_link_libraries(sphflume_run PUBLIC sphflume_io PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(sphflume_run PRIVATE ${SPHFLUME_WARNINGS})
 target_compile_definitions(sphflume_run PRIVATE

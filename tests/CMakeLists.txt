@@ -19,9 +19,10 @@ if(SPHFLUME_BUILD_CORE)
   sphflume_add_gtest(core_unit_tests
     SOURCES kern/kernels_test.cpp kern/eos_test.cpp kern/artificial_viscosity_test.cpp kern/timestep_test.cpp
             kern/boundary_force_test.cpp kern/density_diffusion_test.cpp kern/damping_test.cpp
+            kern/pair_terms_test.cpp kern/shifting_test.cpp kern/xsph_test.cpp
             sweep/neighbour_grid_test.cpp sweep/support_list_test.cpp
             solver/flume_test.cpp solver/shifting_test.cpp solver/integrator_test.cpp solver/rates_test.cpp
-            io/scene_loader_test.cpp io/scene_loader_paddle_test.cpp io/probes_test.cpp io/gauge_recorder_test.cpp
+            io/scene_loader_test.cpp io/scene_keys_test.cpp io/probes_test.cpp io/gauge_recorder_test.cpp
             io/checkpoint_test.cpp io/break_point_test.cpp io/scene_fingerprint_test.cpp
     LIBS sphflume_core)
   target_include_directories(core_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -32,6 +33,13 @@ if(SPHFLUME_BUILD_CORE)
     LIBS sphflume_core hdf5::hdf5)
   target_include_directories(core_integration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   gtest_discover_tests(core_integration_tests PROPERTIES LABELS integration TIMEOUT 600)
+
+  # The coupling layer's unit tier: the paddle section of the loader and the key table with every section.
+  sphflume_add_gtest(coupling_unit_tests
+    SOURCES coupling/scene_paddle_test.cpp coupling/scene_key_table_test.cpp
+    LIBS sphflume_coupling sphflume_core)
+  target_include_directories(coupling_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(coupling_unit_tests PROPERTIES LABELS unit)
 
   sphflume_add_gtest(coupling_integration_tests SOURCES coupling/paddle_coupling_test.cpp LIBS sphflume_coupling sphflume_run)
   gtest_discover_tests(coupling_integration_tests TEST_PREFIX app. PROPERTIES LABELS integration TIMEOUT 600)
@@ -45,3 +53,12 @@ if(SPHFLUME_BUILD_CORE)
 
   add_subdirectory(app)
 endif()
+
+# The layer rule (docs/architecture.md): the source tree passes it, and a tree with an upward include fails it.
+add_test(NAME layers.source_tree_follows_the_layer_rule
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/cmake/check_layers.cmake)
+set_tests_properties(layers.source_tree_follows_the_layer_rule PROPERTIES LABELS unit)
+add_test(NAME layers.an_upward_include_is_refused
+  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/layer_fixture -DCHECK=${CMAKE_SOURCE_DIR}/cmake/check_layers.cmake
+          -P ${CMAKE_SOURCE_DIR}/cmake/layer_fixture.cmake)
+set_tests_properties(layers.an_upward_include_is_refused PROPERTIES LABELS unit)

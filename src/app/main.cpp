@@ -1,6 +1,6 @@
 // sphflume: the command-line program. `check` validates and prints a scene; `run` runs it; `paddle` computes
 // the scene's paddle motion without SPH; `spectrum` analyses a record; `transfer` measures the paddle's
-// transfer function in SPH.
+// transfer function in SPH; `keys` prints the scene key table.
 // Exit codes: 0 ok, 1 unexpected failure, 2 bad input (scene, option, record file), 3 a run that went
 // unstable or a paddle that left its limits, 130 stopped by the user.
 #include <atomic>
@@ -14,14 +14,16 @@
 #include <CLI/CLI.hpp>
 
 #include "app/csv_table.hpp"
+#include "sphflume/coupling/flume_scene.hpp"
 #include "sphflume/coupling/paddle_run.hpp"
 #include "app/record_analysis.hpp"
 #include "app/transfer_study.hpp"
 #include "sphflume/solver/flume.hpp"
 #include "sphflume/io/scene_loader.hpp"
 #include "sphflume/io/scene_fingerprint.hpp"
+#include "sphflume/io/scene_key_text.hpp"
 #include "sphflume/io/scene_report.hpp"
-#include "sphflume/run/simulation.hpp"
+#include "sphflume/run/run_scene.hpp"
 #include "sphflume/coupling/wavegen_paddle.hpp"
 
 namespace {
@@ -29,9 +31,23 @@ std::atomic<bool> g_stop{false};
 extern "C" void on_sigint(int) { g_stop.store(true); }
 
 sphflume::LoadedScene load_or_exit(const std::string& path, const std::vector<std::string>& sets) {
-  sphflume::LoadedScene ls = sphflume::load_scene_file(path, sets);
+  sphflume::LoadedScene ls = sphflume::load_flume_scene(path, sets);
   for (const auto& w : ls.warnings) std::cerr << "warning: " << w << "\n";
   return ls;
+}
+
+// `sphflume keys [PREFIX] [--markdown]`: the scene key table, every key or those at and under PREFIX.
+int keys_command(const std::string& prefix, bool markdown) {
+  const auto table = sphflume::scene_key_table(sphflume::flume_sections());
+  const auto keys = sphflume::keys_under(table, prefix);
+  if (keys.empty()) {
+    std::string top;
+    for (const auto& k : table)
+      if (k.path.find_first_of(".[") == std::string_view::npos) top += (top.empty() ? "" : ", ") + std::string(k.path);
+    throw sphflume::SceneError("sphflume keys: no scene key is '" + prefix + "' or under it; the top-level keys: " + top);
+  }
+  std::cout << (markdown ? sphflume::key_markdown(keys) : sphflume::key_listing(keys));
+  return 0;
 }
 
 const char* method_name(sphflume::wavegen::OdeMethod m) {
@@ -120,7 +136,7 @@ PeriodOnDisk period_on_disk(const std::string& dir, const sphflume::Scene& scene
   sphflume::app::TransferPoint p;
   try {
     sphflume::app::read_run_cost(dir + "/run.json", p);
-    if (p.stability != "stopped by user" &&
+    if (p.status != sphflume::RunStatus::stopped_by_user &&
         p.fingerprint == sphflume::scene_fingerprint(scene))
       return PeriodOnDisk::finished;
   } catch (const std::runtime_error&) {
@@ -165,7 +181,7 @@ int transfer_command(const std::string& scene_path, const std::vector<std::strin
                      bool reanalyse) {
   // The scene's warnings, less its particles-per-height one: the study may replace the height and the
   // spacing (--steepness, --max-steepness, --per-height), so each planned period is checked below instead.
-  const auto ls = sphflume::load_scene_file(scene_path, sets);
+  const auto ls = sphflume::load_flume_scene(scene_path, sets);
   for (const auto& w : ls.warnings)
     if (w.find(sphflume::few_particles_per_height_text) == std::string::npos) std::cerr << "warning: " << w << "\n";
   if (!kd_range.empty()) {
@@ -204,20 +220,21 @@ int transfer_command(const std::string& scene_path, const std::vector<std::strin
       sphflume::app::read_run_cost(ro.out_dir + "/run.json", cost);
     } else {
       const auto r = sphflume::run_scene(c.scene, ro);
-      if (r.stability == "stopped by user") {
+      if (r.status == sphflume::RunStatus::stopped_by_user) {
         std::cerr << "stopped: T = " << c.period << " s (the periods done so far are in " << csv.string()
                   << "; --resume goes on from " << ro.out_dir << "/checkpoint.h5)\n";
         return 130;
       }
       cost.wall_seconds = r.wall_seconds;
       cost.particle_steps_per_second = r.particle_steps_per_second;
-      cost.stability = r.stability;
+      cost.status = r.status;
+      cost.stability = r.stability();
     }
     // An unstable period is analysed over what its record holds of the window (at least 3 periods, else
     // no height), marked in transfer.csv's stability column, and the study goes on with the next period.
     sphflume::app::TransferPoint p;
     p.h_sph = p.ratio = p.h_at_paddle = p.decay_per_m = p.reflection = std::nan("");
-    if (cost.stability != "ok") {
+    if (cost.status != sphflume::RunStatus::ok) {
       unstable = true;
       std::cerr << "error: T = " << c.period << " s: " << cost.stability << " (outputs in " << ro.out_dir
                 << "); going on with the other periods\n";
@@ -225,11 +242,12 @@ int transfer_command(const std::string& scene_path, const std::vector<std::strin
     try {
       p = sphflume::app::analyse_transfer_run(c, sphflume::app::read_csv(ro.out_dir + "/gauges.csv"));
     } catch (const sphflume::app::CsvError& e) {
-      if (cost.stability == "ok") throw;
+      if (cost.status == sphflume::RunStatus::ok) throw;
       std::cerr << "error: T = " << c.period << " s: no height: " << e.what() << "\n";
     }
     p.wall_seconds = cost.wall_seconds;
     p.particle_steps_per_second = cost.particle_steps_per_second;
+    p.status = cost.status;
     p.stability = cost.stability;
     if (!p.row_heights.empty()) sphflume::app::write_row_csv(c, p, ro.out_dir + "/row.csv");
     points.push_back(p);
@@ -313,13 +331,20 @@ int main(int argc, char** argv) {
   transfer->add_option("--set", sets, "override a scene key: key.path=value (repeatable)");
   add_run_flags(transfer, flags);
 
+  std::string key_prefix;
+  bool markdown = false;
+  auto* keys = app.add_subcommand("keys", "print the scene key table: path, type, default, unit, range, meaning");
+  keys->add_option("prefix", key_prefix, "only the keys at and under this dotted path (e.g. paddle.wave, gauge)");
+  keys->add_flag("--markdown", markdown, "as a markdown table (the key tables of docs/scene*.md)");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*check) {
       const auto ls = load_or_exit(scene_path, sets);
-      std::cout << sphflume::scene_report(ls.scene, sphflume::build_flume(ls.scene));
+      std::cout << sphflume::scene_report(ls.scene, sphflume::build_flume(ls.scene), sphflume::flume_sections());
       return 0;
     }
+    if (*keys) return keys_command(key_prefix, markdown);
     if (*paddle) return paddle_command(scene_path, sets, out_dir);
     if (*spectrum) return spectrum_command(record_path, column, out_dir, segment, start);
     if (*transfer) return transfer_command(scene_path, sets, out_dir, topt, kd_range, flags, reanalyse);
@@ -334,7 +359,7 @@ int main(int argc, char** argv) {
                   ls.scene.name.c_str(), r.steps, r.simulated_time, r.wall_seconds, r.particle_steps_per_second,
                   r.fluid, r.boundary, r.threads,
                   r.segments > 1 ? (", " + std::to_string(r.segments) + " segments (resumed)").c_str() : "",
-                  r.stability.c_str(),
+                  r.stability().c_str(),
                   std::filesystem::absolute(out_dir).string().c_str(),
                   !ls.scene.gauges.empty()             ? ", gauges.csv, stats.csv"
                   : !ls.scene.pressure_sensors.empty() ? ", gauges.csv"
@@ -345,10 +370,10 @@ int main(int argc, char** argv) {
       for (const auto& g : r.gauges)
         std::printf("gauge %-10s x = %7.3f m: H = %.4f m, T = %.3f s, mean %+.4f m, std %.4f m, skewness %+.3f (%d waves)\n",
                     g.name.c_str(), g.x, g.wave_height, g.wave_period, g.mean, g.std, g.skewness, g.waves);
-      if (r.stability == "stopped by user")
+      if (r.status == sphflume::RunStatus::stopped_by_user)
         std::printf("checkpoint: %s/checkpoint.h5 (`sphflume run %s --out %s --resume`, with the same --set options, goes on from it)\n",
                     out_dir.c_str(), scene_path.c_str(), out_dir.c_str());
-      return r.stability == "ok" ? 0 : (r.stability == "stopped by user" ? 130 : 3);
+      return sphflume::exit_code(r.status);
     }
   } catch (const sphflume::SceneError& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -189,8 +189,11 @@ void read_run_cost(const std::string& run_json, TransferPoint& p) {
     p.wall_seconds = j.at("wall_seconds").get<double>();
     p.particle_steps_per_second = j.at("particle_steps_per_second").get<double>();
     p.stability = j.at("stability").get<std::string>();
+    p.status = run_status_from_word(j.at("status").get<std::string>().c_str());
     p.fingerprint = j.value("scene_fingerprint", std::string());
   } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(run_json + ": " + e.what());
+  } catch (const std::invalid_argument& e) {
     throw std::runtime_error(run_json + ": " + e.what());
   }
 }

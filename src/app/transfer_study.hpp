@@ -9,6 +9,7 @@
 #include <wavegen/harmonic_analysis.hpp>
 
 #include "app/csv_table.hpp"
+#include "sphflume/run/run_status.hpp"
 #include "sphflume/io/scene.hpp"
 
 namespace sphflume::app {
@@ -66,7 +67,8 @@ struct TransferPoint {
   double bound_sph = 0, free_sph = 0;  // second-harmonic split (amplitudes) [m]; 0 without the split
   double bound_theory = 0;   // Stokes second-order amplitude of the measured first harmonic [m]
   double wall_seconds = 0, particle_steps_per_second = 0;
-  std::string stability = "ok";
+  RunStatus status = RunStatus::ok;
+  std::string stability = "ok";  // run.json's stability line: "ok", "stopped by user" or the cause
   std::string fingerprint;   // of the run's scene (run.json), to know a finished period of this study
 };
 

@@ -11,7 +11,7 @@
 
 namespace sphflume {
 
-GaugeRecorder::GaugeRecorder(std::vector<GaugeDefinition> gauges, std::vector<PressureSensorScene> sensors,
+GaugeRecorder::GaugeRecorder(std::vector<GaugeScene> gauges, std::vector<PressureSensorScene> sensors,
                              ProbeContext ctx, const Tank& tank, double still_water_level, const std::string& csv_path)
     : gauges_(std::move(gauges)), sensors_(std::move(sensors)), ctx_(ctx), swl_(still_water_level), z_top_(tank.height), eta_(gauges_.size()) {
   for (const auto& g : gauges_) bed_.push_back(tank.bed_z(g.x));
@@ -26,12 +26,12 @@ GaugeRecorder::GaugeRecorder(std::vector<GaugeDefinition> gauges, std::vector<Pr
   std::fprintf(csv_, "t");
   for (const auto& g : gauges_) std::fprintf(csv_, ",eta_%s", g.name.c_str());
   for (const auto& g : gauges_)
-    for (double zh : g.heights) std::fprintf(csv_, ",u_%s_%g,w_%s_%g", g.name.c_str(), zh, g.name.c_str(), zh);
+    for (double zh : g.velocity_heights) std::fprintf(csv_, ",u_%s_%g,w_%s_%g", g.name.c_str(), zh, g.name.c_str(), zh);
   for (const auto& q : sensors_) std::fprintf(csv_, ",p_%s", q.name.c_str());
   std::fprintf(csv_, "\n");
 }
 
-GaugeRecorder::GaugeRecorder(std::vector<GaugeDefinition> gauges, std::vector<PressureSensorScene> sensors,
+GaugeRecorder::GaugeRecorder(std::vector<GaugeScene> gauges, std::vector<PressureSensorScene> sensors,
                              ProbeContext ctx, const Tank& tank, double still_water_level, const std::string& csv_path,
                              const std::vector<double>& t, const std::vector<std::vector<double>>& eta)
     : GaugeRecorder(std::move(gauges), std::move(sensors), ctx, tank, still_water_level, std::string()) {
@@ -87,7 +87,7 @@ void GaugeRecorder::sample(double t, const Particles& p, const NeighbourGrid& g)
   }
   if (csv_) {
     for (std::size_t k = 0; k < gauges_.size(); ++k)
-      for (double zh : gauges_[k].heights) {
+      for (double zh : gauges_[k].velocity_heights) {
         const ProbeSample s = sample_point(ctx_, p, g, gauges_[k].x, bed_[k] + zh);
         std::fprintf(csv_, ",%.6g,%.6g", s.u, s.w);
       }

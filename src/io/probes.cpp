@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "sphflume/kern/kernels.hpp"
+#include "sphflume/sweep/gather.hpp"
 
 namespace sphflume {
 namespace {
@@ -10,20 +11,14 @@ namespace {
 template <class K>
 ProbeSample sample_impl(const ProbeContext& c, const Particles& p, const NeighbourGrid& g, double x, double z) {
   const double h = c.h, support2 = K::support * K::support * h * h;
-  NeighbourGrid::Range r[3];
-  g.stencil(g.cell_x(x), g.cell_z(z), r);
   double phi = 0.0, su = 0.0, sw = 0.0, sp = 0.0;
-  for (const auto& rg : r)
-    for (std::uint32_t j = rg.begin; j < rg.end; ++j) {
-      if (p.kind[j] != Kind::fluid) continue;
-      const double dx = x - p.x[j], dz = z - p.z[j], r2 = dx * dx + dz * dz;
-      if (r2 >= support2) continue;
-      const double vw = p.mass / p.rho[j] * K::W(std::sqrt(r2), h);
-      phi += vw;
-      su += vw * p.u[j];
-      sw += vw * p.w[j];
-      sp += vw * tait_pressure(c.eos, p.rho[j]);
-    }
+  for_each_fluid_neighbour(p, g, g.cell_x(x), g.cell_z(z), x, z, support2, [&](std::uint32_t j, double, double, double r2) {
+    const double vw = p.mass / p.rho[j] * K::W(std::sqrt(r2), h);
+    phi += vw;
+    su += vw * p.u[j];
+    sw += vw * p.w[j];
+    sp += vw * tait_pressure(c.eos, p.rho[j]);
+  });
   ProbeSample s;
   s.phi = phi;
   if (phi > 0.0) s.p = sp / phi;
@@ -38,8 +33,7 @@ double sensor_pressure(const ProbeContext& c, const Particles& p, const Neighbou
 }
 
 ProbeSample sample_point(const ProbeContext& c, const Particles& p, const NeighbourGrid& g, double x, double z) {
-  return c.kernel == KernelKind::wendland_c2 ? sample_impl<WendlandC2>(c, p, g, x, z)
-                                             : sample_impl<CubicSpline>(c, p, g, x, z);
+  return with_kernel(c.kernel, [&](auto k) { return sample_impl<decltype(k)>(c, p, g, x, z); });
 }
 
 double free_surface_z(const ProbeContext& c, const Particles& p, const NeighbourGrid& g, double x, double z_bed,

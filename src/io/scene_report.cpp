@@ -2,9 +2,6 @@
 
 #include <cmath>
 #include <sstream>
-#include <variant>
-
-#include <wavegen/dispersion.hpp>
 
 #include "sphflume/kern/kernels.hpp"
 
@@ -36,65 +33,9 @@ const char* name(DiffusionKind d) {
 const char* name(IntegratorKind i) {
   return i == IntegratorKind::predictor_corrector ? "predictor-corrector (Monaghan 1989)" : "symplectic position Verlet";
 }
-const char* name(wavegen::OdeMethod m) {
-  switch (m) {
-    case wavegen::OdeMethod::bdf: return "BDF";
-    case wavegen::OdeMethod::adams: return "Adams";
-    default: return "auto";
-  }
-}
-
-std::string limit_text(double v, const char* unit) {
-  std::ostringstream o;
-  if (std::isinf(v)) o << "none";
-  else o << v << " " << unit;
-  return o.str();
-}
-
-std::string band_text(const wavegen::SpectralBand& b, double Tp) {
-  const auto rb = wavegen::resolve_band(b, Tp);
-  std::ostringstream o;
-  o << b.n_components << " components in [" << rb.f_min << ", " << rb.f_max << "] Hz ("
-    << (b.spacing == wavegen::Spacing::equal ? "equal" : "stretched") << " bins, "
-    << (b.amplitudes == wavegen::AmplitudeMode::deterministic ? "deterministic" : "Rayleigh") << " amplitudes, seed "
-    << b.seed << ")";
-  return o.str();
-}
-
-// The paddle module and its wave, as `sphflume check` shows them.
-void paddle_report(std::ostream& o, const PaddleScene& ps) {
-  const wavegen::PaddleSpec& sp = ps.spec;
-  const wavegen::WaveInput& in = ps.wave;
-  o << "paddle           piston at x = 0, ";
-  if (sp.model == wavegen::PaddleModel::servo) o << "servo (omega_n " << sp.omega_n << " rad/s, zeta " << sp.zeta << ")";
-  else o << "ideal actuator";
-  o << ", CVODE " << name(sp.method) << " -> " << name(wavegen::resolve_method(sp)) << ", rtol " << sp.rtol
-    << "\n                 stroke limit " << limit_text(sp.stroke_limit, "m") << ", velocity limit "
-    << limit_text(sp.velocity_limit, "m/s") << ", AWAS ";
-  if (sp.awas.enabled) o << "on (gain " << sp.awas.gain << ", gauge offset " << sp.awas.gauge_offset << " m)";
-  else o << "off";
-  o << "\nwave             ";
-  const int order = wavegen::wave_order(in);
-  if (const auto* rw = std::get_if<wavegen::RegularWave>(&in.wave)) {
-    o << "regular, order " << order << ", H " << rw->height << " m, T " << rw->period << " s";
-  } else if (const auto* jw = std::get_if<wavegen::JonswapWave>(&in.wave)) {
-    o << "JONSWAP, order " << order << ", Hs " << jw->Hs << " m, Tp " << jw->Tp << " s, gamma " << jw->gamma
-      << "\n                 " << band_text(jw->band, jw->Tp);
-  } else {
-    const auto& pm = std::get<wavegen::PiersonMoskowitzWave>(in.wave);
-    o << "Pierson-Moskowitz, order " << order << ", Hs " << pm.Hs << " m, Tp " << pm.Tp << " s"
-      << "\n                 " << band_text(pm.band, pm.Tp);
-  }
-  const double T = wavegen::characteristic_period(in);
-  const double k = wavegen::wavenumber(2.0 * wavegen::pi / T, in.depth, in.gravity);
-  o << "\n                 depth " << in.depth << " m" << (ps.depth_from_tank ? " (tank at x = 0)" : "") << ", kd "
-    << k * in.depth << ", L " << 2.0 * wavegen::pi / k << " m, ramp " << in.ramp_duration << " s, drift removal "
-    << (in.drift_removal ? "on" : "off") << "\n"
-    << "paddle output    every " << ps.output_interval << " s (sphflume paddle: paddle.csv, target.csv)\n";
-}
 }  // namespace
 
-std::string scene_report(const Scene& s, const Flume& f) {
+std::string scene_report(const Scene& s, const Flume& f, std::span<const SceneSection> sections) {
   const Particles& p = f.particles;
   const std::size_t nf = p.count(Kind::fluid), nb = p.count(Kind::boundary), np = p.count(Kind::paddle);
   const double dt = estimated_first_dt(s);
@@ -134,7 +75,8 @@ std::string scene_report(const Scene& s, const Flume& f) {
     << p.bytes_per_particle() << " bytes/particle, particle arrays)\n"
     << "output           every " << s.output.interval << " s" << (s.output.particles ? ", particles.h5 + xdmf" : "")
     << ", run.json\n";
-  if (s.paddle) paddle_report(o, *s.paddle);
+  for (const SceneSection& sec : sections)
+    if (sec.report) o << sec.report(s);
   if (!s.gauges.empty()) {
     o << "gauges           " << s.gauges.size() << ":";
     for (std::size_t i = 0; i < s.gauges.size(); ++i)

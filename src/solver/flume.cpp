@@ -276,10 +276,10 @@ double first_row_acceleration(const FlumeParameters& s, double psi, double nx, d
       an += -m * (pri + prj) * K::dWdr_over_r(std::hypot(rx, rz), h) * (rx * nx + rz * nz);
     }
   const double db = 0.5 * dx;
-  const double eps = monaghan_kos_eps(zi - level, d0, 0.0, eos.c0);
+  const double eps = monaghan_kos_1999_eps(zi - level, d0, 0.0, eos.c0);
   const int nw = static_cast<int>(std::ceil(2.0 * h / db));
   for (int k = -nw; k <= nw; ++k)
-    an += monaghan_kos_R(psi, h, tait_sound_speed(eos, rhoi)) * monaghan_kos_P(k * db, db) * eps;
+    an += monaghan_kos_1999_R(psi, h, tait_sound_speed(eos, rhoi)) * monaghan_kos_1999_P(k * db, db) * eps;
   return an;
 }
 
@@ -291,8 +291,7 @@ double repulsive_equilibrium_standoff(const FlumeParameters& s, bool vertical_wa
     // the bed at its deepest point; an end wall at mid-depth (its balance does not depend on depth)
     const double nx = vertical_wall ? 1.0 : 0.0, nz = vertical_wall ? 0.0 : 1.0;
     const double zi = vertical_wall ? level - 0.5 * d0 : level - d0 + psi;
-    return s.numerics.kernel == KernelKind::wendland_c2 ? first_row_acceleration<WendlandC2>(s, psi, nx, nz, zi)
-                                                        : first_row_acceleration<CubicSpline>(s, psi, nx, nz, zi);
+    return with_kernel(s.numerics.kernel, [&](auto k) { return first_row_acceleration<decltype(k)>(s, psi, nx, nz, zi); });
   };
   // The wall force falls off with distance: bisect for the stand-off where the net acceleration vanishes.
   double lo = 0.05 * s.numerics.dx, hi = 2.0 * s.numerics.h * 0.999;

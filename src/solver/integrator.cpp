@@ -7,16 +7,19 @@
 #include <string>
 
 #include "sphflume/kern/timestep.hpp"
+#include "sphflume/solver/boundary_models.hpp"
 
 namespace sphflume {
 
 // From this h / dx on, the pair sweep takes each particle's pairs in vectorised blocks: measured on the
-// 2-core development machine (docs/validation/performance.md, session 9), blocks are 16-31% faster at
+// 2-core development machine (docs/validation/performance.md), blocks are 16-31% faster at
 // h = 2 dx (about 25 pairs per particle and sweep) and 8-16% slower at h = 1.39 dx (about 12).
 constexpr double kPairBlocksFromHOverDx = 1.6;
 
 Integrator::Integrator(const FlumeParameters& par, Flume flume, std::unique_ptr<BoundaryMotion> paddle)
-    : par_(par), P_(std::move(flume.particles)), normal_x_(std::move(flume.normal_x)),
+    : par_(par),
+      wall_density_evolves_(with_boundary_model(par.numerics.boundary, [](auto bm) { return decltype(bm)::wall_density_evolves; })),
+      P_(std::move(flume.particles)), normal_x_(std::move(flume.normal_x)),
       normal_z_(std::move(flume.normal_z)), paddle_(std::move(paddle)) {
   const Numerics& nm = par.numerics;
   const double margin = (nm.boundary_layers + 2) * nm.dx + 2.0 * nm.h;
@@ -93,7 +96,7 @@ double Integrator::time_step_limit() const {
     if (P_.kind[i] == Kind::fluid || has_wall_rows(par_.numerics.boundary))
       dtcv = std::min(dtcv, dt_courant_viscous(h, P_.c[i], P_.max_mu[i]));
   }
-  return monaghan_kos_dt(par_.time.cfl, dtf, dtcv);
+  return monaghan_kos_1999_dt(par_.time.cfl, dtf, dtcv);
 }
 
 std::size_t Integrator::bytes() const {
@@ -182,7 +185,6 @@ bool Integrator::sort(bool with_step_start) {
 
 // phi = phi(step start) + tau * rate for the fluid, and the density of dynamic boundary particles.
 void Integrator::advance_from_step_start(double tau) {
-  const bool dynamic = par_.numerics.boundary == BoundaryModelKind::dynamic;
   const std::size_t n = P_.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -192,7 +194,7 @@ void Integrator::advance_from_step_start(double tau) {
       P_.u[i] = P_.u0[i] + tau * P_.ax[i];
       P_.w[i] = P_.w0[i] + tau * P_.az[i];
       P_.rho[i] = P_.rho0[i] + tau * P_.drho[i];
-    } else if (dynamic) {
+    } else if (wall_density_evolves_) {
       P_.rho[i] = P_.rho0[i] + tau * P_.drho[i];
     }
   }
@@ -206,7 +208,6 @@ StepReport Integrator::step(double dt_max) {
   rep.dt = dt;
   t_start_ = t_;
   P_.x0 = P_.x; P_.z0 = P_.z; P_.u0 = P_.u; P_.w0 = P_.w; P_.rho0 = P_.rho;
-  const bool dynamic = par_.numerics.boundary == BoundaryModelKind::dynamic;
   const std::size_t n = P_.size();
   const double half = 0.5 * dt;
   // Shifting (every `shift_every` steps): its sums come with the half-step rates, the shift follows the
@@ -215,7 +216,7 @@ StepReport Integrator::step(double dt_max) {
 
   // predictor: half step with the rates at t
   advance_from_step_start(half);
-  if (dynamic) clamp_boundary_density();
+  if (wall_density_evolves_) clamp_boundary_density();
   move_boundaries(t_ + half);
   evaluate(shift_now);
 
@@ -227,7 +228,7 @@ StepReport Integrator::step(double dt_max) {
     // (plus the XSPH correction of the half step); density by the exact solution of d rho/dt = -rho div u.
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      if (P_.kind[i] == Kind::fluid || dynamic) {
+      if (P_.kind[i] == Kind::fluid || wall_density_evolves_) {
         const double eps = -P_.drho[i] / P_.rho[i] * dt;
         P_.rho[i] = P_.rho0[i] * (2.0 - eps) / (2.0 + eps);
       }
@@ -240,7 +241,7 @@ StepReport Integrator::step(double dt_max) {
       }
     }
   }
-  if (dynamic) clamp_boundary_density();
+  if (wall_density_evolves_) clamp_boundary_density();
   if (shifter_) {
     unshifted_time_ += dt;
     if (shift_now) {

@@ -6,7 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sphflume/kern/kernels.hpp"
+#include "sphflume/kern/shifting.hpp"
+#include "sphflume/sweep/gather.hpp"
 
 namespace sphflume {
 namespace {
@@ -21,41 +22,35 @@ void spread_surface_normals(const Particles& P, const NeighbourGrid& g, const Sh
     const float gl = std::hypot(gx[i], gz[i]);
     if (gl == 0.0f) continue;
     const double ox = -gx[i] / gl, oz = -gz[i] / gl;
-    NeighbourGrid::Range r[3];
-    g.stencil(static_cast<int>(g.cell_of[i]) / g.ncz, static_cast<int>(g.cell_of[i]) % g.ncz, r);
-    for (const auto& rg : r)
-      for (std::uint32_t j = rg.begin; j < rg.end; ++j) {
-        if (P.kind[j] != Kind::fluid || div[j] < prm.surface_threshold) continue;
-        const double r2 = (P.x[i] - P.x[j]) * (P.x[i] - P.x[j]) + (P.z[i] - P.z[j]) * (P.z[i] - P.z[j]);
-        if (r2 >= support2) continue;
-        const double W = K::W(std::sqrt(r2), prm.h);
-        nx[j] += static_cast<float>(W * ox);
-        nz[j] += static_cast<float>(W * oz);
-      }
+    for_each_fluid_neighbour_of(P, g, i, support2, [&](std::uint32_t j, double, double, double r2) {
+      if (div[j] < prm.surface_threshold) return;
+      const double W = K::W(std::sqrt(r2), prm.h);
+      nx[j] += static_cast<float>(W * ox);
+      nz[j] += static_cast<float>(W * oz);
+    });
   }
 }
 
 }  // namespace
 
-ShiftSums ParticleShifter::sums(std::size_t n) {
+ShiftSumArrays ParticleShifter::sums(std::size_t n) {
   for (auto* v : {&gx_, &gz_, &div_, &nx_, &nz_, &udx_, &udz_, &wdx_, &wdz_, &lxx_, &lxz_}) v->resize(n);
-  const double W_dx = prm_.kernel == KernelKind::wendland_c2 ? WendlandC2::W(prm_.dx, prm_.h) : CubicSpline::W(prm_.dx, prm_.h);
-  return ShiftSums{gx_.data(),  gz_.data(),  div_.data(), udx_.data(), udz_.data(),
-                   wdx_.data(), wdz_.data(), lxx_.data(), lxz_.data(), W_dx};
+  const double W_dx = with_kernel(prm_.kernel, [&](auto k) { return decltype(k)::W(prm_.dx, prm_.h); });
+  return ShiftSumArrays{gx_.data(),  gz_.data(),  div_.data(), udx_.data(), udz_.data(),
+                        wdx_.data(), wdz_.data(), lxx_.data(), lxz_.data(), W_dx};
 }
 
 void ParticleShifter::apply(Particles& P, const NeighbourGrid& g, double dt) {
   const std::size_t n = P.size();
   std::fill(nx_.begin(), nx_.end(), 0.0f);
   std::fill(nz_.begin(), nz_.end(), 0.0f);
-  if (prm_.kernel == KernelKind::wendland_c2)
-    spread_surface_normals<WendlandC2>(P, g, prm_, gx_, gz_, div_, nx_, nz_);
-  else
-    spread_surface_normals<CubicSpline>(P, g, prm_, gx_, gz_, div_, nx_, nz_);
+  with_kernel(prm_.kernel, [&](auto k) {
+    spread_surface_normals<decltype(k)>(P, g, prm_, gx_, gz_, div_, nx_, nz_);
+  });
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != Kind::fluid) continue;
-    const double D = shifting_diffusivity(prm_.coefficient, prm_.h, std::hypot(P.u[i], P.w[i]), dt);
+    const double D = skillen_2013_shifting_diffusivity(prm_.coefficient, prm_.h, std::hypot(P.u[i], P.w[i]), dt);
     double sx = -D * gx_[i], sz = -D * gz_[i];
     double mx = nx_[i], mz = nz_[i];
     // a surface particle takes its own normal, along which its whole shift lies: it does not move
@@ -67,7 +62,7 @@ void ParticleShifter::apply(Particles& P, const NeighbourGrid& g, double dt) {
     // Lind et al. (2012): a Taylor step carries the velocity to the shifted position
     if (prm_.correct_velocity) {
       double du, dw;
-      renormalised_taylor_step(sx, sz, udx_[i], udz_[i], wdx_[i], wdz_[i], lxx_[i], lxz_[i], div_[i] - lxx_[i], du, dw);
+      bonet_lok_1999_taylor_step(sx, sz, udx_[i], udz_[i], wdx_[i], wdz_[i], lxx_[i], lxz_[i], div_[i] - lxx_[i], du, dw);
       P.u[i] += du;
       P.w[i] += dw;
     }

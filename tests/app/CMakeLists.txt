@@ -107,3 +107,14 @@ sphflume_refusal(transfer_bad_kd "option --kd = '2:1:3': allowed FROM:TO:N"
 # ---- checkpoints: `run --resume` without one is bad input naming the file ---------------------------------
 sphflume_refusal(run_resume_without_checkpoint "no_checkpoint/checkpoint.h5: no checkpoint \\(nothing to resume\\)"
   run ${CMAKE_SOURCE_DIR}/cases/still_water.toml --resume --out ${CMAKE_CURRENT_BINARY_DIR}/no_checkpoint)
+
+
+# ---- the key table: `sphflume keys [PREFIX]` lists it, `--markdown` as the docs' tables ----------------------
+add_test(NAME app.keys_lists_a_key COMMAND sphflume keys fluid)
+set_tests_properties(app.keys_lists_a_key PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "fluid.rho0 +number \\[kg/m\\^3\\] +default 1000 +allowed > 0 +reference density")
+add_test(NAME app.keys_markdown_row COMMAND sphflume keys --markdown paddle.wave.kind)
+set_tests_properties(app.keys_markdown_row PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "\\| `paddle.wave.kind` \\| the wave: regular, or a JONSWAP or Pierson-Moskowitz spectrum \\| choice \\|")
+sphflume_refusal(keys_bad_prefix "no scene key is 'paddle.w' or under it; the top-level keys: name, tank, fluid"
+  keys paddle.w)

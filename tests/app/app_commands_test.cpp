@@ -12,7 +12,7 @@
 #include "app/csv_table.hpp"
 #include "sphflume/coupling/paddle_run.hpp"
 #include "app/record_analysis.hpp"
-#include "sphflume/io/scene_loader.hpp"
+#include "sphflume/coupling/flume_scene.hpp"
 
 namespace sphflume::app {
 namespace {
@@ -140,7 +140,7 @@ const std::string kExample = std::string(SPHFLUME_SOURCE_DIR) + "/cases/examples
 
 TEST(PaddleRun, WritesMotionAndTargetOnTheSameUniformClock) {
   const auto dir = scratch();
-  const Scene s = load_scene_file(kExample).scene;
+  const Scene s = load_flume_scene(kExample).scene;
   const PaddleRunSummary r = run_paddle(s, dir.string());
   EXPECT_EQ(r.samples, 2001u);  // [0, 20] s every 0.01 s
   // H = 0.05 m, kd = 1.11: Biesel H/S = 1.082, so |X| reaches S/2 = 0.0231 m after the ramp.
@@ -166,8 +166,8 @@ TEST(PaddleRun, LimitReachedDuringTheRunNamesTheKey) {
   // A soft, barely damped servo overshoots the command (|X| 0.023 m) past a 0.03 m limit that the command
   // itself respects: only the integration can find it.
   const auto dir = scratch();
-  const Scene s = load_scene_file(kExample, {"paddle.model=servo", "paddle.servo.omega_n=5", "paddle.servo.zeta=0.05",
-                                             "paddle.stroke_limit=0.03"})
+  const Scene s = load_flume_scene(kExample, {"paddle.model=servo", "paddle.servo.omega_n=5", "paddle.servo.zeta=0.05",
+                                              "paddle.stroke_limit=0.03"})
                       .scene;
   try {
     run_paddle(s, dir.string());

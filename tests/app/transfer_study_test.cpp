@@ -10,7 +10,7 @@
 #include <wavegen/dispersion.hpp>
 #include <wavegen/transfer_function.hpp>
 
-#include "sphflume/io/scene_loader.hpp"
+#include "sphflume/coupling/flume_scene.hpp"
 
 namespace sphflume::app {
 namespace {
@@ -36,7 +36,7 @@ height = 0.04
 period = 1.5
 )";
 
-Scene flat_scene() { return load_scene_text(kFlat, "flat.toml").scene; }
+Scene flat_scene() { return load_flume_scene_text(kFlat, "flat.toml").scene; }
 
 std::string plan_error(const Scene& s) {
   try {

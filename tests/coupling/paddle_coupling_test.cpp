@@ -10,8 +10,8 @@
 #include <wavegen/paddle_ode.hpp>
 
 #include "sphflume/io/checkpoint.hpp"
-#include "sphflume/io/scene_loader.hpp"
-#include "sphflume/run/simulation.hpp"
+#include "sphflume/coupling/flume_scene.hpp"
+#include "sphflume/run/run_scene.hpp"
 #include "sphflume/coupling/wavegen_paddle.hpp"
 
 namespace sphflume {
@@ -37,9 +37,9 @@ std::function<void(const Integrator&)> state_at_end(double t_end, IntegratorStat
 // the command and the wave reaches the first gauge, not yet the last.
 void paddle_follows_command_and_makes_a_wave(const std::string& boundary) {
   SCOPED_TRACE(boundary);
-  const auto ls = load_scene_file(std::string(SPHFLUME_SOURCE_DIR) + "/cases/examples/paddle_regular_order1.toml",
-                                  {"particles.dx=0.04", "time.end=4.0", "paddle.wave.ramp=1.5", "gauges.interval=0.02",
-                                   "gauges.analysis_start=2", "gauges.analysis_end=4", "boundary.model=" + boundary});
+  const auto ls = load_flume_scene(std::string(SPHFLUME_SOURCE_DIR) + "/cases/examples/paddle_regular_order1.toml",
+                                   {"particles.dx=0.04", "time.end=4.0", "paddle.wave.ramp=1.5", "gauges.interval=0.02",
+                                    "gauges.analysis_start=2", "gauges.analysis_end=4", "boundary.model=" + boundary});
   const Scene& s = ls.scene;
   // The reference motion: the same ideal paddle integrated on its own.
   wavegen::PaddleIntegrator reference(s.paddle->wave, s.paddle->spec);
@@ -58,7 +58,7 @@ void paddle_follows_command_and_makes_a_wave(const std::string& boundary) {
     max_x = std::max(max_x, std::abs(X));
   };
   const RunResult r = run_scene(s, opt);
-  ASSERT_EQ(r.stability, "ok");
+  ASSERT_EQ(r.status, RunStatus::ok) << r.stability();
   EXPECT_GT(max_x, 0.005);          // the paddle did move
   EXPECT_LT(worst, 1e-6);          // and its particles with it (to the ODE tolerance)
   ASSERT_EQ(r.gauges.size(), 3u);
@@ -86,10 +86,10 @@ std::string file_text(const std::string& path) {
 // and the elevations it was fed are part of what must come back; with shifting and density diffusion on,
 // so their state (the time since the last shift) is too.
 TEST(Resume, AStoppedRunGoesOnBitForBit) {
-  const auto ls = load_scene_file(std::string(SPHFLUME_SOURCE_DIR) + "/cases/awas_check.toml",
-                                  {"particles.dx=0.04", "time.end=2.0", "paddle.wave.ramp=1.0", "gauges.analysis_start=1",
-                                   "gauges.analysis_end=2", "output.interval=0.5", "paddle.awas.enabled=true", "density_diffusion.model=\"fourtakas_2019\"",
-                                   "shifting.coefficient=0.5", "shifting.every=3"});
+  const auto ls = load_flume_scene(std::string(SPHFLUME_SOURCE_DIR) + "/cases/awas_check.toml",
+                                   {"particles.dx=0.04", "time.end=2.0", "paddle.wave.ramp=1.0", "gauges.analysis_start=1",
+                                    "gauges.analysis_end=2", "output.interval=0.5", "paddle.awas.enabled=true", "density_diffusion.model=\"fourtakas_2019\"",
+                                    "shifting.coefficient=0.5", "shifting.every=3"});
   const Scene& s = ls.scene;
   const auto base = std::filesystem::temp_directory_path() / "sphflume_resume_test";
   std::filesystem::remove_all(base);
@@ -102,7 +102,7 @@ TEST(Resume, AStoppedRunGoesOnBitForBit) {
   whole.out_dir = (base / "whole").string();
   whole.on_step = keep_end(end_whole);
   const RunResult a = run_scene(s, whole);
-  ASSERT_EQ(a.stability, "ok");
+  ASSERT_EQ(a.status, RunStatus::ok) << a.stability();
   EXPECT_FALSE(std::filesystem::exists(whole.out_dir + "/checkpoint.h5")) << "a finished run keeps no checkpoint";
 
   std::atomic<bool> stop{false};
@@ -111,7 +111,7 @@ TEST(Resume, AStoppedRunGoesOnBitForBit) {
   first.stop = &stop;
   first.on_step = [&stop, &a](const Integrator& it) { if (it.steps() == a.steps / 2) stop = true; };
   const RunResult b1 = run_scene(s, first);
-  ASSERT_EQ(b1.stability, "stopped by user");
+  ASSERT_EQ(b1.status, RunStatus::stopped_by_user);
   ASSERT_TRUE(std::filesystem::exists(first.out_dir + "/checkpoint.h5"));
   EXPECT_LT(b1.simulated_time, 0.75 * t_end);
 
@@ -120,7 +120,7 @@ TEST(Resume, AStoppedRunGoesOnBitForBit) {
   second.resume = true;
   second.on_step = keep_end(end_resumed);
   const RunResult b2 = run_scene(s, second);
-  ASSERT_EQ(b2.stability, "ok");
+  ASSERT_EQ(b2.status, RunStatus::ok) << b2.stability();
   EXPECT_EQ(b2.segments, 2);
   EXPECT_EQ(b2.steps, a.steps);
   EXPECT_EQ(b2.snapshots, a.snapshots);
@@ -147,9 +147,9 @@ TEST(Resume, AStoppedRunGoesOnBitForBit) {
 // A run killed some steps after its last periodic checkpoint: gauges.csv and particles.h5 hold rows and
 // snapshots the checkpoint has not seen. The resumed run cuts them back and ends where the whole run ends.
 TEST(Resume, AKilledRunGoesOnFromItsLastPeriodicCheckpoint) {
-  const auto ls = load_scene_file(std::string(SPHFLUME_SOURCE_DIR) + "/cases/awas_check.toml",
-                                  {"particles.dx=0.04", "time.end=2.0", "paddle.wave.ramp=1.0", "gauges.analysis_start=1",
-                                   "gauges.analysis_end=2", "output.interval=0.25", "paddle.awas.enabled=true"});
+  const auto ls = load_flume_scene(std::string(SPHFLUME_SOURCE_DIR) + "/cases/awas_check.toml",
+                                   {"particles.dx=0.04", "time.end=2.0", "paddle.wave.ramp=1.0", "gauges.analysis_start=1",
+                                    "gauges.analysis_end=2", "output.interval=0.25", "paddle.awas.enabled=true"});
   const Scene& s = ls.scene;
   const auto base = std::filesystem::temp_directory_path() / "sphflume_killed_test";
   std::filesystem::remove_all(base);
@@ -160,7 +160,7 @@ TEST(Resume, AKilledRunGoesOnFromItsLastPeriodicCheckpoint) {
   whole.out_dir = (base / "whole").string();
   whole.on_step = keep_end(end_whole);
   const RunResult a = run_scene(s, whole);
-  ASSERT_EQ(a.stability, "ok");
+  ASSERT_EQ(a.status, RunStatus::ok) << a.stability();
 
   const std::string dir = (base / "killed").string();
   const std::string saved = (base / "saved.h5").string();
@@ -178,7 +178,7 @@ TEST(Resume, AKilledRunGoesOnFromItsLastPeriodicCheckpoint) {
     }
     if (it.steps() == 2 * a.steps / 3) stop = true;
   };
-  ASSERT_EQ(run_scene(s, first).stability, "stopped by user");
+  ASSERT_EQ(run_scene(s, first).status, RunStatus::stopped_by_user);
   // The kill: the run's files as they were at the stop, its checkpoint the one taken at a third of the way.
   std::filesystem::copy_file(saved, dir + "/checkpoint.h5", std::filesystem::copy_options::overwrite_existing);
   EXPECT_GT(t_saved, 0.0);
@@ -188,7 +188,7 @@ TEST(Resume, AKilledRunGoesOnFromItsLastPeriodicCheckpoint) {
   second.resume = true;
   second.on_step = keep_end(end_resumed);
   const RunResult b = run_scene(s, second);
-  ASSERT_EQ(b.stability, "ok");
+  ASSERT_EQ(b.status, RunStatus::ok) << b.stability();
   EXPECT_EQ(b.steps, a.steps);
   EXPECT_EQ(b.snapshots, a.snapshots);
   EXPECT_EQ(end_resumed.x, end_whole.x);
@@ -211,7 +211,7 @@ TEST(Resume, ACheckpointOfAnotherSceneIsRefusedNamingTheFile) {
   };
   opt.resume = true;
   try {
-    run_scene(load_scene_file(file, sets).scene, opt);
+    run_scene(load_flume_scene(file, sets).scene, opt);
     FAIL() << "resumed without a checkpoint";
   } catch (const SceneError& e) {
     EXPECT_NE(std::string(e.what()).find(dir + "/checkpoint.h5: no checkpoint"), std::string::npos) << e.what();
@@ -220,17 +220,17 @@ TEST(Resume, ACheckpointOfAnotherSceneIsRefusedNamingTheFile) {
   RunOptions first = opt;
   first.resume = false;
   first.stop = &stop;
-  ASSERT_EQ(run_scene(load_scene_file(file, sets).scene, first).stability, "stopped by user");
+  ASSERT_EQ(run_scene(load_flume_scene(file, sets).scene, first).status, RunStatus::stopped_by_user);
   auto other = sets;
   other.push_back("viscosity.alpha=0.02");
   try {
-    run_scene(load_scene_file(file, other).scene, opt);
+    run_scene(load_flume_scene(file, other).scene, opt);
     FAIL() << "resumed another scene";
   } catch (const SceneError& e) {
     EXPECT_NE(std::string(e.what()).find("written by a run of another scene"), std::string::npos) << e.what();
   }
   // The same scene goes on from it.
-  EXPECT_EQ(run_scene(load_scene_file(file, sets).scene, opt).stability, "ok");
+  EXPECT_EQ(run_scene(load_flume_scene(file, sets).scene, opt).status, RunStatus::ok);
 }
 
 }  // namespace

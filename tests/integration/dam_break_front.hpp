@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "sphflume/io/scene_loader.hpp"
-#include "sphflume/run/simulation.hpp"
+#include "sphflume/run/run_scene.hpp"
 
 namespace sphflume::testing {
 

@@ -8,7 +8,7 @@ namespace {
 
 TEST(DamBreak, ShippedCaseRunsPastT3WithAPhysicalFront) {
   const auto f = testing::run_dam_break();
-  ASSERT_EQ(f.run.stability, "ok");
+  ASSERT_EQ(f.run.status, RunStatus::ok) << f.run.stability();
   ASSERT_FALSE(f.T.empty());
   EXPECT_GE(f.T.back(), 3.0);
   EXPECT_EQ(f.run.fluid, 1800u);  // 30 x 60 cells of a / 30: the column is a wide and 2a high

@@ -9,7 +9,7 @@
 #include <hdf5.h>
 
 #include "sphflume/io/scene_loader.hpp"
-#include "sphflume/run/simulation.hpp"
+#include "sphflume/run/run_scene.hpp"
 
 namespace sphflume {
 namespace {
@@ -37,10 +37,10 @@ TEST(StabilityWatch, TooLargeFixedStepStopsWithCauseAndKeepsLastGoodState) {
   opt.progress = false;
   opt.out_dir = dir.string();
   const RunResult r = run_scene(ls.scene, opt);
-  EXPECT_NE(r.stability, "ok");
-  EXPECT_NE(r.stability.find("at step "), std::string::npos) << r.stability;
-  EXPECT_NE(r.stability.find("particle id "), std::string::npos) << r.stability;
-  EXPECT_NE(r.stability.find("(x, z) = ("), std::string::npos) << r.stability;
+  EXPECT_EQ(r.status, RunStatus::unstable);
+  EXPECT_NE(r.cause.find("at step "), std::string::npos) << r.cause;
+  EXPECT_NE(r.cause.find("particle id "), std::string::npos) << r.cause;
+  EXPECT_NE(r.cause.find("(x, z) = ("), std::string::npos) << r.cause;
   EXPECT_LT(r.simulated_time, 0.5);
   ASSERT_EQ(r.snapshots, 2);  // the initial state and the last good one
   for (const char* field : {"x", "z", "u", "w", "rho"})
@@ -56,7 +56,8 @@ TEST(StabilityWatch, TimeStepFloorIsACause) {
   RunOptions opt;
   opt.progress = false;
   const RunResult r = run_scene(ls.scene, opt);
-  EXPECT_NE(r.stability.find("below the floor time.dt_min"), std::string::npos) << r.stability;
+  EXPECT_EQ(r.status, RunStatus::unstable);
+  EXPECT_NE(r.cause.find("below the floor time.dt_min"), std::string::npos) << r.cause;
   EXPECT_EQ(r.steps, 0);
 }
 
@@ -70,7 +71,8 @@ TEST(StabilityWatch, LeakedParticlesStopTheRunOrAreRemovedAndReported) {
   RunOptions opt;
   opt.progress = false;
   const RunResult stopped = run_scene(load_scene_file(file, base).scene, opt);
-  EXPECT_NE(stopped.stability.find("fluid particle outside the tank"), std::string::npos) << stopped.stability;
+  EXPECT_EQ(stopped.status, RunStatus::unstable);
+  EXPECT_NE(stopped.cause.find("fluid particle outside the tank"), std::string::npos) << stopped.cause;
   EXPECT_TRUE(stopped.removed.empty());
   EXPECT_LT(stopped.simulated_time, 0.45);
 
@@ -80,7 +82,7 @@ TEST(StabilityWatch, LeakedParticlesStopTheRunOrAreRemovedAndReported) {
   std::filesystem::remove_all(dir);
   opt.out_dir = dir.string();
   const RunResult r = run_scene(load_scene_file(file, with_remove).scene, opt);
-  EXPECT_EQ(r.stability, "ok");
+  EXPECT_EQ(r.status, RunStatus::ok) << r.stability();
   EXPECT_NEAR(r.simulated_time, 0.45, 1e-9);
   ASSERT_FALSE(r.removed.empty());
   for (const auto& q : r.removed) {

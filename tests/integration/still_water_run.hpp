@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "sphflume/io/scene_loader.hpp"
-#include "sphflume/run/simulation.hpp"
+#include "sphflume/run/run_scene.hpp"
 
 namespace sphflume::testing {
 
@@ -37,7 +37,7 @@ inline StillWaterResult run_still_water(const std::vector<std::string>& sets) {
     if (it.time() >= s.time.end - 1e-9) last = it.particles();
   };
   const RunResult r = run_scene(s, opt);
-  out.stability = r.stability;
+  out.stability = r.stability();
   out.fluid_start = r.fluid;
   const TaitEos eos{rho0, s.numerics.c0, s.numerics.gamma};
   std::map<int, std::pair<double, double>> psum;  // bin -> (sum p, sum z)

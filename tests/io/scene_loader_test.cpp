@@ -284,11 +284,11 @@ TEST(SceneFlumeKeys, GaugeWindowDefaultsToTheSecondHalf) {
             std::string::npos);
 }
 
-TEST(SceneFlumeKeys, PaddleStrokeThatWouldHitTheBeachIsRefused) {
-  const std::string wave = "[paddle]\nstroke_limit = 9.0\n[paddle.wave]\nkind = \"regular\"\nheight = 0.05\nperiod = 1.5\n";
-  const std::string e = flume_error(wave);
-  EXPECT_NE(e.find("key 'paddle.stroke_limit' = 9: the paddle would hit the beach or the far wall"), std::string::npos) << e;
-  EXPECT_NE(e.find("flume.toml:13:"), std::string::npos) << e;
+// The core loader reads the core's sections only: a [paddle] is the paddle section's (coupling/).
+TEST(SceneFlumeKeys, WithoutThePaddleSectionAPaddleTableIsAnUnknownKey) {
+  const std::string e = flume_error("[paddle]\nstroke_limit = 0.2\n");
+  EXPECT_NE(e.find("flume.toml:12:1: unknown key 'paddle'; allowed at top level: "), std::string::npos) << e;
+  EXPECT_EQ(e.find("paddle,"), std::string::npos) << e;
 }
 
 }  // namespace

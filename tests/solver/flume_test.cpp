@@ -106,8 +106,9 @@ TEST(Flume, DynamicBoundaryRowsLieBehindTheWalls) {
 TEST(Flume, TheBedUnderAndBehindThePaddleIsOneLattice) {
   for (const double dx : {0.00502625, 0.00402, 0.006284, 0.00837758, 0.01}) {
     const std::string text = "[tank]\nlength = 0.3\nheight = 0.6\n[fluid]\nlevel = 0.5\n[particles]\ndx = " +
-                             std::to_string(dx) + "\n[sph]\nh_over_dx = 2.0\n[time]\nend = 0.1\n[paddle]\n";
-    const Scene s = load_scene_text(text, "f.toml").scene;
+                             std::to_string(dx) + "\n[sph]\nh_over_dx = 2.0\n[time]\nend = 0.1\n";
+    Scene s = load_scene_text(text, "f.toml").scene;
+    s.piston = PistonPaddle{};  // what a [paddle] without a stroke limit gives the builder (coupling/ reads it)
     const Flume f = build_flume(s);
     const Particles& p = f.particles;
     const double d = s.numerics.dx;

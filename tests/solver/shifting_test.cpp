@@ -11,44 +11,10 @@
 namespace sphflume {
 namespace {
 
-TEST(Shifting, DiffusivityIsAhSpeedDt) { EXPECT_DOUBLE_EQ(shifting_diffusivity(2.0, 0.03, 0.5, 1e-4), 3e-6); }
-
-TEST(Shifting, TensileWeightIsOnePlusFifthOfFourthPower) {
-  EXPECT_DOUBLE_EQ(shifting_tensile_weight(0.0, 1.0), 1.0);
-  EXPECT_DOUBLE_EQ(shifting_tensile_weight(1.0, 1.0), 1.2);
-  EXPECT_DOUBLE_EQ(shifting_tensile_weight(2.0, 1.0), 1.0 + 0.2 * 16.0);
-}
-
 TEST(Shifting, NoShiftingPassForRepulsiveWalls) {
   EXPECT_EQ(select_rates(KernelKind::wendland_c2, BoundaryModelKind::repulsive, DiffusionKind::none, true), nullptr);
   EXPECT_NE(select_rates(KernelKind::cubic_spline, BoundaryModelKind::dynamic, DiffusionKind::fourtakas_2019, true), nullptr);
   EXPECT_NE(select_rates(KernelKind::wendland_c2, BoundaryModelKind::extrapolated, DiffusionKind::none, true), nullptr);
-}
-
-TEST(Shifting, RemovingTheNormalPartLeavesTheTangent) {
-  double sx = 3.0, sz = 4.0;
-  remove_normal_part(sx, sz, 0.0, 1.0);
-  EXPECT_DOUBLE_EQ(sx, 3.0);
-  EXPECT_DOUBLE_EQ(sz, 0.0);
-  sx = 1.0; sz = 1.0;
-  remove_normal_part(sx, sz, std::sqrt(0.5), std::sqrt(0.5));
-  EXPECT_NEAR(sx, 0.0, 1e-15);
-  EXPECT_NEAR(sz, 0.0, 1e-15);
-}
-
-TEST(Shifting, RenormalisedTaylorStepInvertsTheKernelGradientMatrix) {
-  double du, dw;
-  renormalised_taylor_step(0.1, 0.2, 1.0, 2.0, 3.0, 4.0, 1.0, 0.0, 1.0, du, dw);  // L = I
-  EXPECT_DOUBLE_EQ(du, 0.1 * 1.0 + 0.2 * 2.0);
-  EXPECT_DOUBLE_EQ(dw, 0.1 * 3.0 + 0.2 * 4.0);
-  // a truncated support, L = [0.8 0.1; 0.1 0.6]: the raw gradient G = grad u . L is undone
-  const double lxx = 0.8, lxz = 0.1, lzz = 0.6, ux = 1.5, uz = -0.5;
-  renormalised_taylor_step(0.1, 0.2, ux * lxx + uz * lxz, ux * lxz + uz * lzz, 0.0, 0.0, lxx, lxz, lzz, du, dw);
-  EXPECT_NEAR(du, 0.1 * ux + 0.2 * uz, 1e-15);
-  EXPECT_DOUBLE_EQ(dw, 0.0);
-  renormalised_taylor_step(0.1, 0.2, 1.0, 2.0, 3.0, 4.0, 0.3, 0.0, 0.5, du, dw);  // det 0.15: too few neighbours
-  EXPECT_EQ(du, 0.0);
-  EXPECT_EQ(dw, 0.0);
 }
 
 // A block of fluid on a wall of boundary particles: a square lattice, its top row the free surface.

@@ -102,7 +102,7 @@ TEST(DamBreakLobovskyValidation, SurgeReachesTheFarWallWithinFivePercentOfTheExp
               "particle-steps/s\n",
               arrival_exp, arrival_sph, 100.0 * (arrival_sph - arrival_exp) / arrival_exp, f.run.steps,
               f.run.wall_seconds, f.run.particle_steps_per_second);
-  ASSERT_EQ(f.run.stability, "ok");
+  ASSERT_EQ(f.run.status, RunStatus::ok) << f.run.stability();
   EXPECT_NEAR(arrival_sph, arrival_exp, 0.05 * arrival_exp);
 
   const auto csv = app::read_csv(out + "/gauges.csv");
@@ -135,7 +135,7 @@ TEST(DamBreakBuchnerValidation, SurgeReachesTheSensorWithinFivePercentOfTheExper
   if (pysph.empty() || trixi.empty()) GTEST_SKIP() << "skipped: data not found (" << SPHFLUME_DATA_DIR << ")";
   const auto out = (std::filesystem::temp_directory_path() / "sphflume_buchner_validation").string();
   const auto f = testing::run_dam_break("dam_break_buchner", {}, out);
-  ASSERT_EQ(f.run.stability, "ok");
+  ASSERT_EQ(f.run.status, RunStatus::ok) << f.run.stability();
   const double time_scale = std::sqrt(f.gravity / f.column_height), rho_g_H = f.rho0 * f.gravity * f.column_height;
   const auto csv = app::read_csv(out + "/gauges.csv");
   for (const auto& [name, record] : {std::pair{"P1_020H", pysph}, std::pair{"P1_027H", trixi}}) {

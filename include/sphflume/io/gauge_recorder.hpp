@@ -14,12 +14,6 @@
 
 namespace sphflume {
 
-struct GaugeDefinition {
-  std::string name;
-  double x = 0.0;
-  std::vector<double> heights;  // velocity probes, height above the bed [m]
-};
-
 // Statistics of one gauge's elevation over an analysis window.
 struct GaugeStatistics {
   std::string name;
@@ -37,12 +31,12 @@ struct GaugeStatistics {
 class GaugeRecorder {
  public:
   // csv_path empty: keep the series in memory only.
-  GaugeRecorder(std::vector<GaugeDefinition> gauges, std::vector<PressureSensorScene> sensors, ProbeContext ctx,
+  GaugeRecorder(std::vector<GaugeScene> gauges, std::vector<PressureSensorScene> sensors, ProbeContext ctx,
                 const Tank& tank, double still_water_level, const std::string& csv_path);
   // Continue a resumed run's recording: the samples its checkpoint kept (times, and each gauge's elevation)
   // come back, and csv_path keeps its header and its first t.size() rows (later ones were written after the
   // checkpoint). Throws std::runtime_error naming the file when it holds fewer rows.
-  GaugeRecorder(std::vector<GaugeDefinition> gauges, std::vector<PressureSensorScene> sensors, ProbeContext ctx,
+  GaugeRecorder(std::vector<GaugeScene> gauges, std::vector<PressureSensorScene> sensors, ProbeContext ctx,
                 const Tank& tank, double still_water_level, const std::string& csv_path, const std::vector<double>& t,
                 const std::vector<std::vector<double>>& eta);
   ~GaugeRecorder();
@@ -53,14 +47,14 @@ class GaugeRecorder {
   void flush();
 
   std::size_t size() const { return gauges_.size(); }
-  const GaugeDefinition& gauge(std::size_t k) const { return gauges_[k]; }
+  const GaugeScene& gauge(std::size_t k) const { return gauges_[k]; }
   const std::vector<double>& times() const { return t_; }
   const std::vector<double>& eta(std::size_t k) const { return eta_[k]; }  // relative to still water; NaN dry
   // Statistics over [t0, t1]; dry samples are left out. `period` > 0 (a regular wave's) adds period_height.
   GaugeStatistics statistics(std::size_t k, double t0, double t1, double period = 0.0) const;
 
  private:
-  std::vector<GaugeDefinition> gauges_;
+  std::vector<GaugeScene> gauges_;
   std::vector<PressureSensorScene> sensors_;
   ProbeContext ctx_;
   std::vector<double> bed_;

@@ -15,7 +15,7 @@ inline double dt_force(double h, double accel_magnitude) {
 // Courant-viscous condition for one particle, with max_mu = max_j |mu_ij|.
 inline double dt_courant_viscous(double h, double c_i, double max_mu) { return h / (c_i + max_mu); }
 
-inline double monaghan_kos_dt(double cfl, double dt_f_min, double dt_cv_min) {
+inline double monaghan_kos_1999_dt(double cfl, double dt_f_min, double dt_cv_min) {
   return cfl * std::min(dt_f_min, dt_cv_min);
 }
 

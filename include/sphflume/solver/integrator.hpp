@@ -77,6 +77,7 @@ class Integrator {
   void clamp_boundary_density();
 
   const FlumeParameters par_;
+  const bool wall_density_evolves_;  // the dynamic wall (solver/boundary_models.hpp)
   Particles P_;
   std::vector<double> normal_x_, normal_z_;
   std::vector<double> rest_x_, rest_z_;  // paddle rest positions (only with a paddle)

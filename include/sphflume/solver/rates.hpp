@@ -4,23 +4,30 @@
 // The pair loop is specialised at compile time on kernel, boundary model and density diffusion; the
 // scene's choice picks one instantiation once, outside the particle loop.
 #include "sphflume/kern/eos.hpp"
+#include "sphflume/kern/shifting.hpp"
 #include "sphflume/sweep/neighbour_grid.hpp"
 #include "sphflume/sweep/particles.hpp"
 #include "sphflume/solver/flume_parameters.hpp"
 
 namespace sphflume {
 
-// Where the pass that also gathers the particle-shifting sums writes them (one float per particle each).
-struct ShiftSums {
-  float* grad_x = nullptr;
-  float* grad_z = nullptr;
-  float* div = nullptr;
-  // velocity gradient, sum_j V_j (u_j - u_i) grad_i W_ij: carries the velocity with the shift
-  float *dudx = nullptr, *dudz = nullptr, *dwdx = nullptr, *dwdz = nullptr;
-  // and the two entries of the kernel-gradient matrix sum_j V_j (r_j - r_i) (x) grad_i W_ij that div does not
-  // hold (L_zz = div - L_xx), to renormalise it (Bonet & Lok 1999)
+// Where the rates pass writes the particle-shifting sums (kern/shifting.hpp ShiftSum): one float per particle
+// and field, in arrays the ParticleShifter owns (solver/shifting.hpp).
+struct ShiftSumArrays {
+  float *gx = nullptr, *gz = nullptr, *div = nullptr;
+  float *udx = nullptr, *udz = nullptr, *wdx = nullptr, *wdz = nullptr;
   float *lxx = nullptr, *lxz = nullptr;
   double W_dx = 1.0;  // the kernel at the particle spacing, for the close-pair weight
+
+  void clear(std::size_t i) const {
+    gx[i] = gz[i] = div[i] = udx[i] = udz[i] = wdx[i] = wdz[i] = lxx[i] = lxz[i] = 0.0f;
+  }
+  void add(std::size_t i, const ShiftSum& s) const {
+    gx[i] += static_cast<float>(s.gx); gz[i] += static_cast<float>(s.gz); div[i] += static_cast<float>(s.div);
+    udx[i] += static_cast<float>(s.udx); udz[i] += static_cast<float>(s.udz);
+    wdx[i] += static_cast<float>(s.wdx); wdz[i] += static_cast<float>(s.wdz);
+    lxx[i] += static_cast<float>(s.lxx); lxz[i] += static_cast<float>(s.lxz);
+  }
 };
 
 struct RateParams {
@@ -39,8 +46,8 @@ struct RateParams {
   double still_water_level = 0.0;  // z of the still-water surface, for eps(z) of Monaghan & Kos
   double still_water_depth = 1.0;
   double paddle_ax = 0.0, paddle_az = 0.0;  // the paddle's acceleration, for its kernel-completion rows
-  ShiftSums shift;  // used by the instantiation with shifting only
-  // Take each particle's pairs as vectorised blocks (sphflume/pair_sweep.hpp) where the pair formula
+  ShiftSumArrays shift;  // used by the instantiation with shifting only
+  // Take each particle's pairs as vectorised blocks (sweep/pair_sweep.hpp) where the pair formula
   // allows it. Faster with many neighbours, slower with few (measured, docs/validation/performance.md:
   // 16-31% faster at h = 2 dx, 8-16% slower at h = 1.39 dx): the integrator sets it from h / dx.
   bool pair_blocks = false;

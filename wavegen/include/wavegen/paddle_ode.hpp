@@ -3,7 +3,7 @@
 //   ideal: X' = U_target(t) + U_corr
 //   servo: X'' = omega_n^2 (X_cmd - X) - 2 zeta omega_n X',  X_cmd = int (U_target + U_corr) dt
 // U_corr = U_awas - X_awas / tau (AWAS correction with a leak toward the rest position) when
-// paddle.awas.enabled, else 0.
+// absorption is enabled, else 0.
 #include <functional>
 #include <limits>
 #include <memory>
@@ -36,7 +36,7 @@ struct CvodeStats {
   OdeMethod method = OdeMethod::bdf;
 };
 
-// Thrown when the integrated motion leaves paddle.stroke_limit or paddle.velocity_limit.
+// Thrown when the integrated motion leaves the spec's stroke or velocity limit (key() names which).
 class PaddleLimitError : public std::runtime_error {
  public:
   PaddleLimitError(std::string key, double value, double limit, double t);

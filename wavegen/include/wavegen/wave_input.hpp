@@ -1,6 +1,5 @@
 #pragma once
-// The far-field wave a paddle should make: plain structs, SI units.
-// Scene keys: [paddle.wave] (see docs/wavegen.md).
+// The far-field wave a paddle should make: plain structs, SI units (the formulas: docs/wavegen.md).
 #include <cstdint>
 #include <variant>
 
@@ -13,46 +12,46 @@ enum class AmplitudeMode { deterministic, rayleigh };
 
 // Regular (monochromatic) wave; eta(0,t) = H/2 cos(omega t + phase) at the paddle.
 struct RegularWave {
-  double height = 0.1;  // H [m]                     paddle.wave.height
-  double period = 2.0;  // T [s]                     paddle.wave.period
-  int order = 1;        // 1 linear, 2 Madsen (1971)  paddle.wave.order
-  double phase = 0.0;   // [rad]                     paddle.wave.phase
+  double height = 0.1;  // H [m]
+  double period = 2.0;  // T [s]
+  int order = 1;        // 1 linear, 2 Madsen (1971)
+  double phase = 0.0;   // [rad]
 };
 
 // Discretisation of a spectrum into components (shared by JONSWAP and PM).
 struct SpectralBand {
-  int n_components = 200;  // paddle.wave.n_components
-  double f_min = 0.0;      // [Hz]; 0 = 0.5 fp        paddle.wave.f_min
-  double f_max = 0.0;      // [Hz]; 0 = 3 fp          paddle.wave.f_max
-  Spacing spacing = Spacing::equal;                   // paddle.wave.spacing
-  AmplitudeMode amplitudes = AmplitudeMode::deterministic;  // paddle.wave.amplitudes
-  std::uint64_t seed = 1;  // phases (and Rayleigh amplitudes) paddle.wave.seed
-  int order = 1;           // 1 linear, 2 Schaffer (1996)       paddle.wave.order
+  int n_components = 200;
+  double f_min = 0.0;  // [Hz]; 0 = 0.5 fp
+  double f_max = 0.0;  // [Hz]; 0 = 3 fp
+  Spacing spacing = Spacing::equal;
+  AmplitudeMode amplitudes = AmplitudeMode::deterministic;
+  std::uint64_t seed = 1;  // of the phases (and Rayleigh amplitudes)
+  int order = 1;           // 1 linear, 2 Schaffer (1996)
 };
 
 struct JonswapWave {
-  double Hs = 0.1;        // significant wave height Hm0 [m]  paddle.wave.Hs
-  double Tp = 2.0;        // peak period [s]                  paddle.wave.Tp
-  double gamma = 3.3;     // peak enhancement                 paddle.wave.gamma
-  double sigma_a = 0.07;  // peak width for f <= fp           paddle.wave.sigma_a
-  double sigma_b = 0.09;  // peak width for f > fp            paddle.wave.sigma_b
+  double Hs = 0.1;        // significant wave height Hm0 [m]
+  double Tp = 2.0;        // peak period [s]
+  double gamma = 3.3;     // peak enhancement
+  double sigma_a = 0.07;  // peak width for f <= fp
+  double sigma_b = 0.09;  // peak width for f > fp
   SpectralBand band{};
 };
 
 struct PiersonMoskowitzWave {
-  double Hs = 0.1;  // paddle.wave.Hs
-  double Tp = 2.0;  // paddle.wave.Tp
+  double Hs = 0.1;  // significant wave height Hm0 [m]
+  double Tp = 2.0;  // peak period [s]
   SpectralBand band{};
 };
 
 using WaveKind = std::variant<RegularWave, JonswapWave, PiersonMoskowitzWave>;
 
 struct WaveInput {
-  WaveKind wave = RegularWave{};  // paddle.wave.type = regular | jonswap | pierson_moskowitz
-  double depth = 1.0;             // still water depth at the paddle [m]   paddle.wave.depth
-  double gravity = default_gravity;  // [m/s^2]                            paddle.wave.gravity
-  double ramp_duration = 0.0;     // start-up ramp [s], 0 = none            paddle.wave.ramp
-  bool drift_removal = true;      // cancel the ramp's mean offset          paddle.wave.drift_removal
+  WaveKind wave = RegularWave{};
+  double depth = 1.0;                // still water depth at the paddle [m]
+  double gravity = default_gravity;  // [m/s^2]
+  double ramp_duration = 0.0;        // start-up ramp [s], 0 = none
+  bool drift_removal = true;         // cancel the ramp's mean offset
 };
 
 // Band edges with the 0 = automatic defaults resolved (0.5 fp and 3 fp).

@@ -1,6 +1,6 @@
 #pragma once
-// One run of a scene: build, time loop (step, stability watch, snapshots, progress), and the run.json
-// summary, the one place a run's figures are written.
+// One run of a scene: build, time loop (step, stability watch, snapshots, gauges, checkpoints, progress),
+// and the run.json summary (run_summary.hpp), the one place a run's figures are written.
 #include <atomic>
 #include <functional>
 #include <memory>
@@ -11,6 +11,7 @@
 #include "sphflume/io/gauge_recorder.hpp"
 #include "sphflume/solver/integrator.hpp"
 #include "sphflume/io/scene.hpp"
+#include "sphflume/run/run_status.hpp"
 
 namespace sphflume {
 
@@ -34,7 +35,10 @@ struct RunOptions {
 };
 
 struct RunResult {
-  std::string stability = "ok";   // "ok", "stopped by user", or the instability's cause
+  RunStatus status = RunStatus::ok;
+  std::string cause;              // unstable or failed in a step: what, step, time, particle
+  // The one line run.json's "stability" and the app print: "ok", "stopped by user", or the cause.
+  std::string stability() const;
   long steps = 0;
   double simulated_time = 0.0;
   double wall_seconds = 0.0;       // over all segments of a resumed run
@@ -52,7 +56,8 @@ struct RunResult {
 // Throws std::runtime_error naming the checkpoint when opt.resume finds none, or one of another scene.
 RunResult run_scene(const Scene& scene, const RunOptions& opt);
 
-// Build type and version as written to run.json.
+// Version and build type as run.json and checkpoints record them.
+const char* sphflume_version();
 std::string build_description();
 
 }  // namespace sphflume

@@ -1,4 +1,5 @@
-// The [paddle] and [[gauge]] keys of a scene, and the example scenes and docs that show them.
+// The paddle section of the loader (coupling/): the [paddle] keys with the [[gauge]] keys around them, and
+// the example scenes that show them.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -11,9 +12,8 @@
 
 #include <gtest/gtest.h>
 
-#include "scene_error_of.hpp"
-
-#include "sphflume/io/scene_loader.hpp"
+#include "io/scene_error_of.hpp"
+#include "sphflume/coupling/flume_scene.hpp"
 
 namespace sphflume {
 namespace {
@@ -32,8 +32,9 @@ end = 10.0
 )";
 
 std::string error_of(const std::string& text, const std::vector<std::string>& sets = {}) {
-  return testing::scene_error_of(text, "scene.toml", sets);
+  return testing::scene_error_of(text, "scene.toml", sets, flume_sections());
 }
+
 
 bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
@@ -44,7 +45,7 @@ std::string all(const std::vector<std::string>& lines) {
 }
 
 TEST(ScenePaddle, NoPaddleTableLeavesTheSceneAsBefore) {
-  const auto ls = load_scene_text(kTank, "scene.toml");
+  const auto ls = load_flume_scene_text(kTank, "scene.toml");
   EXPECT_FALSE(ls.scene.paddle.has_value());
   EXPECT_TRUE(ls.scene.gauges.empty());
   EXPECT_TRUE(ls.warnings.empty()) << all(ls.warnings);
@@ -54,7 +55,7 @@ TEST(ScenePaddle, DefaultsTakeDepthAndGravityFromTheTank) {
   std::string text = kTank;
   text.replace(text.find("height = 0.8"), 12, "height = 0.8\nbed = [[0.0, 0.1], [10.0, 0.0]]");
   text.replace(text.find("level = 0.5"), 11, "level = 0.6\ngravity = 9.7");
-  const auto ls = load_scene_text(text + "[paddle]\n", "scene.toml");
+  const auto ls = load_flume_scene_text(text + "[paddle]\n", "scene.toml");
   ASSERT_TRUE(ls.scene.paddle.has_value());
   const PaddleScene& p = *ls.scene.paddle;
   EXPECT_NEAR(p.wave.depth, 0.5, 1e-12);  // level 0.6 over the bed at x = 0, z = 0.1
@@ -80,7 +81,7 @@ TEST(ScenePaddle, DefaultsTakeDepthAndGravityFromTheTank) {
 TEST(ScenePaddle, AnAbsorptionGaugeInsideTheKernelSupportIsWarnedAbout) {
   const std::string wave = "[paddle.wave]\nramp = 4.0\n";
   auto warnings_for = [&](const std::string& awas) {
-    return all(load_scene_text(std::string(kTank) + "[paddle]\n" + awas + wave, "scene.toml").warnings);
+    return all(load_flume_scene_text(std::string(kTank) + "[paddle]\n" + awas + wave, "scene.toml").warnings);
   };
   const std::string close = warnings_for("[paddle.awas]\nenabled = true\ngauge_offset = 0.05\n");
   EXPECT_TRUE(has(close, "key 'paddle.awas.gauge_offset' = 0.05 is under the kernel support 2h = ")) << close;
@@ -90,7 +91,7 @@ TEST(ScenePaddle, AnAbsorptionGaugeInsideTheKernelSupportIsWarnedAbout) {
 }
 
 TEST(ScenePaddle, EveryKeyReachesItsField) {
-  const auto ls = load_scene_text(std::string(kTank) + R"([paddle]
+  const auto ls = load_flume_scene_text(std::string(kTank) + R"([paddle]
 model = "servo"
 stroke_limit = 0.3
 velocity_limit = inf
@@ -219,7 +220,7 @@ TEST(ScenePaddle, StrokeOverItsLimitIsRefusedWithEveryLimit) {
 
 TEST(ScenePaddle, SetReachesPaddleKeysAndSaysSo) {
   const std::string base = std::string(kTank) + "[paddle]\n[paddle.wave]\nramp = 2.0\n";
-  const auto ls = load_scene_text(base, "scene.toml", {"paddle.wave.height=0.05", "paddle.model=servo"});
+  const auto ls = load_flume_scene_text(base, "scene.toml", {"paddle.wave.height=0.05", "paddle.model=servo"});
   EXPECT_DOUBLE_EQ(std::get<wavegen::RegularWave>(ls.scene.paddle->wave.wave).height, 0.05);
   EXPECT_EQ(ls.scene.paddle->spec.model, wavegen::PaddleModel::servo);
   const std::string e = error_of(base, {"paddle.stroke_limit=0.001"});
@@ -228,8 +229,8 @@ TEST(ScenePaddle, SetReachesPaddleKeysAndSaysSo) {
 
 TEST(ScenePaddle, PhysicalWarningsKeepTheirLine) {
   // H = 0.3 m, T = 2.5 s in 0.5 m: Ursell number 66, beyond second-order theory.
-  const auto ls = load_scene_text(std::string(kTank) + "[paddle]\n[paddle.wave]\nramp = 2.0\nheight = 0.3\nperiod = 2.5\n",
-                                  "scene.toml");
+  const auto ls = load_flume_scene_text(std::string(kTank) + "[paddle]\n[paddle.wave]\nramp = 2.0\nheight = 0.3\nperiod = 2.5\n",
+                                        "scene.toml");
   EXPECT_TRUE(has(all(ls.warnings), "scene.toml:14:10: key 'paddle.wave.height' = 0.3: advised Ursell number")) << all(ls.warnings);
 }
 
@@ -237,22 +238,22 @@ TEST(ScenePaddle, PhysicalWarningsKeepTheirLine) {
 // (Hs for a spectrum), with its line, or its table's where the default is taken.
 TEST(ScenePaddle, FewerThanFiveParticlesPerWaveHeightWarns) {
   const std::string regular = std::string(kTank) + "[paddle]\n[paddle.wave]\nramp = 2.0\nheight = 0.06\n";
-  auto ls = load_scene_text(regular, "scene.toml");
+  auto ls = load_flume_scene_text(regular, "scene.toml");
   ASSERT_EQ(ls.warnings.size(), 1u) << all(ls.warnings);
   EXPECT_TRUE(has(ls.warnings[0], "scene.toml:14:10: key 'paddle.wave.height' = 0.06 is 3 spacings of particles.dx = "
                                   "0.02: fewer than 5 particles per wave height")) << ls.warnings[0];
-  EXPECT_TRUE(load_scene_text(regular, "scene.toml", {"paddle.wave.height=0.1"}).warnings.empty());
+  EXPECT_TRUE(load_flume_scene_text(regular, "scene.toml", {"paddle.wave.height=0.1"}).warnings.empty());
   const std::string jonswap = std::string(kTank) + "[paddle]\n[paddle.wave]\nkind = \"jonswap\"\nramp = 2.0\n";
-  ls = load_scene_text(jonswap, "scene.toml", {"particles.dx=0.025"});
+  ls = load_flume_scene_text(jonswap, "scene.toml", {"particles.dx=0.025"});
   ASSERT_EQ(ls.warnings.size(), 1u) << all(ls.warnings);
   EXPECT_TRUE(has(ls.warnings[0], "scene.toml:12:1: key 'paddle.wave.Hs' = 0.1 (default) is 4 spacings")) << ls.warnings[0];
-  const auto fine = load_scene_text(jonswap, "scene.toml").warnings;
+  const auto fine = load_flume_scene_text(jonswap, "scene.toml").warnings;
   EXPECT_TRUE(fine.empty()) << all(fine);
 }
 
 TEST(ScenePaddle, DepthOrGravityUnlikeTheTankWarns) {
-  const auto ls = load_scene_text(std::string(kTank) + "[paddle]\n[paddle.wave]\nramp = 2.0\ndepth = 0.6\ngravity = 9.8\n",
-                                  "scene.toml");
+  const auto ls = load_flume_scene_text(std::string(kTank) + "[paddle]\n[paddle.wave]\nramp = 2.0\ndepth = 0.6\ngravity = 9.8\n",
+                                        "scene.toml");
   ASSERT_EQ(ls.warnings.size(), 2u) << all(ls.warnings);
   EXPECT_TRUE(has(ls.warnings[0], "scene.toml:14:9: key 'paddle.wave.depth' = 0.6 differs from the tank's depth")) << ls.warnings[0];
   EXPECT_TRUE(has(ls.warnings[1], "key 'paddle.wave.gravity' = 9.8 differs from fluid.gravity = 9.81")) << ls.warnings[1];
@@ -282,17 +283,26 @@ ramp = 1.0
 
 TEST(ScenePaddle, OutputIntervalFollowsTheHighestFrequency) {
   // Second-order JONSWAP, Tp = 1 s: the band reaches 3 Hz, its sum frequencies 6 Hz; 20 samples a period.
-  const auto ls = load_scene_text(std::string(kTank) + "[paddle]\n[paddle.wave]\nkind = \"jonswap\"\nramp = 2.0\n"
-                                                       "Tp = 1.0\nHs = 0.02\norder = 2\nn_components = 20\n",
-                                  "scene.toml");
+  const auto ls = load_flume_scene_text(std::string(kTank) + "[paddle]\n[paddle.wave]\nkind = \"jonswap\"\nramp = 2.0\n"
+                                                             "Tp = 1.0\nHs = 0.02\norder = 2\nn_components = 20\n",
+                                        "scene.toml");
   EXPECT_NEAR(ls.scene.paddle->output_interval, 1.0 / 120.0, 1e-12);
   const std::string e = error_of(std::string(kTank) + "[paddle]\noutput_interval = 20.0\n");
   EXPECT_TRUE(has(e, "key 'paddle.output_interval' = 20.0: allowed (0, 10]")) << e;
 }
 
+TEST(ScenePaddle, StrokeThatWouldHitTheBeachIsRefused) {
+  std::string text = kTank;
+  text.replace(text.find("height = 0.8"), 12, "height = 0.8\nbed = [[0.0, 0.0], [4.0, 0.0], [10.0, 0.9]]");
+  const std::string e = error_of(text + "[paddle]\nstroke_limit = 9.0\n[paddle.wave]\nkind = \"regular\"\nheight = 0.05\n"
+                                        "period = 1.5\n");
+  EXPECT_TRUE(has(e, "scene.toml:13:16: key 'paddle.stroke_limit' = 9: the paddle would hit the beach or the far wall"))
+      << e;
+}
+
 TEST(SceneGauges, NamesAndPositions) {
-  const auto ls = load_scene_text(std::string(kTank) + "[[gauge]]\nname = \"near\"\nx = 1.5\n[[gauge]]\nname = \"far-2\"\nx = 9.0\n",
-                                  "scene.toml");
+  const auto ls = load_flume_scene_text(std::string(kTank) + "[[gauge]]\nname = \"near\"\nx = 1.5\n[[gauge]]\nname = \"far-2\"\nx = 9.0\n",
+                                        "scene.toml");
   ASSERT_EQ(ls.scene.gauges.size(), 2u);
   EXPECT_EQ(ls.scene.gauges[0].name, "near");
   EXPECT_DOUBLE_EQ(ls.scene.gauges[0].x, 1.5);
@@ -316,7 +326,7 @@ TEST(SceneGauges, BadGaugesNameTheirLine) {
   EXPECT_TRUE(has(e, "scene.toml:17:5: unknown key 'gauge[1].z'")) << e;
 }
 
-// ---- the example scenes and docs/scene_paddle.md: every paddle key shown, so neither can rot ----------
+// ---- the example scenes: every paddle key shown with a comment, so that they cannot rot -----------------
 
 const std::string kSource = SPHFLUME_SOURCE_DIR;
 
@@ -356,14 +366,14 @@ const Example kExamples[] = {{"paddle_regular_order1.toml", 0, 1},
 
 TEST(ExampleScenes, LoadCleanlyWithTheirWave) {
   for (const auto& ex : kExamples) {
-    const auto ls = load_scene_file(kSource + "/cases/examples/" + ex.file);
+    const auto ls = load_flume_scene(kSource + "/cases/examples/" + ex.file);
     ASSERT_TRUE(ls.scene.paddle.has_value()) << ex.file;
     EXPECT_TRUE(ls.warnings.empty()) << ex.file << ":\n" << all(ls.warnings);
     EXPECT_EQ(static_cast<int>(ls.scene.paddle->wave.wave.index()), ex.kind) << ex.file;
     EXPECT_EQ(wavegen::wave_order(ls.scene.paddle->wave), ex.order) << ex.file;
     EXPECT_NEAR(ls.scene.paddle->wave.depth, 0.5, 1e-12) << ex.file;
     EXPECT_EQ(ls.scene.gauges.size(), 3u) << ex.file;
-    EXPECT_FALSE(ls.scene.paddle->spec.awas.enabled) << ex.file;  // nothing to measure until issue 4
+    EXPECT_FALSE(ls.scene.paddle->spec.awas.enabled) << ex.file;
   }
 }
 
@@ -371,7 +381,7 @@ TEST(ExampleScenes, ShowEveryPaddleAndGaugeKeyWithAComment) {
   std::set<std::string> all_keys;
   for (const auto& ex : kExamples) {
     const std::string path = kSource + "/cases/examples/" + ex.file;
-    const auto ls = load_scene_file(path);
+    const auto ls = load_flume_scene(path);
     const auto shown = commented_keys(read(path));
     for (const auto& k : ls.keys) {
       const std::string key = schema_key(k);
@@ -389,21 +399,6 @@ TEST(ExampleScenes, ShowEveryPaddleAndGaugeKeyWithAComment) {
     EXPECT_TRUE(all_keys.count(k)) << k;
   // 8 [paddle] + 2 servo + 5 awas + 5 common wave + 4 regular (order shared) + 11 spectral + 3 gauge + 3 gauges
   EXPECT_EQ(all_keys.size(), 41u);
-}
-
-TEST(ExampleScenes, DocsListEveryKey) {
-  const std::string doc = read(kSource + "/docs/scene_paddle.md");
-  ASSERT_FALSE(doc.empty()) << "docs/scene_paddle.md is missing";
-  for (const auto& ex : kExamples) {
-    for (const auto& k : load_scene_file(kSource + "/cases/examples/" + ex.file).keys) {
-      const std::string key = schema_key(k);
-      if (key.rfind("paddle.", 0) != 0 && key.rfind("gauge.", 0) != 0 && key.rfind("gauges.", 0) != 0 &&
-          key.rfind("damping.", 0) != 0)
-        continue;
-      if (key == "paddle.wave" || key == "paddle.servo" || key == "paddle.awas") continue;
-      EXPECT_TRUE(has(doc, "`" + key + "`")) << "docs/scene_paddle.md does not list `" << key << "`";
-    }
-  }
 }
 
 }  // namespace

@@ -1,0 +1,127 @@
+// The paddle's part of the scene key table (io/scene_keys.hpp): [paddle], [paddle.servo], [paddle.awas],
+// [paddle.wave]. The formulas behind them are wavegen's (docs/wavegen.md).
+#include <cstdint>
+#include <limits>
+
+#include "sphflume/coupling/paddle_section.hpp"
+
+namespace sphflume {
+namespace {
+
+using T = KeyType;
+const double inf = std::numeric_limits<double>::infinity();
+
+std::vector<SceneKey> motion_keys() {
+  return {
+      {.path = "paddle", .type = T::table, .absent = "none: a wall at x = 0",
+       .meaning = "a piston wavemaker at the offshore wall, x = 0 at rest, moving in +x into the tank"},
+      {.path = "paddle.model", .type = T::choice, .options = {"ideal", "servo"}, .value = "ideal",
+       .meaning = "actuator: ideal follows the command exactly; servo is a second-order servo loop ([paddle.servo])"},
+      {.path = "paddle.stroke_limit", .value = inf, .unit = "m", .range = positive_or_inf(),
+       .rule = "at least the command's largest abs(X) over [0, time.end], short of the beach or the far wall",
+       .meaning = "largest abs(X) from rest (half the total travel), checked before the run and at every step"},
+      {.path = "paddle.velocity_limit", .value = inf, .unit = "m/s", .range = positive_or_inf(),
+       .rule = "at least the command's largest abs(U)", .meaning = "largest abs(U)"},
+      {.path = "paddle.ode_method", .type = T::choice, .options = {"auto", "bdf", "adams"}, .value = "auto",
+       .meaning = "CVODE method: auto is BDF for a servo with omega_n > 1000 rad/s (stiff), Adams otherwise"},
+      {.path = "paddle.rtol", .value = 1e-8, .range = closed(1e-14, 1e-2), .meaning = "CVODE relative tolerance"},
+      {.path = "paddle.atol", .value = 1e-10, .unit = "m, m/s", .range = positive(), .meaning = "CVODE absolute tolerance"},
+      {.path = "paddle.max_steps", .type = T::integer, .value = std::int64_t{1000000}, .integers = {1, 1000000000},
+       .meaning = "CVODE steps allowed per output step"},
+      {.path = "paddle.output_interval",
+       .absent = "min(0.01, 1/(20 f_top)), f_top the signal's highest frequency (band top or 1/T, doubled at order 2)",
+       .unit = "s", .range = open_closed(0.0, "time.end"),
+       .meaning = "sampling step of `sphflume paddle` (paddle.csv, target.csv)"},
+      {.path = "paddle.servo", .type = T::table, .absent = "every key at its default",
+       .meaning = "the servo loop X'' = omega_n^2 (X_cmd - X) - 2 zeta omega_n X', used with paddle.model = \"servo\""},
+      {.path = "paddle.servo.omega_n", .value = 100.0, .unit = "rad/s", .range = positive(),
+       .meaning = "natural frequency of the servo loop (tested to 1e4)"},
+      {.path = "paddle.servo.zeta", .value = 0.7, .range = positive(), .meaning = "damping ratio of the servo loop"},
+      {.path = "paddle.awas", .type = T::table, .absent = "every key at its default",
+       .meaning = "active wave absorption by shallow-water theory, on the elevation an SPH run measures",
+       .reference = "Schaffer & Klopman 2000"},
+      {.path = "paddle.awas.enabled", .type = T::boolean, .value = false,
+       .rule = "warned about where kd at the peak > 0.89 (reflection over 5 %)", .meaning = "absorption on"},
+      {.path = "paddle.awas.gauge_offset", .value = 0.0, .unit = "m", .range = closed(0.0, "tank.length"),
+       .rule = "under the kernel support 2h warned about",
+       .meaning = "distance of the absorption gauge in front of the paddle face"},
+      {.path = "paddle.awas.gain", .value = 1.0, .range = open_closed(0.0, 2.0), .meaning = "absorption gain; 1 absorbs fully"},
+      {.path = "paddle.awas.drift_time_constant", .value = 0.0, .unit = "s", .range = non_negative(),
+       .meaning = "leak of the correction displacement toward rest; 0 = 20 Tp"},
+      {.path = "paddle.awas.stroke_limit", .value = inf, .unit = "m", .range = positive_or_inf(),
+       .meaning = "largest abs(correction displacement)"},
+  };
+}
+
+std::vector<SceneKey> wave_keys() {
+  return {
+      {.path = "paddle.wave", .type = T::table, .absent = "every key at its default",
+       .meaning = "the far-field wave the paddle makes, by linear wavemaker theory", .reference = "Biesel & Suquet 1951"},
+      {.path = "paddle.wave.kind", .type = T::choice, .options = {"regular", "jonswap", "pierson_moskowitz"},
+       .value = "regular", .rule = "only the chosen kind's keys are read",
+       .meaning = "the wave: regular, or a JONSWAP or Pierson-Moskowitz spectrum"},
+      {.path = "paddle.wave.depth", .absent = "fluid.level - bed z at x = 0", .unit = "m", .range = positive(),
+       .rule = "required without fluid.level; unlike the tank's warned about", .meaning = "still-water depth at the paddle"},
+      {.path = "paddle.wave.gravity", .absent = "fluid.gravity", .unit = "m/s^2", .range = positive(),
+       .rule = "unlike fluid.gravity warned about", .meaning = "gravity of the wave theory"},
+      {.path = "paddle.wave.ramp", .value = 0.0, .unit = "s", .range = non_negative(),
+       .rule = "0 warned about (the paddle starts at full speed)",
+       .meaning = "duration of the start-up ramp (quintic smoothstep on the paddle velocity)"},
+      {.path = "paddle.wave.drift_removal", .type = T::boolean, .value = true,
+       .meaning = "cancel the mean offset the ramp leaves, so X oscillates about 0 after it"},
+      {.path = "paddle.wave.order", .type = T::integer, .value = std::int64_t{1}, .integers = {1, 2},
+       .meaning = "1: linear; 2: second order, regular (no spurious free second harmonic) or spectral (sum and "
+                  "difference terms)",
+       .reference = "Madsen 1971; Schaffer 1996"},
+      {.path = "paddle.wave.height", .value = 0.1, .unit = "m", .range = positive(),
+       .rule = "warned about above the Miche breaking height, beyond the second-order Ursell limit and under 5 particles.dx",
+       .meaning = "regular: wave height H"},
+      {.path = "paddle.wave.period", .value = 2.0, .unit = "s", .range = positive(),
+       .rule = "kd in [0.05, 4 pi] at the depth (the message gives the T range)", .meaning = "regular: wave period T"},
+      {.path = "paddle.wave.phase", .value = 0.0, .unit = "rad",
+       .meaning = "regular: phase p in eta(0, t) = H/2 cos(2 pi t/T + p)"},
+  };
+}
+
+std::vector<SceneKey> spectrum_keys() {
+  return {
+      {.path = "paddle.wave.Hs", .value = 0.1, .unit = "m", .range = positive(),
+       .rule = "Miche and Ursell warnings at (Hs, Tp); under 5 particles.dx warned about",
+       .meaning = "spectra: significant wave height Hm0 = 4 sqrt(m0)"},
+      {.path = "paddle.wave.Tp", .value = 2.0, .unit = "s", .range = positive(), .rule = "kd in [0.05, 4 pi] at the depth",
+       .meaning = "spectra: peak period"},
+      {.path = "paddle.wave.gamma", .value = 3.3, .range = closed(1.0, 20.0), .meaning = "JONSWAP: peak enhancement factor",
+       .reference = "Hasselmann et al. 1973"},
+      {.path = "paddle.wave.sigma_a", .value = 0.07, .range = open_closed(0.0, 0.5), .meaning = "JONSWAP: peak width below fp"},
+      {.path = "paddle.wave.sigma_b", .value = 0.09, .range = open_closed(0.0, 0.5), .meaning = "JONSWAP: peak width above fp"},
+      {.path = "paddle.wave.n_components", .type = T::integer, .value = std::int64_t{200}, .integers = {1, 20000},
+       .meaning = "spectra: number of sinusoidal components"},
+      {.path = "paddle.wave.f_min", .value = 0.0, .unit = "Hz", .range = non_negative(),
+       .rule = "below the resolved f_max; kd there under 0.05 warned about", .meaning = "spectra: lower band edge; 0 = 0.5 fp"},
+      {.path = "paddle.wave.f_max", .value = 0.0, .unit = "Hz", .range = non_negative(),
+       .rule = "kd there over 4 pi warned about", .meaning = "spectra: upper band edge; 0 = 3 fp"},
+      {.path = "paddle.wave.spacing", .type = T::choice, .options = {"equal", "stretched"}, .value = "equal",
+       .meaning = "spectra: equal bins (the signal repeats after 1/df) or geometric ones, constant df/f (no repeat)"},
+      {.path = "paddle.wave.amplitudes", .type = T::choice, .options = {"deterministic", "rayleigh"},
+       .value = "deterministic", .meaning = "spectra: a = sqrt(2 S df), or random (Rayleigh) amplitudes",
+       .reference = "Tucker et al. 1984"},
+      // TOML integers are signed 64-bit, so the seed's scene range is half of std::mt19937_64's.
+      {.path = "paddle.wave.seed", .type = T::integer, .value = std::int64_t{1},
+       .integers = {0, std::numeric_limits<std::int64_t>::max()},
+       .meaning = "spectra: seed of the random phases (and amplitudes), std::mt19937_64: the same seed, the same sea"},
+  };
+}
+
+}  // namespace
+
+std::span<const SceneKey> paddle_keys() {
+  static const std::vector<SceneKey> keys = [] {
+    std::vector<SceneKey> all = motion_keys();
+    for (auto group : {wave_keys, spectrum_keys})
+      for (SceneKey& k : group()) all.push_back(std::move(k));
+    return all;
+  }();
+  return keys;
+}
+
+}  // namespace sphflume

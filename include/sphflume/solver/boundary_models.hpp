@@ -1,0 +1,85 @@
+#pragma once
+// The three wall models as policy types: the pair loop (solver/pair_loop.hpp) is compiled for one of them,
+// chosen once per run by with_boundary_model, and asks it at compile time what its wall particles do.
+#include <cmath>
+
+#include "sphflume/kern/boundary_force.hpp"
+#include "sphflume/solver/flume_parameters.hpp"
+
+namespace sphflume {
+
+// Dalrymple & Knio (2000), Coastal Dynamics '01: wall particles that take part in the continuity equation
+// like the fluid, their pressure from their own density (kept at or above rho0 by the integrator), fixed in
+// place or moved with the paddle.
+struct DynamicBoundary {
+  static constexpr BoundaryModelKind kind = BoundaryModelKind::dynamic;
+  static constexpr bool wall_density_evolves = true;
+  static constexpr bool pressure_from_fluid = false;
+  static constexpr bool force_row = false;
+};
+
+// Adami, Hu & Adams (2012), J. Comput. Phys. 231, 7057: the same wall particles, their pressure extrapolated
+// from the fluid next to them every evaluation (kern/pair_terms.hpp adami_2012_wall_pressure_term).
+struct ExtrapolatedBoundary {
+  static constexpr BoundaryModelKind kind = BoundaryModelKind::extrapolated;
+  static constexpr bool wall_density_evolves = false;
+  static constexpr bool pressure_from_fluid = true;
+  static constexpr bool force_row = false;
+};
+
+// Monaghan & Kos (1999): a row of wall particles with inward normals that pushes the fluid with a
+// repulsive force (kern/boundary_force.hpp), and optional kernel-completion rows behind it whose pressure
+// is extrapolated as Adami's. Its force-row pairs are not WCSPH pairs, so the pair loop takes them one at a
+// time (no vectorised blocks).
+struct RepulsiveBoundary {
+  static constexpr BoundaryModelKind kind = BoundaryModelKind::repulsive;
+  static constexpr bool wall_density_evolves = false;
+  static constexpr bool pressure_from_fluid = true;
+  static constexpr bool force_row = true;
+
+  // The wall row's data, fixed for an evaluation.
+  struct Row {
+    const double *normal_x, *normal_z;  // inward normals of the force-row particles, 0 for completion rows
+    double spacing;                     // of the row's particles along the wall
+    double wall_viscosity;              // kinematic [m^2/s]
+    double still_water_level, still_water_depth;  // for eps(z) of Monaghan & Kos
+    double c0, rho0;
+    bool is_force_row(std::size_t b) const { return normal_x[b] != 0.0 || normal_z[b] != 0.0; }
+  };
+
+  // The acceleration of fluid particle f (velocity uf, wf, height zf, density rhof, sound speed cf) from
+  // force-row particle b (velocity ub, wb), r = r_f - r_b: the Monaghan & Kos force along b's normal and the
+  // Lo & Shao wall friction, with kernel K.
+  template <class K>
+  static void force(const Row& row, double m, double h, double eta2, double uf, double wf, double zf, double rhof,
+                    double cf, std::size_t b, double ub, double wb, double dx, double dz, double r2, double& fx,
+                    double& fz) {
+    const double nx = row.normal_x[b], nz = row.normal_z[b];
+    const double psi = dx * nx + dz * nz;  // distance from the wall line
+    const double tang = dx * nz - dz * nx;  // position along the wall
+    const double Rv = monaghan_kos_1999_R(std::abs(psi), h, cf);
+    const double Pv = monaghan_kos_1999_P(tang, row.spacing);
+    fx = fz = 0.0;
+    if (Rv == 0.0 || Pv == 0.0) return;
+    const double du = uf - ub, dw = wf - wb;
+    const double uperp = du * nx + dw * nz;
+    const double push = Rv * Pv * monaghan_kos_1999_eps(zf - row.still_water_level, row.still_water_depth, uperp, row.c0);
+    const double F = K::dWdr_over_r(std::sqrt(r2), h);
+    const double visc = lo_shao_2002_wall_friction(m, row.wall_viscosity, rhof, row.rho0, F, r2, eta2);
+    fx = push * nx + visc * du;
+    fz = push * nz + visc * dw;
+  }
+};
+
+// The one place where a scene's boundary model becomes a policy type: f(DynamicBoundary{}),
+// f(ExtrapolatedBoundary{}) or f(RepulsiveBoundary{}), called outside any particle loop.
+template <class F>
+decltype(auto) with_boundary_model(BoundaryModelKind b, F&& f) {
+  switch (b) {
+    case BoundaryModelKind::extrapolated: return f(ExtrapolatedBoundary{});
+    case BoundaryModelKind::repulsive: return f(RepulsiveBoundary{});
+    default: return f(DynamicBoundary{});
+  }
+}
+
+}  // namespace sphflume

@@ -1,0 +1,35 @@
+#pragma once
+// The one neighbour gather: every fluid particle j within sqrt(support2) of a point (x, z), visited in storage
+// order over the 3x3 cells around a given cell of the grid, as f(j, dx, dz, r2) with (dx, dz) = (x, z) - r_j.
+// The rates pass (wall pressure from the fluid), the shifting (surface normals) and the probes use it; the
+// pair sweep (pair_sweep.hpp) is the symmetric loop over all pairs.
+#include <cstdint>
+
+#include "sphflume/sweep/neighbour_grid.hpp"
+#include "sphflume/sweep/particles.hpp"
+
+namespace sphflume {
+
+template <class F>
+void for_each_fluid_neighbour(const Particles& P, const NeighbourGrid& g, int cx, int cz, double x, double z,
+                              double support2, F&& f) {
+  NeighbourGrid::Range r[3];
+  g.stencil(cx, cz, r);
+  for (const auto& rg : r)
+    for (std::uint32_t j = rg.begin; j < rg.end; ++j) {
+      if (P.kind[j] != Kind::fluid) continue;
+      const double dx = x - P.x[j], dz = z - P.z[j], r2 = dx * dx + dz * dz;
+      if (r2 >= support2) continue;
+      f(j, dx, dz, r2);
+    }
+}
+
+// Around particle i, in the cell the last sort gave it (particles move between sorts: the grid's cells are
+// those of the sort, and their 3x3 stencil still covers the support).
+template <class F>
+void for_each_fluid_neighbour_of(const Particles& P, const NeighbourGrid& g, std::size_t i, double support2, F&& f) {
+  const int c = static_cast<int>(g.cell_of[i]);
+  for_each_fluid_neighbour(P, g, c / g.ncz, c % g.ncz, P.x[i], P.z[i], support2, f);
+}
+
+}  // namespace sphflume

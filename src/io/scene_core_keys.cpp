@@ -1,0 +1,186 @@
+// The core's part of the scene key table (scene_keys.hpp), one group per section reader.
+#include "sphflume/io/scene_keys.hpp"
+
+namespace sphflume {
+namespace {
+
+using T = KeyType;
+
+std::vector<SceneKey> tank_and_fluid_keys() {
+  return {
+      {.path = "name", .type = T::string, .derived = "the file's stem", .meaning = "scene name, the output folder `out/<name>`"},
+      {.path = "tank", .type = T::table, .meaning = "the tank: end walls at x = 0 and x = tank.length over a bed"},
+      {.path = "tank.length", .unit = "m", .range = positive(), .meaning = "tank length; end walls at x = 0 and x = length"},
+      {.path = "tank.height", .unit = "m", .range = positive(), .meaning = "height of the end walls above z = 0"},
+      {.path = "tank.bed", .type = T::array, .absent = "flat at z = 0", .unit = "m",
+       .rule = "`[[x, z], ...]`, x strictly increasing, covering [0, tank.length]; z > -tank.height, below tank.height at "
+               "x = 0; not with tank.bed_file",
+       .meaning = "piecewise-linear bed; it may rise above tank.height further along (a beach)"},
+      {.path = "tank.bed_file", .type = T::string, .absent = "none", .rule = "the same rules as tank.bed",
+       .meaning = "the bed from a file relative to the scene: x, z per line (`,` `;` tab or space separated, `#` comments)"},
+      {.path = "fluid", .type = T::table, .meaning = "the water at rest: a still-water level, blocks of fluid, or both"},
+      {.path = "fluid.level", .absent = "none: blocks only", .unit = "m", .range = open_closed("-tank.height", "tank.height"),
+       .rule = "above the lowest bed point; give fluid.level, [[fluid.block]] or both",
+       .meaning = "still-water level: fill the whole tank below it, above the bed"},
+      {.path = "fluid.block", .type = T::tables, .absent = "none",
+       .meaning = "a box of fluid above the bed (a dam-break column)"},
+      {.path = "fluid.block[].x_min", .value = 0.0, .unit = "m", .range = closed(0.0, "tank.length"),
+       .meaning = "left edge of the box"},
+      {.path = "fluid.block[].x_max", .derived = "tank.length", .unit = "m", .range = closed(0.0, "tank.length"),
+       .rule = "> x_min", .meaning = "right edge of the box"},
+      {.path = "fluid.block[].z_min", .derived = "-tank.height", .unit = "m",
+       .range = closed("-tank.height", "tank.height"), .meaning = "bottom of the box (the bed cuts it)"},
+      {.path = "fluid.block[].z_max", .unit = "m", .range = closed("-tank.height", "tank.height"), .rule = "> z_min",
+       .meaning = "top of the box, its still-water surface"},
+      {.path = "fluid.rho0", .value = 1000.0, .unit = "kg/m^3", .range = positive(), .meaning = "reference density"},
+      {.path = "fluid.gravity", .value = 9.81, .unit = "m/s^2", .range = non_negative(), .meaning = "gravity g"},
+  };
+}
+
+std::vector<SceneKey> particle_and_kernel_keys() {
+  return {
+      {.path = "particles", .type = T::table, .meaning = "the particle lattice"},
+      {.path = "particles.dx", .unit = "m", .range = open_closed(0.0, "min(tank.length, tank.height)/4"),
+       .rule = "at most 5e7 particles in the tank",
+       .meaning = "particle spacing; the fill is a square lattice, particle centres at (i + 1/2) dx"},
+      {.path = "particles.jitter", .value = 0.0, .unit = "dx", .range = closed(0.0, 0.5),
+       .meaning = "random displacement of each particle of the level fill, up to +-jitter/2 dx in x and z (fixed "
+                  "seed): a disordered start"},
+      {.path = "sph", .type = T::table, .absent = "every key at its default", .meaning = "the SPH interpolation"},
+      {.path = "sph.kernel", .type = T::choice, .options = {"cubic_spline", "wendland_c2"}, .value = "cubic_spline",
+       .rule = "wendland_c2 warned about under h/dx = 1.4", .meaning = "smoothing kernel",
+       .reference = "Monaghan & Lattanzio 1985; Wendland 1995"},
+      {.path = "sph.h", .absent = "sph.h_over_dx times particles.dx", .unit = "m", .range = open_closed(0.0, "4 dx"),
+       .rule = "not with sph.h_over_dx; h/dx outside [1, 2] warned about", .meaning = "smoothing length (support 2h)"},
+      {.path = "sph.h_over_dx", .value = 1.3, .range = open_closed(0.0, 4.0), .rule = "not with sph.h",
+       .meaning = "or h as a multiple of dx"},
+      {.path = "sph.xsph_epsilon", .value = 0.5, .range = closed(0.0, 1.0),
+       .meaning = "XSPH coefficient; 0 builds no XSPH sums", .reference = "Monaghan 1989"},
+      {.path = "eos", .type = T::table, .absent = "every key at its default", .meaning = "the Tait equation of state"},
+      {.path = "eos.gamma", .value = 7.0, .range = closed(1.0, 10.0), .meaning = "Tait exponent",
+       .reference = "Batchelor 1967; Monaghan 1994"},
+      {.path = "eos.c0", .absent = "eos.c0_coefficient sqrt(g d_max)", .unit = "m/s", .range = positive(),
+       .rule = "not with eos.c0_coefficient; under 10 sqrt(g d_max) warned about", .meaning = "reference sound speed"},
+      {.path = "eos.c0_coefficient", .value = 10.0, .range = positive(), .rule = "not with eos.c0",
+       .meaning = "or c0 = coefficient sqrt(g d_max), d_max the deepest still water"},
+      {.path = "viscosity", .type = T::table, .absent = "every key at its default", .meaning = "artificial viscosity"},
+      {.path = "viscosity.alpha", .value = 0.01, .range = closed(0.0, 1.0), .meaning = "artificial viscosity coefficient",
+       .reference = "Monaghan 1992"},
+  };
+}
+
+std::vector<SceneKey> diffusion_shifting_and_boundary_keys() {
+  return {
+      {.path = "density_diffusion", .type = T::table, .absent = "off", .meaning = "density diffusion, on when present"},
+      {.path = "density_diffusion.model", .type = T::choice,
+       .options = {"none", "molteni_colagrossi_2009", "fourtakas_2019"}, .value = "fourtakas_2019",
+       .meaning = "delta-SPH term; fourtakas_2019 with the hydrostatic correction",
+       .reference = "Molteni & Colagrossi 2009; Fourtakas et al. 2019"},
+      {.path = "density_diffusion.delta", .value = 0.1, .range = closed(0.0, 1.0), .meaning = "diffusion coefficient"},
+      {.path = "shifting", .type = T::table, .absent = "off", .rule = "a boundary of wall particles (not repulsive)",
+       .meaning = "particle shifting, on when present", .reference = "Lind et al. 2012; Skillen et al. 2013"},
+      {.path = "shifting.coefficient", .value = 2.0, .range = open_closed(0.0, 10.0),
+       .meaning = "A in the shifting diffusivity D = A h |u| dt"},
+      {.path = "shifting.surface_threshold", .value = 1.5, .range = open_closed(0.0, 2.0),
+       .meaning = "divergence of position below which a fluid particle is on the free surface",
+       .reference = "Lee et al. 2008"},
+      {.path = "shifting.every", .type = T::integer, .value = std::int64_t{1}, .integers = {1, 100},
+       .meaning = "steps between two shifts; each shift uses the time since the previous one"},
+      {.path = "shifting.correct_velocity", .type = T::boolean, .value = false,
+       .meaning = "carry each particle's velocity to its shifted position by a Taylor step",
+       .reference = "Lind et al. 2012; Bonet & Lok 1999"},
+      {.path = "boundary", .type = T::table, .absent = "every key at its default", .meaning = "the walls and the bed"},
+      {.path = "boundary.model", .type = T::choice, .options = {"dynamic", "extrapolated", "repulsive"},
+       .value = "dynamic",
+       .meaning = "dynamic particles; their rows with the pressure extrapolated from the fluid; or a repulsive force row",
+       .reference = "Dalrymple & Knio 2000; Adami, Hu & Adams 2012; Monaghan & Kos 1999"},
+      {.path = "boundary.arrangement", .type = T::choice, .options = {"lattice", "staggered"}, .value = "lattice",
+       .meaning = "wall rows: (k + 1/2) dx behind the wall, or SPHysics' (k + 1) dx/2, shifted dx/2 along it"},
+      {.path = "boundary.layers", .type = T::integer,
+       .derived = "dynamic 2; else ceil(2h/dx - 1), the first fluid row's support (2 at h = 1.3-1.5 dx)",
+       .integers = {1, 6, true}, .rule = "[0, 6] for the repulsive model (0: its force-only wall)",
+       .meaning = "rows of wall particles (repulsive: kernel-completion rows behind the force row)"},
+      {.path = "boundary.wall_viscosity", .value = 2e-4, .unit = "m^2/s", .range = non_negative(),
+       .meaning = "repulsive model: kinematic viscosity of the wall friction", .reference = "Lo & Shao 2002"},
+      {.path = "boundary.alpha", .derived = "viscosity.alpha", .range = closed(0.0, 1.0),
+       .meaning = "artificial viscosity of fluid-wall pairs, the walls' friction"},
+  };
+}
+
+std::vector<SceneKey> time_output_and_stability_keys() {
+  return {
+      {.path = "time", .type = T::table, .meaning = "time stepping"},
+      {.path = "time.end", .unit = "s", .range = positive(), .meaning = "simulated duration"},
+      {.path = "time.integrator", .type = T::choice, .options = {"predictor_corrector", "symplectic"},
+       .value = "predictor_corrector", .meaning = "time integrator: predictor-corrector or position Verlet",
+       .reference = "Monaghan 1989"},
+      {.path = "time.cfl", .value = 0.2, .range = open_closed(0.0, 1.0), .meaning = "coefficient of the variable time step",
+       .reference = "Monaghan & Kos 1999"},
+      {.path = "time.dt", .absent = "none: the variable step", .unit = "s", .range = open_closed(0.0, "time.end"),
+       .rule = ">= time.dt_min", .meaning = "fixed time step instead of the variable one"},
+      {.path = "time.dt_min", .value = 1e-7, .unit = "s", .range = positive(),
+       .meaning = "stability floor: a step below it stops the run"},
+      {.path = "output", .type = T::table, .absent = "every key at its default", .meaning = "particle snapshots"},
+      {.path = "output.interval", .derived = "time.end / 20", .unit = "s", .range = open_closed(0.0, 1e9),
+       .meaning = "time between particle snapshots"},
+      {.path = "output.particles", .type = T::boolean, .value = true, .meaning = "write particles.h5 and particles.xdmf"},
+      {.path = "stability", .type = T::table, .absent = "every key at its default", .meaning = "the stability watch"},
+      {.path = "stability.density_band", .value = 0.3, .range = open_closed(0.0, 1.0),
+       .meaning = "a fluid density outside rho0 (1 +- band) stops the run"},
+      {.path = "stability.leaked", .type = T::choice, .options = {"stop", "remove"}, .value = "stop",
+       .meaning = "what a fluid particle outside the tank or inside the bed does: stops the run, or is taken out of it"},
+  };
+}
+
+std::vector<SceneKey> gauge_and_damping_keys() {
+  return {
+      {.path = "gauge", .type = T::tables, .absent = "none", .meaning = "a free-surface gauge, with velocity probes above it"},
+      {.path = "gauge[].name", .type = T::string,
+       .rule = "letters, digits, `_` and `-`; unique; not `paddle`", .meaning = "the gauge's name, its CSV columns' suffix (`eta_<name>`)"},
+      {.path = "gauge[].x", .unit = "m", .range = closed(0.0, "tank.length"), .rule = "where the bed is below tank.height",
+       .meaning = "distance from the paddle's rest position (the wall at x = 0)"},
+      {.path = "gauge[].velocity_heights", .type = T::array, .absent = "none", .unit = "m",
+       .rule = "each in (0, tank.height - bed z)", .meaning = "velocity probes: heights above the bed"},
+      {.path = "pressure_sensor", .type = T::tables, .absent = "none", .meaning = "a pressure sensor at a point"},
+      {.path = "pressure_sensor[].name", .type = T::string, .rule = "letters, digits, `_` and `-`; unique among the sensors",
+       .meaning = "the sensor's name, its CSV column `p_<name>`"},
+      {.path = "pressure_sensor[].x", .unit = "m", .range = closed(0.0, "tank.length"), .meaning = "the point's x"},
+      {.path = "pressure_sensor[].z", .unit = "m", .range = closed("bed z at x", "tank.height"),
+       .meaning = "the point's z (absolute, not above the bed)"},
+      {.path = "gauges", .type = T::table, .absent = "every key at its default",
+       .meaning = "sampling of the gauges and pressure sensors"},
+      {.path = "gauges.interval", .derived = "min(0.02, time.end)", .unit = "s", .range = open_closed(0.0, "time.end"),
+       .meaning = "sampling interval of the gauges and pressure sensors"},
+      {.path = "gauges.analysis_start", .derived = "time.end / 2", .unit = "s", .range = closed(0.0, "time.end"),
+       .meaning = "start of the window of the per-gauge statistics"},
+      {.path = "gauges.analysis_end", .derived = "time.end", .unit = "s", .range = closed(0.0, "time.end"),
+       .rule = "> gauges.analysis_start", .meaning = "end of that window"},
+      {.path = "damping", .type = T::table, .absent = "none", .meaning = "a sponge layer, on when present"},
+      {.path = "damping.length", .absent = "damping.x_end - damping.x_start", .unit = "m", .range = positive(),
+       .rule = "up to tank.length and damping.x_end; give it or damping.x_start", .meaning = "length of the layer"},
+      {.path = "damping.x_start", .absent = "damping.x_end - damping.length", .unit = "m",
+       .range = closed(0.0, "tank.length"), .rule = "< damping.x_end; not with damping.length",
+       .meaning = "start of the layer"},
+      {.path = "damping.x_end", .derived = "tank.length", .unit = "m", .range = closed(0.0, "tank.length"),
+       .meaning = "end of the layer"},
+      {.path = "damping.strength", .value = 10.0, .unit = "1/s", .range = positive(),
+       .meaning = "relaxation rate sigma at the layer's end, rising quadratically from 0 at its start"},
+  };
+}
+
+std::vector<SceneKey> all_core_keys() {
+  std::vector<SceneKey> all;
+  for (auto group : {tank_and_fluid_keys, particle_and_kernel_keys, diffusion_shifting_and_boundary_keys,
+                     time_output_and_stability_keys, gauge_and_damping_keys})
+    for (SceneKey& k : group()) all.push_back(std::move(k));
+  return all;
+}
+
+}  // namespace
+
+std::span<const SceneKey> core_scene_keys() {
+  static const std::vector<SceneKey> keys = all_core_keys();
+  return keys;
+}
+
+}  // namespace sphflume
