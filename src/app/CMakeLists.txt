@@ -4,13 +4,17 @@ add_library(sphflume_app STATIC
   csv_table.cpp
   record_analysis.cpp
   transfer_study.cpp
+  python_tool.cpp
+  run_command.cpp
+  scene_commands.cpp
+  transfer_command.cpp
 )
 target_include_directories(sphflume_app PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(sphflume_app PUBLIC sphflume_run sphflume_coupling wavegen PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(sphflume_app PRIVATE ${SPHFLUME_WARNINGS})
+target_compile_definitions(sphflume_app PRIVATE SPHFLUME_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 
 add_executable(sphflume main.cpp)
 target_link_libraries(sphflume PRIVATE sphflume_app CLI11::CLI11)
-target_compile_definitions(sphflume PRIVATE SPHFLUME_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 target_compile_options(sphflume PRIVATE ${SPHFLUME_WARNINGS})
 set_target_properties(sphflume PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -10,7 +10,7 @@ add_test(NAME app.check_dam_break_buchner COMMAND sphflume check ${CMAKE_SOURCE_
 set_tests_properties(app.check_dam_break_buchner PROPERTIES LABELS unit
                      PASS_REGULAR_EXPRESSION "fluid 7200.*pressure sensors 2: P1_020H \\(x = 3.22 m, z = 0.12 m\\)")
 # Every shipped flume case loads and resolves its paddle (a case that no longer parses is caught here).
-foreach(c regular_slope_test1 regular_slope_test2 regular_slope_test3 regular_slope_test1_coarse regular_slope
+foreach(c flume regular_slope_test1 regular_slope_test2 regular_slope_test3 regular_slope_test1_coarse regular_slope
           hansen_svendsen_031041 transfer_flat awas_check bed_pressure_flat)
   add_test(NAME app.check_case_${c} COMMAND sphflume check ${CMAKE_SOURCE_DIR}/cases/${c}.toml)
   set_tests_properties(app.check_case_${c} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "paddle +piston at x = 0")
@@ -118,3 +118,19 @@ set_tests_properties(app.keys_markdown_row PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "\\| `paddle.wave.kind` \\| the wave: regular, or a JONSWAP or Pierson-Moskowitz spectrum \\| choice \\|")
 sphflume_refusal(keys_bad_prefix "no scene key is 'paddle.w' or under it; the top-level keys: name, tank, fluid"
   keys paddle.w)
+
+# ---- the default scene and the plot of a run's gauges ----------------------------------------------------
+# The README's first command runs cases/flume.toml: it must load without a warning.
+add_test(NAME app.check_flume_has_no_warning COMMAND sphflume check ${CMAKE_SOURCE_DIR}/cases/flume.toml)
+set_tests_properties(app.check_flume_has_no_warning PROPERTIES LABELS unit FAIL_REGULAR_EXPRESSION "warning")
+# `sphflume run` on a scene with gauges ends by drawing gauges.png (tools/gauge_plot.py).
+add_test(NAME app.run_draws_gauge_plot
+  COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/flume.toml
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gauge_plot -DSETS=particles.dx=0.034 -P ${CMAKE_CURRENT_SOURCE_DIR}/gauge_plot.cmake)
+set_tests_properties(app.run_draws_gauge_plot PROPERTIES LABELS integration)
+# The tool's own command line: its one stdout line, and a clear refusal of a folder without gauges.csv.
+add_test(NAME app.gauge_plot_tool
+  COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/examples/paddle_regular_order1.toml
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gauge_plot_tool -DSETS=particles.dx=0.04
+          -DPLOT_TOOL=${CMAKE_SOURCE_DIR}/tools/gauge_plot.py -P ${CMAKE_CURRENT_SOURCE_DIR}/gauge_plot.cmake)
+set_tests_properties(app.gauge_plot_tool PROPERTIES LABELS integration)

@@ -1,0 +1,46 @@
+#pragma once
+// The commands of the command line, one function each; main.cpp parses the options and calls them. Each
+// returns the exit code: 0 ok, 2 bad input (thrown as SceneError or CsvError, turned into 2 by main), 3 a run
+// that went unstable or a paddle that left its limits, 130 stopped by the user.
+#include <string>
+#include <vector>
+
+#include "app/transfer_study.hpp"
+#include "sphflume/io/scene.hpp"
+#include "sphflume/io/scene_loader.hpp"
+#include "sphflume/run/run_scene.hpp"
+
+namespace sphflume::app {
+
+// The options `run` and `transfer` share: how each SPH run goes.
+struct RunFlags {
+  int threads = 0;
+  bool resume = false;
+  double checkpoint_every = RunOptions{}.checkpoint_every;  // wall seconds
+};
+
+// The scene with every section (the paddle's too), its warnings printed on stderr.
+LoadedScene load_or_exit(const std::string& path, const std::vector<std::string>& sets);
+// A run's options from the flags: the paddle made by coupling/, Ctrl-C stopping it cleanly.
+RunOptions run_options(const std::string& out_dir, const RunFlags& f);
+// Ctrl-C sets the stop flag run_options hands to every run.
+void stop_on_sigint();
+
+int check_command(const std::string& scene_path, const std::vector<std::string>& sets);
+int keys_command(const std::string& prefix, bool markdown);
+int paddle_command(const std::string& scene_path, const std::vector<std::string>& sets, std::string out_dir);
+int spectrum_command(const std::string& file, const std::string& column, std::string out_dir, double segment,
+                     double start);
+// `plot`: gauges.png of a scene with gauges (tools/gauge_plot.py).
+int run_command(const std::string& scene_path, const std::vector<std::string>& sets, std::string out_dir,
+                const RunFlags& flags, bool plot);
+
+struct TransferRequest {
+  TransferOptions options;
+  std::string kd_range;  // FROM:TO:N, added to options.periods
+  bool reanalyse = false;
+};
+int transfer_command(const std::string& scene_path, const std::vector<std::string>& sets, std::string out_dir,
+                     TransferRequest request, const RunFlags& flags);
+
+}  // namespace sphflume::app

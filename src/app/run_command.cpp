@@ -1,0 +1,77 @@
+// `sphflume run`: one SPH run of a scene, its summary on stdout, and the plot of its gauges.
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "app/commands.hpp"
+#include "app/python_tool.hpp"
+#include "sphflume/coupling/flume_scene.hpp"
+#include "sphflume/coupling/wavegen_paddle.hpp"
+
+namespace sphflume::app {
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_sigint(int) { g_stop.store(true); }
+
+std::unique_ptr<BoundaryMotion> make_wavegen_paddle(const Scene& sc) { return std::make_unique<WavegenPaddle>(*sc.paddle); }
+
+void print_run_summary(const Scene& s, const RunResult& r, const std::string& out_dir, const std::string& scene_path) {
+  std::printf("%s: %ld steps, %.4f s simulated, %.2f s wall, %.3g particle-steps/s, %zu fluid + %zu boundary "
+              "particles, %d threads%s\nstability: %s\noutputs in %s (run.json, particles.h5, particles.xdmf%s)\n",
+              s.name.c_str(), r.steps, r.simulated_time, r.wall_seconds, r.particle_steps_per_second, r.fluid,
+              r.boundary, r.threads, r.segments > 1 ? (", " + std::to_string(r.segments) + " segments (resumed)").c_str() : "",
+              r.stability().c_str(), std::filesystem::absolute(out_dir).string().c_str(),
+              !s.gauges.empty()             ? ", gauges.csv, stats.csv"
+              : !s.pressure_sensors.empty() ? ", gauges.csv"
+                                            : "");
+  if (!r.removed.empty())
+    std::printf("removed: %zu fluid particles (stability.leaked = \"remove\"), the first id %d %s at t = %.4f s\n",
+                r.removed.size(), r.removed.front().id, r.removed.front().where.c_str(), r.removed.front().t);
+  for (const auto& g : r.gauges)
+    std::printf("gauge %-10s x = %7.3f m: H = %.4f m, T = %.3f s, mean %+.4f m, std %.4f m, skewness %+.3f (%d waves)\n",
+                g.name.c_str(), g.x, g.wave_height, g.wave_period, g.mean, g.std, g.skewness, g.waves);
+  if (r.status == RunStatus::stopped_by_user)
+    std::printf("checkpoint: %s/checkpoint.h5 (`sphflume run %s --out %s --resume`, with the same --set options, goes on from it)\n",
+                out_dir.c_str(), scene_path.c_str(), out_dir.c_str());
+}
+
+}  // namespace
+
+LoadedScene load_or_exit(const std::string& path, const std::vector<std::string>& sets) {
+  LoadedScene ls = load_flume_scene(path, sets);
+  for (const auto& w : ls.warnings) std::cerr << "warning: " << w << "\n";
+  return ls;
+}
+
+RunOptions run_options(const std::string& out_dir, const RunFlags& f) {
+  RunOptions ro;
+  ro.out_dir = out_dir;
+  ro.threads = f.threads;
+  ro.stop = &g_stop;
+  ro.make_paddle = make_wavegen_paddle;
+  ro.resume = f.resume;
+  ro.checkpoint_every = f.checkpoint_every;
+  return ro;
+}
+
+void stop_on_sigint() { std::signal(SIGINT, on_sigint); }
+
+int run_command(const std::string& scene_path, const std::vector<std::string>& sets, std::string out_dir,
+                const RunFlags& flags, bool plot) {
+  const auto ls = load_or_exit(scene_path, sets);
+  if (out_dir.empty()) out_dir = "out/" + ls.scene.name;
+  stop_on_sigint();
+  const RunResult r = run_scene(ls.scene, run_options(out_dir, flags));
+  print_run_summary(ls.scene, r, out_dir, scene_path);
+  if (plot && !r.gauges.empty()) {
+    std::fflush(stdout);
+    run_python_tool("gauge_plot.py", {out_dir}, "gauges.csv and run.json are complete");
+  }
+  return exit_code(r.status);
+}
+
+}  // namespace sphflume::app
