@@ -1,4 +1,4 @@
-// Throughput benchmark: the paper's regular-wave tank (CASES.md section 1: 22.5 m, 1:20 slope from
+// Throughput benchmark: the paper's regular-wave tank (docs/cases.md section 1: 22.5 m, 1:20 slope from
 // x = 1.82 m, d = 0.70 m, dx = 0.022, h = 0.0305, dynamic boundaries, predictor-corrector) run for a fixed
 // number of steps at 1 and 2 threads. Prints particles, steps, wall seconds, particle-steps/s and pair
 // interactions/s, and writes them as JSON. Each predictor-corrector step (two rate evaluations) counts once.

@@ -151,7 +151,7 @@ std::vector<std::pair<BedPoint, BedPoint>> tank_outline(const Tank& t, double ba
 // fractional length offset the two lattices where the segments' extensions overlap at x = 0: at an offset
 // over the point set's 0.45 dx both were kept, a bed of twice the density under the paddle; under it the
 // seam at x = 3 dx left a hole 1.3-1.5 dx wide. Either let a fluid particle through the paddle-bed corner
-// within 0.05 s at kd 2.5 and dx = 0.00503 m: docs/validation/transfer.md, session 9.)
+// within 0.05 s at kd 2.5 and dx = 0.00503 m: docs/validation/transfer.md, "The bed under the paddle".)
 double paddle_back_travel(const FlumeParameters& s) {
   if (!s.piston) return 0.0;
   const double dx = s.numerics.dx;

@@ -66,7 +66,7 @@ inline FrontHistory run_dam_break(const std::string& case_name = "dam_break",
   return f;
 }
 
-// Reads the first two columns (one header line) of a CSV of ../shared/data; empty when the file is absent.
+// Reads the first two columns (one header line) of a reference-data CSV (SPHFLUME_DATA_DIR); empty when the file is absent.
 inline std::vector<std::pair<double, double>> read_front_data(const std::string& relative) {
   std::vector<std::pair<double, double>> out;
   std::ifstream in(std::string(SPHFLUME_DATA_DIR) + "/" + relative);

@@ -68,7 +68,7 @@ inline StillWaterResult run_still_water(const std::vector<std::string>& sets) {
 }
 
 
-// The still-water bar of issue 2: pressure within 2% in every bin, max speed under 1% of sqrt(g d), surface
+// The still-water bar: pressure within 2% in every bin, max speed under 1% of sqrt(g d), surface
 // flat within dx/2, stable, nothing lost or leaked (0.5 m deep, dx = 0.02).
 inline ::testing::AssertionResult meets_still_water_bar(const StillWaterResult& r) {
   const double limit_speed = 0.01 * std::sqrt(9.81 * 0.5), limit_flat = 0.5 * 0.02;

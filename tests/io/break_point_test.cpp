@@ -22,8 +22,8 @@ TEST(BreakPoint, TwoEqualLargestHeightsPlaceItMidwayBetweenThem) {
   EXPECT_GT(b.height, 0.150);
 }
 
-TEST(BreakPoint, SessionNineTieFallsPastTheLargerNeighbourSide) {
-  // the preset's period heights s48 .. s45 (docs/validation/regular_slope.md, session 9, before the fix)
+TEST(BreakPoint, ANearTieFallsPastTheLargerNeighbourSide) {
+  // period heights s48 .. s45 of the preset with XSPH 0.5 at h = 1.75 dx (docs/validation/regular_slope.md)
   const BreakPoint b = break_point({12.82, 13.26, 13.70, 14.14}, {0.138, 0.1501, 0.1504, 0.125});
   ASSERT_TRUE(b.bracketed);
   EXPECT_EQ(b.gauge, 2u);

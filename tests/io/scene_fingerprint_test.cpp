@@ -4,22 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include "io/minimal_scene.hpp"
+
 #include "sphflume/io/scene_loader.hpp"
 
 namespace sphflume {
 namespace {
 
-const char* kMinimal = R"(name = "t"
-[tank]
-length = 1.0
-height = 0.8
-[fluid]
-level = 0.5
-[particles]
-dx = 0.02
-[time]
-end = 1.0
-)";
+const char* const kMinimal = testing::kMinimalScene;
 
 std::string fingerprint_of(const std::string& text, const std::vector<std::string>& sets = {}) {
   return scene_fingerprint(load_scene_text(text, "scene.toml", sets).scene);

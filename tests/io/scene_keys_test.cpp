@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "io/minimal_scene.hpp"
 #include "io/scene_error_of.hpp"
 #include "io/scene_key_checks.hpp"
 #include "sphflume/io/scene_key_text.hpp"
@@ -15,17 +16,7 @@
 namespace sphflume {
 namespace {
 
-const char* kMinimal = R"(name = "t"
-[tank]
-length = 1.0
-height = 0.8
-[fluid]
-level = 0.5
-[particles]
-dx = 0.02
-[time]
-end = 1.0
-)";
+const char* const kMinimal = testing::kMinimalScene;
 
 TEST(SceneKeys, TheCoreTableIsWellFormed) { testing::expect_well_formed(core_scene_keys()); }
 

@@ -5,22 +5,13 @@
 
 #include <gtest/gtest.h>
 
-#include "scene_error_of.hpp"
+#include "io/minimal_scene.hpp"
+#include "io/scene_error_of.hpp"
 
 namespace sphflume {
 namespace {
 
-const char* kMinimal = R"(name = "t"
-[tank]
-length = 1.0
-height = 0.8
-[fluid]
-level = 0.5
-[particles]
-dx = 0.02
-[time]
-end = 1.0
-)";
+const char* const kMinimal = testing::kMinimalScene;
 
 std::string error_of(const std::string& text, const std::vector<std::string>& sets = {}) {
   return testing::scene_error_of(text, "scene.toml", sets);

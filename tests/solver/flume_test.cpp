@@ -102,7 +102,7 @@ TEST(Flume, DynamicBoundaryRowsLieBehindTheWalls) {
 // The bed behind the paddle's rest position and the bed in front of it are one lattice, whatever the
 // depth's ratio to dx: at dx = 0.00503 m (depth / dx = 99.5) the two overlapped offset by half a spacing and
 // both were kept, and at dx = 0.00402 m the seam left a 1.38 dx hole; either let a fluid particle through the
-// paddle-bed corner (docs/validation/transfer.md, session 9).
+// paddle-bed corner (docs/validation/transfer.md, "The bed under the paddle").
 TEST(Flume, TheBedUnderAndBehindThePaddleIsOneLattice) {
   for (const double dx : {0.00502625, 0.00402, 0.006284, 0.00837758, 0.01}) {
     const std::string text = "[tank]\nlength = 0.3\nheight = 0.6\n[fluid]\nlevel = 0.5\n[particles]\ndx = " +

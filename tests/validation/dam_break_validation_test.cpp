@@ -1,5 +1,5 @@
 // Validation (ctest -L validation): the dam-break surge front against the digitised experiments in
-// ../shared/data (Martin & Moyce 1952, Koshizuka & Oka 1996), and its arrival at the far-wall sensors of
+// the reference data (SPHFLUME_DATA_DIR: Martin & Moyce 1952, Koshizuka & Oka 1996), and its arrival at the far-wall sensors of
 // Lobovsky et al. (2014) and Buchner (2002). Reported in
 // docs/validation/dam_break.md.
 #include <algorithm>

@@ -1,6 +1,6 @@
 // Validation (ctest -L validation, about 10 minutes on 2 cores): sphflume's preset for the paper's
-// regular-wave flume (cases/regular_slope.toml) against the target: wave heights at sections 76,
-// 55 and 49 within 10% of linear shoaling (H = H0 sqrt(cg0 / cg), CASES.md depths), breaking starting
+// regular-wave flume (cases/regular_slope.toml) against its targets: wave heights at sections 76,
+// 55 and 49 within 10% of linear shoaling (H = H0 sqrt(cg0 / cg), docs/cases.md depths), breaking starting
 // between sections 49 and 47 (the break point: where the period height peaks along sections 51-44, placed
 // between them by a parabola, in x = 12.38-13.26 m), and no instability.
 // Reported in docs/validation/regular_slope.md.
