@@ -44,7 +44,7 @@ double largest_start_acceleration(Integrator& it, double level, double dx) {
   return a;
 }
 
-// The pair sweep's vectorised blocks (src/rates.cpp pair_block) and its pair-by-pair loop are one formula:
+// The pair sweep's vectorised blocks (solver/pair_loop.hpp pair_block) and its pair-by-pair loop call one formula:
 // three steps of a jittered, moving tank give the same state either way to round-off, with each wall
 // model that takes blocks and each density diffusion, with the shifting sums, and at a c0 low enough that the Fourtakas series is
 // out of range for pairs far apart in height (the block's exact-pair fallback).

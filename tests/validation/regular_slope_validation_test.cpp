@@ -48,7 +48,7 @@ TEST(RegularSlopePreset, HeightsWithin10PercentOfLinearShoalingAtSections76To49)
   }
   EXPECT_EQ(compared, 3);
   // the break point: where the period height peaks along sections 51-44, placed between the sections by the
-  // parabola through the largest and its neighbours (sphflume/break_point.hpp); between s49 and s47 in x
+  // parabola through the largest and its neighbours (io/break_point.hpp); between s49 and s47 in x
   std::vector<GaugeStatistics> row;
   for (const auto& g : r.gauges) {
     const int section = std::stoi(g.name.substr(1));

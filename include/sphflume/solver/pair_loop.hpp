@@ -1,8 +1,10 @@
 #pragma once
-// The visitor of the pair sweep (sweep/pair_sweep.hpp) for the rates pass: for each pair it calls the one
-// pair formula (kern/pair_terms.hpp wcsph_pair_terms) and adds the terms to i and j, either one pair at a
-// time (`pair`) or a block of i's pairs at once (`pair_block`, vectorised), and with SH it also gathers the
-// particle-shifting sums (kern/shifting.hpp) from the same kernel values.
+// The visitor of the pair sweep (sweep/pair_sweep.hpp) for the rates pass: for each pair it takes the WCSPH
+// terms from the kern/ functions and adds them to i and j, either a block of i's pairs at once (`pair_block`,
+// vectorised, through kern/pair_terms.hpp wcsph_pair_terms, which selects what a wall takes by arithmetic
+// masks) or one pair at a time (`pair`: the same functions, with branches where a wall takes less; measured
+// 5% faster than the masked form on the benchmark), and with SH it also gathers the particle-shifting sums
+// (kern/shifting.hpp) from the same kernel values.
 // Compiled for a kernel K, a wall model BM (solver/boundary_models.hpp), a density diffusion DD, with or without
 // the shifting sums (SH) and the XSPH sums (XS, Monaghan 1989; a scene with xsph_epsilon = 0 goes without).
 // It holds raw array pointers and its constants by value: sweep_pairs gives each thread a copy, so the
@@ -51,10 +53,10 @@ struct PairLoop {
     float mu = 0.0f;
   };
 
-  PairOperand operand(std::size_t j) const { return {u[j], w[j], rho[j], pr[j], c[j]}; }
-  Acc open(std::size_t i) const { return Acc{operand(i), z[i], kind[i] == Kind::fluid}; }
+  [[gnu::always_inline]] PairOperand operand(std::size_t j) const { return {u[j], w[j], rho[j], pr[j], c[j]}; }
+  [[gnu::always_inline]] Acc open(std::size_t i) const { return Acc{operand(i), z[i], kind[i] == Kind::fluid}; }
 
-  void close(const Acc& a, std::size_t i) {
+  [[gnu::always_inline]] void close(const Acc& a, std::size_t i) {
     ax[i] += a.ax; az[i] += a.az; drho[i] += a.drho; xu[i] += a.xu; xw[i] += a.xw;
     max_mu[i] = std::max(max_mu[i], a.mu);
     if constexpr (SH) shift.add(i, a.shift);
@@ -63,7 +65,7 @@ struct PairLoop {
   // A force-row pair of the repulsive wall (one particle of the pair in the force row): its force on the
   // fluid particle, and true; false for any other pair, which takes the WCSPH terms (the completion rows too,
   // with the pressure extrapolate_wall_pressure gave them).
-  bool force_row_pair(Acc& a, std::size_t i, std::size_t j, bool fi, bool fj, double dx, double dz, double r2) {
+  [[gnu::always_inline]] bool force_row_pair(Acc& a, std::size_t i, std::size_t j, bool fi, bool fj, double dx, double dz, double r2) {
     if constexpr (BM::force_row) {
       double fx, fz;
       if (!fj && wall.is_force_row(j)) {
@@ -82,32 +84,56 @@ struct PairLoop {
     return false;
   }
 
-  // One pair, r_ij = r_i - r_j, both within the support, taken alone, with the branches that pay off one pair
-  // at a time: a wall takes no momentum, XSPH or diffusion. No two walls: sweep/support_list.hpp leaves those out.
-  void pair(Acc& a, std::size_t i, std::size_t j, double dx, double dz, double r2) {
+  // One pair, r_ij = r_i - r_j, both within the support, taken alone: the terms of wcsph_pair_terms from the
+  // same kern functions, with the branches that pay off one pair at a time (a wall takes no momentum, XSPH or
+  // diffusion; Rates.PairBlocksMatchPairByPair keeps the two equal). No two walls: sweep/support_list.hpp
+  // leaves those pairs out.
+  [[gnu::always_inline]] void pair(Acc& a, std::size_t i, std::size_t j, double dx, double dz, double r2) {
     const bool fi = a.fluid, fj = kind[j] == Kind::fluid;
     if (force_row_pair(a, i, j, fi, fj, dx, dz, r2)) return;
-    // the exact hydrostatic difference (pow beyond the series' range); the volumes only for the diffusion
-    const double hydro = DD == DiffusionKind::fourtakas_2019 ? hydrostatic(dz) : 0.0;
-    const PairTerms t = wcsph_pair_terms<K, DD, DD != DiffusionKind::none, XS, false>(
-        k, a.op, operand(j), fi ? 1.0 : 0.0, fj ? 1.0 : 0.0, dx, dz, r2, hydro);
-    const float amu = static_cast<float>(t.amu);
+    const double rhoj = rho[j];
+    const PairReciprocals q = pair_reciprocals<DD != DiffusionKind::none>(r2, k.eta2, a.op.rho, rhoj);
+    double W, F;
+    K::W_and_F(q.r * k.inv_h, k.h * (q.d * q.e * q.s), k.kernel_a, k.kernel_b, W, F);
+    const double duij = a.op.u - u[j], dwij = a.op.w - w[j];
+    const double udotr = duij * dx + dwij * dz;
+    const double inv_rho_mean = 2.0 * q.d * q.r * q.e;
+    const double mu = monaghan_1992_mu(k.h, udotr, q.d * q.r * q.s);
+    const float amu = static_cast<float>(std::abs(mu));
     a.mu = std::max(a.mu, amu);
     max_mu[j] = std::max(max_mu[j], amu);
-    a.drho += t.cont;
-    drho[j] += t.cont;
-    if constexpr (SH) shifting_pair(a, j, fj, t, dx, dz, r2);
-    if (fi) { a.ax += t.axi; a.az += t.azi; }
-    if (fj) { ax[j] += t.axj; az[j] += t.azj; }
+    const double dcont = sph_continuity_pair(k.m, F, udotr);
+    a.drho += dcont;
+    drho[j] += dcont;
+    const double pi_ij = monaghan_1992_pi(fi && fj ? k.alpha : k.alpha_wall, 0.5 * (a.op.c + c[j]),
+                                          branchless_min(mu, 0.0), inv_rho_mean);
+    if constexpr (SH) shifting_pair(a, j, fj, W, F, duij, dwij, dx, dz, r2);
+    const double fpair = sph_momentum_pair(k.m, a.op.pr, pr[j], pi_ij, F);
+    if (fi) { a.ax += fpair * dx; a.az += fpair * dz; }
+    if (fj) { ax[j] -= fpair * dx; az[j] -= fpair * dz; }
     if (fi && fj) {
-      if constexpr (XS) { a.xu += t.xui; a.xw += t.xwi; xu[j] += t.xuj; xw[j] += t.xwj; }
-      if constexpr (DD != DiffusionKind::none) { a.drho += t.ddi; drho[j] += t.ddj; }
+      if constexpr (XS) {
+        const double mw = k.m * inv_rho_mean * W;
+        a.xu += monaghan_1989_xsph_pair(mw, -duij);
+        a.xw += monaghan_1989_xsph_pair(mw, -dwij);
+        xu[j] += monaghan_1989_xsph_pair(mw, duij);
+        xw[j] += monaghan_1989_xsph_pair(mw, dwij);
+      }
+      if constexpr (DD != DiffusionKind::none) {
+        double drho_ji = rhoj - a.op.rho;
+        if constexpr (DD == DiffusionKind::fourtakas_2019) drho_ji -= hydrostatic(dz);  // exact: pow past the series
+        // the term is antisymmetric in the density difference; the volume is the other particle's
+        const double r2_guarded = r2 * q.d * q.r * q.s;  // r^2 / e
+        a.drho += molteni_colagrossi_2009_pair(k.delta_h_c0, drho_ji, F, r2_guarded, k.m * q.inv_rhoj);
+        drho[j] += molteni_colagrossi_2009_pair(k.delta_h_c0, -drho_ji, F, r2_guarded, k.m * q.inv_rhoi);
+      }
     }
   }
 
   // The shifting sums of one pair taken alone: i's when i is fluid, j's when j is.
-  void shifting_pair(Acc& a, std::size_t j, bool fj, const PairTerms& t, double dx, double dz, double r2) {
-    const ShiftSum s = shift_pair_term(t.W, shift.W_dx, t.F, dx, dz, r2, t.duij, t.dwij);
+  [[gnu::always_inline]] void shifting_pair(Acc& a, std::size_t j, bool fj, double W, double F, double duij,
+                                            double dwij, double dx, double dz, double r2) {
+    const ShiftSum s = shift_pair_term(W, shift.W_dx, F, dx, dz, r2, duij, dwij);
     if (a.fluid) a.shift.add_scaled(s, k.m / rho[j]);
     if (fj) shift.add(j, s.seen_from_j().scaled(k.m / a.op.rho));
   }
