@@ -68,7 +68,11 @@ std::string value_text(const KeyValue& v) {
   if (const auto* d = std::get_if<double>(&v)) return doc_number(*d);
   if (const auto* i = std::get_if<std::int64_t>(&v)) return std::to_string(*i);
   if (const auto* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
-  if (const auto* s = std::get_if<std::string_view>(&v)) return "\"" + std::string(*s) + "\"";
+  if (const auto* s = std::get_if<std::string_view>(&v)) {
+    std::string quoted(1, '"');
+    quoted.append(*s).push_back('"');
+    return quoted;
+  }
   return "";
 }
 }  // namespace

@@ -49,7 +49,7 @@ struct PairLoop {
     double z;
     bool fluid;
     double ax = 0.0, az = 0.0, drho = 0.0, xu = 0.0, xw = 0.0;
-    ShiftSum shift;
+    ShiftSum shift{};
     float mu = 0.0f;
   };
 
