@@ -6,6 +6,8 @@ add_library(sphflume_coupling STATIC
   src/paddle_run.cpp
   src/paddle_keys.cpp
   src/paddle_section.cpp
+  src/paddle_file_wave.cpp
+  src/file_wave.cpp
   src/paddle_checks.cpp
   src/paddle_report.cpp
   src/flume_scene.cpp

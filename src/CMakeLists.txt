@@ -41,6 +41,7 @@ add_library(sphflume_io STATIC
   io/scene_reader.cpp
   io/scene_loader.cpp
   io/scene_tank.cpp
+  io/number_table.cpp
   io/scene_fluid.cpp
   io/scene_numerics.cpp
   io/scene_time.cpp

@@ -14,7 +14,10 @@ add_library(wavegen STATIC
   src/spectral_analysis.cpp
   src/record_statistics.cpp
   src/target_elevation.cpp
-  src/harmonic_analysis.cpp)
+  src/harmonic_analysis.cpp
+  src/fourier.cpp
+  src/measured_motion.cpp
+  src/record_inversion.cpp)
 add_library(sphflume::wavegen ALIAS wavegen)
 target_include_directories(wavegen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(wavegen PUBLIC cxx_std_20)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <variant>
 
+#include <wavegen/dispersion.hpp>
 #include <wavegen/validate.hpp>
 #include <wavegen/wavemaker.hpp>
 
@@ -41,7 +42,9 @@ void warn_few_particles_per_height(const SceneReader& r, const wavegen::WaveInpu
                                    std::vector<std::string>& warnings) {
   const double H = wavegen::characteristic_height(in);
   if (!few_particles_per_height(H, dx)) return;
-  const std::string key = std::holds_alternative<wavegen::RegularWave>(in.wave) ? "paddle.wave.height" : "paddle.wave.Hs";
+  const std::string key = std::holds_alternative<wavegen::RegularWave>(in.wave)      ? "paddle.wave.height"
+                          : std::holds_alternative<wavegen::MeasuredMotion>(in.wave) ? "paddle.wave.file"
+                                                                                     : "paddle.wave.Hs";
   bool exact = false;
   const toml::node* n = node_at(r.root(), key, exact);
   warnings.push_back(r.where(n) + ": key '" + key + "' = " + fmt_num(H) + (exact ? "" : " (default)") + " is " +
@@ -52,6 +55,7 @@ void warn_few_particles_per_height(const SceneReader& r, const wavegen::WaveInpu
 // Highest frequency in the paddle signal [Hz]: the band top (or 1/T), doubled at second order.
 double highest_frequency(const wavegen::WaveInput& in) {
   if (const auto* rw = std::get_if<wavegen::RegularWave>(&in.wave)) return rw->order / rw->period;
+  if (const auto* m = std::get_if<wavegen::MeasuredMotion>(&in.wave)) return m->f_top;
   const double Tp = wavegen::characteristic_period(in);
   const wavegen::SpectralBand& b = std::holds_alternative<wavegen::JonswapWave>(in.wave)
                                        ? std::get<wavegen::JonswapWave>(in.wave).band
@@ -105,13 +109,29 @@ void check_reach(const SceneReader& r, const Scene& s, const PaddleScene& ps) {
                      fmt_num(max_x) + " m: it would hit the beach or the far wall (allowed below " + fmt_num(reach) + " m)");
 }
 
+// A wave from a file carries what its file holds: its shortest component must still be resolved, ten particles
+// a wavelength at the least (the same bar as the spectra's band top in docs/scene_paddle.md).
+void warn_unresolved_band(const SceneReader& r, const Scene& s, const PaddleScene& ps, std::vector<std::string>& warnings) {
+  if (!ps.from_file) return;
+  const double f = highest_frequency(ps.wave);
+  if (!(f > 0.0)) return;
+  const double L = 2.0 * wavegen::pi / wavegen::wavenumber(2.0 * wavegen::pi * f, ps.wave.depth, ps.wave.gravity);
+  if (L < 10.0 * s.numerics.dx)
+    warnings.push_back(r.where(node_at(r.root(), "paddle.wave.file")) + ": key 'paddle.wave.file' carries " + fmt_num(f) +
+                       " Hz, a wavelength of " + fmt_num(L) + " m = " + fmt_num(L / s.numerics.dx) +
+                       " particles.dx: advised at least 10 (lower paddle.wave.f_max or particles.dx)");
+}
+
 }  // namespace
 
 void check_paddle(const SceneReader& r, Scene& s, std::vector<std::string>& warnings) {
   if (!s.paddle) return;
   PaddleScene& ps = *s.paddle;
   warn_unlike_the_tank(r, s, ps, warnings);
-  report_paddle_issues(r, ps, wavegen::validate(ps.wave, ps.spec, s.time.end), warnings);
+  std::vector<wavegen::Issue> issues = ps.from_file ? ps.from_file->issues : std::vector<wavegen::Issue>{};
+  for (wavegen::Issue& i : wavegen::validate(ps.wave, ps.spec, s.time.end)) issues.push_back(std::move(i));
+  report_paddle_issues(r, ps, issues, warnings);
+  warn_unresolved_band(r, s, ps, warnings);
   warn_few_particles_per_height(r, ps.wave, s.numerics.dx, warnings);
   // 20 samples per period of the highest frequency in the signal, and at least 100 a second.
   if (ps.output_interval == 0.0) ps.output_interval = std::min(0.01, 1.0 / (20.0 * highest_frequency(ps.wave)));

@@ -57,16 +57,19 @@ std::vector<SceneKey> wave_keys() {
   return {
       {.path = "paddle.wave", .type = T::table, .absent = "every key at its default",
        .meaning = "the far-field wave the paddle makes, by linear wavemaker theory", .reference = "Biesel & Suquet 1951"},
-      {.path = "paddle.wave.kind", .type = T::choice, .options = {"regular", "jonswap", "pierson_moskowitz"},
-       .value = "regular", .rule = "only the chosen kind's keys are read",
-       .meaning = "the wave: regular, or a JONSWAP or Pierson-Moskowitz spectrum"},
+      {.path = "paddle.wave.kind", .type = T::choice,
+       .options = {"regular", "jonswap", "pierson_moskowitz", "motion", "record"}, .value = "regular",
+       .rule = "only the chosen kind's keys are read",
+       .meaning = "the wave: regular, a JONSWAP or Pierson-Moskowitz spectrum, a logged paddle motion (motion), or "
+                  "an elevation record at a gauge inverted to the paddle motion (record)"},
       {.path = "paddle.wave.depth", .absent = "fluid.level - bed z at x = 0", .unit = "m", .range = positive(),
        .rule = "required without fluid.level; unlike the tank's warned about", .meaning = "still-water depth at the paddle"},
       {.path = "paddle.wave.gravity", .absent = "fluid.gravity", .unit = "m/s^2", .range = positive(),
        .rule = "unlike fluid.gravity warned about", .meaning = "gravity of the wave theory"},
       {.path = "paddle.wave.ramp", .value = 0.0, .unit = "s", .range = non_negative(),
-       .rule = "0 warned about (the paddle starts at full speed)",
-       .meaning = "duration of the start-up ramp (quintic smoothstep on the paddle velocity)"},
+       .rule = "0 warned about (the paddle starts at full speed), except for a motion",
+       .meaning = "duration of the start-up ramp (quintic smoothstep on the paddle velocity); motion: on the "
+                  "displacement at both ends; record: the record's end tapers, 0 = its peak period"},
       {.path = "paddle.wave.drift_removal", .type = T::boolean, .value = true,
        .meaning = "cancel the mean offset the ramp leaves, so X oscillates about 0 after it"},
       {.path = "paddle.wave.order", .type = T::integer, .value = std::int64_t{1}, .integers = {1, 2},
@@ -97,9 +100,11 @@ std::vector<SceneKey> spectrum_keys() {
       {.path = "paddle.wave.n_components", .type = T::integer, .value = std::int64_t{200}, .integers = {1, 20000},
        .meaning = "spectra: number of sinusoidal components"},
       {.path = "paddle.wave.f_min", .value = 0.0, .unit = "Hz", .range = non_negative(),
-       .rule = "below the resolved f_max; kd there under 0.05 warned about", .meaning = "spectra: lower band edge; 0 = 0.5 fp"},
+       .rule = "below the resolved f_max; kd there under 0.05 warned about; record: over 5% of its variance below warned about",
+       .meaning = "spectra and records: lower band edge; 0 = 0.5 fp"},
       {.path = "paddle.wave.f_max", .value = 0.0, .unit = "Hz", .range = non_negative(),
-       .rule = "kd there over 4 pi warned about", .meaning = "spectra: upper band edge; 0 = 3 fp"},
+       .rule = "kd there over 4 pi warned about; record: a wavelength under 10 particles.dx warned about",
+       .meaning = "spectra and records: upper band edge; 0 = 3 fp"},
       {.path = "paddle.wave.spacing", .type = T::choice, .options = {"equal", "stretched"}, .value = "equal",
        .meaning = "spectra: equal bins (the signal repeats after 1/df) or geometric ones, constant df/f (no repeat)"},
       {.path = "paddle.wave.amplitudes", .type = T::choice, .options = {"deterministic", "rayleigh"},
@@ -112,12 +117,41 @@ std::vector<SceneKey> spectrum_keys() {
   };
 }
 
+std::vector<SceneKey> file_keys() {
+  return {
+      {.path = "paddle.wave.file", .type = T::string,
+       .rule = "a table with a header line (CSV, or whitespace-separated with or without a header; # comments); "
+               "times strictly increasing and finite values, each fault named by its line",
+       .meaning = "motion, record: the file, relative to the scene's folder"},
+      {.path = "paddle.wave.time_column", .type = T::string, .value = std::string_view("t"),
+       .meaning = "motion, record: the time column [s], by header name or 1-based number"},
+      {.path = "paddle.wave.column", .type = T::string, .derived = "\"X\" for a motion, \"eta\" for a record",
+       .meaning = "motion: the displacement column; record: the elevation column (by name or 1-based number)"},
+      {.path = "paddle.wave.velocity_column", .type = T::string,
+       .absent = "none: the velocity is the displacement spline's slope",
+       .rule = "an RMS difference from the displacement's slope over 10% warned about",
+       .meaning = "motion: a measured velocity column; the displacement is then a Hermite spline with these slopes"},
+      {.path = "paddle.wave.scale", .value = 1.0, .range = positive(),
+       .rule = "values that look like centimetres (larger than the depth) warned about",
+       .meaning = "motion, record: multiplies the file's displacement, velocity or elevation into metres (0.01 for cm)"},
+      {.path = "paddle.wave.time_offset", .absent = "the first sample's time", .unit = "s",
+       .meaning = "motion: the file's time at simulation t = 0; earlier samples are left out"},
+      {.path = "paddle.wave.max_gap", .value = 0.0, .unit = "s", .range = non_negative(),
+       .meaning = "motion, record: the longest step allowed between two samples; 0 = 3 median steps"},
+      {.path = "paddle.wave.gauge_x", .unit = "m", .range = open_closed(0.0, "tank.length"),
+       .rule = "under 3 depths warned about (the paddle's evanescent near field reaches the gauge)",
+       .meaning = "record: where the record was measured, the distance in front of the paddle at rest"},
+      {.path = "paddle.wave.taper", .value = 0.2, .range = closed(0.0, 1.0),
+       .meaning = "record: cosine roll-off outside [f_min, f_max], to f_min (1 - taper) and f_max (1 + taper)"},
+  };
+}
+
 }  // namespace
 
 std::span<const SceneKey> paddle_keys() {
   static const std::vector<SceneKey> keys = [] {
     std::vector<SceneKey> all = motion_keys();
-    for (auto group : {wave_keys, spectrum_keys})
+    for (auto group : {wave_keys, spectrum_keys, file_keys})
       for (SceneKey& k : group()) all.push_back(std::move(k));
     return all;
   }();

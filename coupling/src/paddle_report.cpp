@@ -55,6 +55,19 @@ void wave_lines(std::ostream& o, const PaddleScene& ps) {
   } else if (const auto* jw = std::get_if<wavegen::JonswapWave>(&in.wave)) {
     o << "JONSWAP, order " << order << ", Hs " << jw->Hs << " m, Tp " << jw->Tp << " s, gamma " << jw->gamma
       << "\n                 " << band_text(jw->band, jw->Tp);
+  } else if (const auto* m = std::get_if<wavegen::MeasuredMotion>(&in.wave)) {
+    const PaddleFileWave& f = *ps.from_file;
+    if (f.is_record) {
+      o << "record at x = " << f.gauge_x << " m, column " << f.column << " of " << f.file << " (" << f.rows
+        << " rows), linear inversion over " << f.f_lo << "-" << f.f_hi << " Hz (" << 100.0 * f.variance_outside
+        << "% of its variance outside)\n                 record Tp " << f.record_peak_period
+        << " s; the gauge is to see its first sample at t = " << f.lead << " s";
+    } else {
+      o << "motion, column " << f.column << " of " << f.file << " (" << f.rows << " rows, file time "
+        << f.time_offset << " s at t = 0)";
+    }
+    o << "\n                 " << (f.is_record ? "the record's" : "linear theory makes") << " Hm0 " << m->height
+      << " m, Tp " << m->peak_period << " s; the motion carries up to " << m->f_top << " Hz";
   } else {
     const auto& pm = std::get<wavegen::PiersonMoskowitzWave>(in.wave);
     o << "Pierson-Moskowitz, order " << order << ", Hs " << pm.Hs << " m, Tp " << pm.Tp << " s"

@@ -25,11 +25,13 @@ wavegen::SpectralBand read_band(SceneReader& r, const toml::table& w) {
   return b;
 }
 
-enum class Kind { regular, jonswap, pierson_moskowitz };
+enum class Kind { regular, jonswap, pierson_moskowitz, motion, record };
 
 // The keys of the chosen kind only, so that another kind's key (a `height` under kind = "jonswap") is an
 // unknown key listing what this kind takes.
-wavegen::WaveKind read_wave_of_kind(SceneReader& r, const toml::table& w, Kind kind) {
+wavegen::WaveKind read_wave_of_kind(SceneReader& r, const toml::table& w, Kind kind, const Scene& s,
+                                    const wavegen::WaveInput& in, PaddleScene& ps) {
+  if (kind == Kind::motion || kind == Kind::record) return read_file_wave(r, w, kind == Kind::record, s, in, ps);
   if (kind == Kind::regular) {
     wavegen::RegularWave rw;
     rw.height = r.number(w, kWave, "height");
@@ -60,7 +62,8 @@ wavegen::WaveKind read_wave_of_kind(SceneReader& r, const toml::table& w, Kind k
 wavegen::WaveInput read_wave(SceneReader& r, const toml::table& p, PaddleScene& ps, const Scene& s) {
   const toml::table& w = r.table(p, "paddle", "wave");
   wavegen::WaveInput in;
-  const Kind kind = r.choice(w, kWave, "kind", {Kind::regular, Kind::jonswap, Kind::pierson_moskowitz});
+  const Kind kind =
+      r.choice(w, kWave, "kind", {Kind::regular, Kind::jonswap, Kind::pierson_moskowitz, Kind::motion, Kind::record});
   const auto depth = r.optional_number(w, kWave, "depth");
   std::optional<double> tank_depth;
   if (s.fluid.level) tank_depth = *s.fluid.level - s.tank.bed_z(0.0);
@@ -77,7 +80,7 @@ wavegen::WaveInput read_wave(SceneReader& r, const toml::table& p, PaddleScene& 
   ps.gravity_from_fluid = !gravity;
   in.ramp_duration = r.number(w, kWave, "ramp");
   in.drift_removal = r.boolean(w, kWave, "drift_removal");
-  in.wave = read_wave_of_kind(r, w, kind);
+  in.wave = read_wave_of_kind(r, w, kind, s, in, ps);
   return in;
 }
 

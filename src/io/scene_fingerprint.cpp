@@ -102,9 +102,15 @@ void add_paddle(ValueLines& o, const PaddleScene& p) {
       o.add("paddle.wave.Hs", w.Hs); o.add("paddle.wave.Tp", w.Tp); o.add("paddle.wave.gamma", w.gamma);
       o.add("paddle.wave.sigma_a", w.sigma_a); o.add("paddle.wave.sigma_b", w.sigma_b);
       add_band(o, w.band);
-    } else {
+    } else if constexpr (std::is_same_v<W, wavegen::PiersonMoskowitzWave>) {
       o.add("paddle.wave.Hs", w.Hs); o.add("paddle.wave.Tp", w.Tp);
       add_band(o, w.band);
+    } else {
+      // The samples themselves, not the file's name: an edited file is another run.
+      for (std::size_t i = 0; i < w.t.size(); ++i) {
+        o.add("paddle.wave.motion.t", w.t[i]); o.add("paddle.wave.motion.X", w.X[i]);
+        if (!w.U.empty()) o.add("paddle.wave.motion.U", w.U[i]);
+      }
     }
   }, in.wave);
   o.add("paddle.output_interval", p.output_interval);

@@ -115,7 +115,7 @@ set_tests_properties(app.keys_lists_a_key PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "fluid.rho0 +number \\[kg/m\\^3\\] +default 1000 +allowed > 0 +reference density")
 add_test(NAME app.keys_markdown_row COMMAND sphflume keys --markdown paddle.wave.kind)
 set_tests_properties(app.keys_markdown_row PROPERTIES LABELS unit
-  PASS_REGULAR_EXPRESSION "\\| `paddle.wave.kind` \\| the wave: regular, or a JONSWAP or Pierson-Moskowitz spectrum \\| choice \\|")
+  PASS_REGULAR_EXPRESSION "\\| `paddle.wave.kind` \\| the wave: regular, a JONSWAP or Pierson-Moskowitz spectrum, a logged paddle motion \\(motion\\), or an elevation record at a gauge inverted to the paddle motion \\(record\\) \\| choice \\|")
 sphflume_refusal(keys_bad_prefix "no scene key is 'paddle.w' or under it; the top-level keys: name, tank, fluid"
   keys paddle.w)
 

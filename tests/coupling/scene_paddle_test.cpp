@@ -362,7 +362,9 @@ struct Example {
 const Example kExamples[] = {{"paddle_regular_order1.toml", 0, 1},
                              {"paddle_regular_order2.toml", 0, 2},
                              {"paddle_jonswap.toml", 1, 1},
-                             {"paddle_pierson_moskowitz.toml", 2, 1}};
+                             {"paddle_pierson_moskowitz.toml", 2, 1},
+                             {"paddle_motion.toml", 3, 1},
+                             {"paddle_record.toml", 3, 1}};
 
 TEST(ExampleScenes, LoadCleanlyWithTheirWave) {
   for (const auto& ex : kExamples) {
@@ -393,12 +395,14 @@ TEST(ExampleScenes, ShowEveryPaddleAndGaugeKeyWithAComment) {
       EXPECT_TRUE(shown.count(key)) << ex.file << " does not show '" << key << "' with a comment";
     }
   }
-  // The union over the four examples is the whole schema: each wave kind's keys appear in one of them.
+  // The union over the examples is the whole schema: each wave kind's keys appear in one of them.
   for (const char* k : {"paddle.wave.height", "paddle.wave.Hs", "paddle.wave.gamma", "paddle.wave.seed",
-                        "paddle.awas.gain", "paddle.servo.zeta", "paddle.output_interval", "gauge.x"})
+                        "paddle.awas.gain", "paddle.servo.zeta", "paddle.output_interval", "gauge.x",
+                        "paddle.wave.velocity_column", "paddle.wave.gauge_x"})
     EXPECT_TRUE(all_keys.count(k)) << k;
   // 8 [paddle] + 2 servo + 5 awas + 5 common wave + 4 regular (order shared) + 11 spectral + 3 gauge + 3 gauges
-  EXPECT_EQ(all_keys.size(), 41u);
+  // + 9 of the file kinds (f_min, f_max shared with the spectra)
+  EXPECT_EQ(all_keys.size(), 50u);
 }
 
 }  // namespace

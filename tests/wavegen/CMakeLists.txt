@@ -14,5 +14,8 @@ sphflume_add_gtest(wavegen_tests
     record_statistics_test.cpp
     target_elevation_test.cpp
     harmonic_analysis_test.cpp
+    fourier_test.cpp
+    measured_motion_test.cpp
+    record_inversion_test.cpp
   LIBS wavegen)
 gtest_discover_tests(wavegen_tests PROPERTIES LABELS unit)

@@ -1,5 +1,6 @@
 #include <wavegen/spectral_analysis.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <memory>
@@ -134,6 +135,19 @@ SpectralStats spectral_stats(const SpectrumEstimate& s, double f_lo, double f_hi
   r.Tm02 = std::sqrt(r.m0 / r.m2);
   r.Tm_10 = r.m_1 / r.m0;
   return r;
+}
+
+double smoothed_peak_frequency(const SpectrumEstimate& s, double half_width) {
+  const int n = static_cast<int>(s.S.size());
+  const int half = s.df > 0.0 ? static_cast<int>(std::lround(half_width / s.df)) : 0;
+  double best = -1.0, f_peak = 0.0;
+  for (int k = 1; k < n; ++k) {
+    double sum = 0.0;
+    for (int j = std::max(1, k - half); j <= std::min(n - 1, k + half); ++j)
+      sum += (1.0 - std::abs(j - k) / (half + 1.0)) * s.S[j];
+    if (sum > best) best = sum, f_peak = s.f[k];
+  }
+  return f_peak;
 }
 
 }  // namespace sphflume::wavegen

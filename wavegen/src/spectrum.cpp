@@ -1,5 +1,7 @@
 #include <wavegen/spectrum.hpp>
 
+#include <wavegen/measured_motion.hpp>
+
 #include <cmath>
 #include <stdexcept>
 #include <type_traits>
@@ -92,6 +94,8 @@ std::vector<WaveComponent> wave_components(const WaveInput& in) {
           c.amplitude = 0.5 * w.height;
           c.phase = w.phase;
           return {c};
+        } else if constexpr (std::is_same_v<W, MeasuredMotion>) {
+          return motion_components(w, in.ramp_duration, in.depth, in.gravity);
         } else if constexpr (std::is_same_v<W, JonswapWave>) {
           const double norm = w.Hs * w.Hs / 16.0 / jonswap_unit_variance(w.Tp, w.gamma, w.sigma_a, w.sigma_b);
           auto s = [&](double f) {

@@ -9,7 +9,9 @@
 
 namespace sphflume::wavegen {
 
-TargetElevation::TargetElevation(const WaveInput& input) : ramp_(input.ramp_duration) {
+// A measured motion carries its own ramp (MotionSpline), so its components need none.
+TargetElevation::TargetElevation(const WaveInput& input)
+    : ramp_(std::holds_alternative<MeasuredMotion>(input.wave) ? 0.0 : input.ramp_duration) {
   for (const auto& c : wave_components(input)) {
     const double cg = group_velocity_ratio(c.k * input.depth) * c.omega / c.k;
     terms_.push_back({c.amplitude, c.omega, c.k, c.phase, cg});

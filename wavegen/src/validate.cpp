@@ -105,6 +105,28 @@ void check_spectrum(std::vector<Issue>& out, double Hs, double Tp, const Spectra
   check_band(out, b, Tp, depth, g);
   check_height_limits(out, "paddle.wave.Hs", Hs, Tp, depth, g);
 }
+// The samples (the file reader names their rows; this is the library's own guard) and the wave they make.
+void check_motion(std::vector<Issue>& out, const MeasuredMotion& m, double depth, double g) {
+  const std::string key = "paddle.wave.file";
+  if (m.t.size() < 4 || m.X.size() != m.t.size() || (!m.U.empty() && m.U.size() != m.t.size())) {
+    error(out, key, static_cast<double>(m.t.size()), "4 or more samples, as many displacements (and velocities) as times");
+    return;
+  }
+  for (std::size_t i = 0; i < m.t.size(); ++i) {
+    const bool bad_u = !m.U.empty() && !std::isfinite(m.U[i]);
+    if (!std::isfinite(m.t[i]) || !std::isfinite(m.X[i]) || bad_u || (i > 0 && !(m.t[i] > m.t[i - 1]))) {
+      error(out, key, static_cast<double>(i), "finite samples at strictly increasing times (sample " +
+                                                   std::to_string(i) + " is not)");
+      return;
+    }
+  }
+  if (!(m.height > 0.0) || !(m.peak_period > 0.0)) {
+    error(out, key, m.height, "a motion that makes a wave (linear theory gives Hm0 = 0: is the paddle standing still?)");
+    return;
+  }
+  check_period(out, "paddle.wave.file", m.peak_period, depth, g);
+  check_height_limits(out, "paddle.wave.file", m.height, m.peak_period, depth, g);
+}
 }  // namespace
 
 ValidationError::ValidationError(std::vector<Issue> issues)
@@ -140,6 +162,8 @@ std::vector<Issue> validate(const WaveInput& in) {
           check_period(out, "paddle.wave.period", w.period, d, g);
           if (w.order != 1 && w.order != 2) error(out, "paddle.wave.order", w.order, "1 or 2");
           check_height_limits(out, "paddle.wave.height", w.height, w.period, d, g);
+        } else if constexpr (std::is_same_v<W, MeasuredMotion>) {
+          check_motion(out, w, d, g);
         } else if constexpr (std::is_same_v<W, JonswapWave>) {
           if (!(w.gamma >= 1.0 && w.gamma <= 20.0)) error(out, "paddle.wave.gamma", w.gamma, "[1, 20]");
           if (!(w.sigma_a > 0.0 && w.sigma_a <= 0.5)) error(out, "paddle.wave.sigma_a", w.sigma_a, "(0, 0.5]");
@@ -150,7 +174,8 @@ std::vector<Issue> validate(const WaveInput& in) {
         }
       },
       in.wave);
-  if (in.ramp_duration == 0.0) {
+  // A logged motion usually starts at rest: its ramp is the user's choice, not a recommendation.
+  if (in.ramp_duration == 0.0 && !std::holds_alternative<MeasuredMotion>(in.wave)) {
     warning(out, "paddle.wave.ramp", 0.0, "> 0 s recommended: without a ramp the paddle starts at full speed");
   }
   return out;

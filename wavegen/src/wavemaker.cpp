@@ -10,8 +10,11 @@ namespace sphflume::wavegen {
 double characteristic_period(const WaveInput& input) {
   return std::visit(
       [](const auto& w) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(w)>, RegularWave>) {
+        using W = std::decay_t<decltype(w)>;
+        if constexpr (std::is_same_v<W, RegularWave>) {
           return w.period;
+        } else if constexpr (std::is_same_v<W, MeasuredMotion>) {
+          return w.peak_period;
         } else {
           return w.Tp;
         }
@@ -22,14 +25,18 @@ double characteristic_period(const WaveInput& input) {
 double characteristic_height(const WaveInput& input) {
   if (const auto* r = std::get_if<RegularWave>(&input.wave)) return r->height;
   if (const auto* j = std::get_if<JonswapWave>(&input.wave)) return j->Hs;
+  if (const auto* m = std::get_if<MeasuredMotion>(&input.wave)) return m->height;
   return std::get<PiersonMoskowitzWave>(input.wave).Hs;
 }
 
 int wave_order(const WaveInput& input) {
   return std::visit(
       [](const auto& w) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(w)>, RegularWave>) {
+        using W = std::decay_t<decltype(w)>;
+        if constexpr (std::is_same_v<W, RegularWave>) {
           return w.order;
+        } else if constexpr (std::is_same_v<W, MeasuredMotion>) {
+          return 1;
         } else {
           return w.band.order;
         }
@@ -41,6 +48,11 @@ WavemakerCommand::WavemakerCommand(const WaveInput& input) : input_(input) {
   if (const auto* r = std::get_if<RegularWave>(&input.wave)) {
     regular_ = regular_paddle_motion(r->height, r->period, r->order, r->phase, input.depth, input.gravity);
     f_top_ = (r->order >= 2 ? 2.0 : 1.0) / r->period;
+  } else if (const auto* m = std::get_if<MeasuredMotion>(&input.wave)) {
+    is_regular_ = false;
+    measured_ = std::make_shared<MotionSpline>(*m, input.ramp_duration);
+    f_top_ = m->f_top > 0.0 ? m->f_top : describe_motion(*m, input.ramp_duration, input.depth, input.gravity).f_top;
+    return;
   } else {
     is_regular_ = false;
     irregular_ = std::make_shared<IrregularPaddleMotion>(wave_components(input), input.depth, input.gravity,
@@ -57,11 +69,13 @@ WavemakerCommand::WavemakerCommand(const WaveInput& input) : input_(input) {
 }
 
 Kinematics WavemakerCommand::raw(double t) const {
+  if (measured_) return (*measured_)(t);
   if (is_regular_) return {regular_.displacement(t), regular_.velocity(t), regular_.acceleration(t)};
   return irregular_->evaluate(t);
 }
 
 double WavemakerCommand::velocity(double t) const {
+  if (measured_) return (*measured_)(t).U;
   const double T = input_.ramp_duration;
   if (T <= 0.0) return raw(t).U;
   if (t <= 0.0) return 0.0;
@@ -71,6 +85,7 @@ double WavemakerCommand::velocity(double t) const {
 }
 
 double WavemakerCommand::acceleration(double t) const {
+  if (measured_) return (*measured_)(t).A;
   const double T = input_.ramp_duration;
   if (T <= 0.0) return raw(t).A;
   if (t <= 0.0) return 0.0;
@@ -81,6 +96,7 @@ double WavemakerCommand::acceleration(double t) const {
 }
 
 double WavemakerCommand::displacement(double t) const {
+  if (measured_) return (*measured_)(t).X;
   const double T = input_.ramp_duration;
   if (T <= 0.0) return raw(t).X - x0_;
   if (t <= 0.0) return 0.0;

@@ -28,6 +28,11 @@ double spectral_moment(const SpectrumEstimate& s, int n, double f_lo = 0.0,
 double peak_frequency(const SpectrumEstimate& s, double f_lo = 0.0,
                       double f_hi = std::numeric_limits<double>::infinity());
 
+// Peak frequency of a raw spectrum (a periodogram's bins are each a random draw for a sea): the bin with the
+// largest sum of its neighbours within +-half_width [Hz], weighted by a triangle (a boxcar wider than a narrow
+// peak is flat over it, and its first maximum lies low).
+double smoothed_peak_frequency(const SpectrumEstimate& s, double half_width);
+
 struct SpectralStats {
   double m_1 = 0, m0 = 0, m1 = 0, m2 = 0;  // m_{-1}, m0, m1, m2
   double Hm0 = 0;    // 4 sqrt(m0)

@@ -2,6 +2,7 @@
 // The far-field wave a paddle should make: plain structs, SI units (the formulas: docs/wavegen.md).
 #include <cstdint>
 #include <variant>
+#include <vector>
 
 #include <wavegen/dispersion.hpp>
 
@@ -44,7 +45,19 @@ struct PiersonMoskowitzWave {
   SpectralBand band{};
 };
 
-using WaveKind = std::variant<RegularWave, JonswapWave, PiersonMoskowitzWave>;
+// A paddle displacement given as samples: a laboratory's logged paddle motion, or what the inversion of a
+// gauge record computes (record_inversion.hpp). The paddle follows it (measured_motion.hpp).
+struct MeasuredMotion {
+  std::vector<double> t;  // simulation time [s], strictly increasing
+  std::vector<double> X;  // displacement from rest [m]
+  std::vector<double> U;  // velocity [m/s], as many as t, or empty: the velocity is the spline's slope
+  // What linear wavemaker theory makes of it at the paddle (describe_motion in measured_motion.hpp):
+  double peak_period = 0.0;  // [s]
+  double height = 0.0;       // Hm0 of the elevation [m]
+  double f_top = 0.0;        // the highest frequency it carries [Hz]
+};
+
+using WaveKind = std::variant<RegularWave, JonswapWave, PiersonMoskowitzWave, MeasuredMotion>;
 
 struct WaveInput {
   WaveKind wave = RegularWave{};

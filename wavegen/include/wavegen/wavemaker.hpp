@@ -5,6 +5,7 @@
 
 #include <wavegen/irregular_wave.hpp>
 #include <wavegen/kinematics.hpp>
+#include <wavegen/measured_motion.hpp>
 #include <wavegen/regular_wave.hpp>
 #include <wavegen/wave_input.hpp>
 
@@ -14,6 +15,7 @@ namespace sphflume::wavegen {
 // X_cmd(t)    = integral of U_target from 0 = r X_raw - I(t) + D r(t),  D = I(ramp_duration),
 // so the paddle starts at rest (X = U = A = 0) and, with drift removal, oscillates about X = 0
 // after the ramp; without it, about -D. Without a ramp, X_cmd = X_raw(t) - X_raw(0).
+// A MeasuredMotion is followed as it is (MotionSpline: its ramp tapers both ends, no drift to remove).
 class WavemakerCommand {
  public:
   explicit WavemakerCommand(const WaveInput& input);
@@ -30,6 +32,7 @@ class WavemakerCommand {
  private:
   WaveInput input_;
   std::shared_ptr<const IrregularPaddleMotion> irregular_;  // shared: copies are cheap
+  std::shared_ptr<const MotionSpline> measured_;
   RegularPaddleMotion regular_{};
   bool is_regular_ = true;
   double f_top_ = 0.0;

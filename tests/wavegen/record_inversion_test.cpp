@@ -1,0 +1,189 @@
+#include <wavegen/record_inversion.hpp>
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include <wavegen/dispersion.hpp>
+#include <wavegen/harmonic_analysis.hpp>
+#include <wavegen/measured_motion.hpp>
+#include <wavegen/target_elevation.hpp>
+#include <wavegen/transfer_function.hpp>
+#include <wavegen/wavemaker.hpp>
+
+using namespace sphflume::wavegen;
+
+namespace {
+struct Component {
+  double a, T, phase;
+};
+
+// eta(D, t) of linear components that the paddle made (eta(x, t) = a cos(w t - k x + phase)), sampled at the gauge.
+UniformRecord record_at(const std::vector<Component>& cs, double depth, double D, double dt, double duration) {
+  UniformRecord r;
+  r.dt = dt;
+  for (double t = 0.0; t < duration; t += dt) {
+    double eta = 0.0;
+    for (const Component& c : cs) {
+      const double w = 2.0 * pi / c.T;
+      eta += c.a * std::cos(w * t - wavenumber(w, depth) * D + c.phase);
+    }
+    r.eta.push_back(eta);
+  }
+  return r;
+}
+
+// The displacement's complex amplitude at w over [t0, t1] of the inverted motion, by least squares.
+std::complex<double> displacement_amplitude(const InvertedMotion& inv, double w, double t0, double t1) {
+  std::vector<double> t, x;
+  for (std::size_t j = 0; j < inv.motion.t.size(); ++j)
+    if (inv.motion.t[j] >= t0 && inv.motion.t[j] <= t1) t.push_back(inv.motion.t[j]), x.push_back(inv.motion.X[j]);
+  return fit_harmonics(t, x, w, 1).amplitude[0];
+}
+}  // namespace
+
+TEST(BandWeight, OneInsideRaisedCosineOutsideZeroBeyond) {
+  EXPECT_EQ(band_weight(0.5, 0.4, 1.2, 0.2), 1.0);
+  EXPECT_EQ(band_weight(0.4 * 0.8, 0.4, 1.2, 0.2), 0.0);
+  EXPECT_NEAR(band_weight(0.4 * 0.9, 0.4, 1.2, 0.2), 0.5, 1e-12);
+  EXPECT_NEAR(band_weight(1.2 * 1.1, 0.4, 1.2, 0.2), 0.5, 1e-12);
+  EXPECT_EQ(band_weight(2.0, 0.4, 1.2, 0.2), 0.0);
+}
+
+TEST(Propagation, FlatBedIsKDAndAMildSlopeShoals) {
+  InversionSpec flat;
+  flat.depth = 0.5;
+  flat.distance = 2.0;
+  const double w = 2.0 * pi / 1.5;
+  EXPECT_NEAR(propagate_to_paddle(w, flat).phase, wavenumber(w, 0.5) * 2.0, 1e-12);
+  EXPECT_EQ(propagate_to_paddle(w, flat).amplitude_ratio, 1.0);
+  // 1:20 from 0.5 m to 0.4 m: the gauge sees the shoaled wave, so the paddle's is smaller by sqrt(cg_g / cg_p).
+  InversionSpec slope = flat;
+  slope.depth_at = [](double x) { return 0.5 - x / 20.0; };
+  const Propagation p = propagate_to_paddle(w, slope);
+  auto cg = [&](double d) { return group_velocity_ratio(wavenumber(w, d) * d) * w / wavenumber(w, d); };
+  EXPECT_NEAR(p.amplitude_ratio, std::sqrt(cg(0.4) / cg(0.5)), 1e-12);
+  EXPECT_LT(p.amplitude_ratio, 1.0);
+  // The phase lies between the flat beds at either depth.
+  EXPECT_GT(p.phase, wavenumber(w, 0.5) * 2.0);
+  EXPECT_LT(p.phase, wavenumber(w, 0.4) * 2.0);
+}
+
+TEST(LinearInversion, BichromaticRecordGivesTheBieselStrokeAndPhaseAtEachFrequency) {
+  // Two components at the gauge 2 m from the paddle in 0.5 m of water: the inverted paddle must move as linear
+  // wavemaker theory says, X = (a / (H/S)) sin(w t + phase) at each frequency (within 3 % and 5 degrees).
+  const double d = 0.5, D = 2.0;
+  const std::vector<Component> cs = {{0.02, 1.6, 0.3}, {0.012, 1.1, -1.0}};
+  InversionSpec spec;
+  spec.depth = d;
+  spec.distance = D;
+  spec.f_lo = 0.4;
+  spec.f_hi = 1.2;
+  const InvertedMotion inv = invert_linear(record_at(cs, d, D, 0.02, 80.0), spec);
+  ASSERT_FALSE(inv.motion.X.empty());
+  EXPECT_FALSE(has_errors(inv.issues));
+  for (const Component& c : cs) {
+    const double w = 2.0 * pi / c.T, kd = wavenumber(w, d) * d;
+    // Record time t is simulation time t + lead; fit away from the tapered ends.
+    const std::complex<double> X = displacement_amplitude(inv, w, inv.lead + 10.0, inv.lead + 60.0);
+    const std::complex<double> expected =
+        std::polar(c.a / piston_height_to_stroke(kd), c.phase - w * inv.lead - pi / 2.0);
+    EXPECT_NEAR(std::abs(X) / std::abs(expected), 1.0, 0.03) << c.T;
+    EXPECT_NEAR(std::remainder(std::arg(X) - std::arg(expected), 2.0 * pi) * 180.0 / pi, 0.0, 5.0) << c.T;
+  }
+}
+
+TEST(LinearInversion, ForwardLinearTheoryFromTheMotionReproducesTheRecord) {
+  // Round trip through two independent paths: the inversion (FFT, divided by H/S, advanced by k D) and the
+  // forward prediction (the motion's spline resampled, FFT, times H/S, delayed by k x). Within 2 % RMS of the
+  // record's standard deviation, away from the tapered ends.
+  const double d = 0.6, D = 1.8;
+  std::vector<Component> cs;
+  for (int i = 0; i < 12; ++i) cs.push_back({0.004 + 0.001 * (i % 4), 1.0 + 0.07 * i, 0.9 * i});
+  InversionSpec spec;
+  spec.depth = d;
+  spec.distance = D;
+  spec.f_lo = 0.4;
+  spec.f_hi = 1.5;
+  const UniformRecord rec = record_at(cs, d, D, 0.025, 120.0);
+  const InvertedMotion inv = invert_linear(rec, spec);
+  ASSERT_FALSE(inv.motion.X.empty());
+  WaveInput in;
+  in.depth = d;
+  in.wave = describe_motion(inv.motion, 0.0, d, in.gravity);
+  const TargetElevation eta(in);
+  double err2 = 0.0, var = 0.0;
+  int n = 0;
+  for (std::size_t j = 0; j < rec.eta.size(); j += 4) {
+    const double t = j * rec.dt;
+    if (t < 10.0 || t > 110.0) continue;
+    err2 += std::pow(eta(D, t + inv.lead) - rec.eta[j], 2);
+    var += rec.eta[j] * rec.eta[j];
+    ++n;
+  }
+  EXPECT_LT(std::sqrt(err2 / var), 0.02);
+  EXPECT_GT(n, 900);
+}
+
+TEST(LinearInversion, ARecordShorterThanThreePeakPeriodsIsRefused) {
+  // Two periods: the periodogram resolves the peak only to 1 / duration, so the test stays clear of 3.
+  const UniformRecord rec = record_at({{0.02, 2.0, 0.0}}, 0.5, 2.0, 0.02, 4.0);
+  InversionSpec spec;
+  spec.depth = 0.5;
+  spec.distance = 2.0;
+  const InvertedMotion inv = invert_linear(rec, spec);
+  EXPECT_TRUE(inv.motion.X.empty());
+  ASSERT_TRUE(has_errors(inv.issues));
+  EXPECT_EQ(inv.issues.front().key, "paddle.wave.file");
+}
+
+TEST(LinearInversion, VarianceOutsideTheBandIsReported) {
+  // A long wave (T = 8 s) the default band (from 0.5 fp) leaves out: named in a warning, with its share.
+  const UniformRecord rec = record_at({{0.02, 1.5, 0.0}, {0.015, 8.0, 0.0}}, 0.5, 2.0, 0.02, 120.0);
+  InversionSpec spec;
+  spec.depth = 0.5;
+  spec.distance = 2.0;
+  const InvertedMotion inv = invert_linear(rec, spec);
+  EXPECT_NEAR(inv.variance_outside, 0.015 * 0.015 / (0.02 * 0.02 + 0.015 * 0.015), 0.05);
+  bool warned = false;
+  for (const Issue& i : inv.issues) warned |= !i.is_error && i.key == "paddle.wave.f_min";
+  EXPECT_TRUE(warned);
+}
+
+TEST(LinearInversion, TheElevationOfAJonswapPaddleIsInvertedBackToItsMotion) {
+  // wavegen's own irregular paddle (200 components, X_n = -i A_n / (H/S)_n) makes eta at x = 2 m by linear
+  // theory (TargetElevation); the inversion of that record must give the paddle's motion back, shifted by the
+  // lead: within 2 % RMS of its standard deviation over the record's interior.
+  WaveInput in;
+  JonswapWave j;
+  j.Hs = 0.05;
+  j.Tp = 1.5;
+  j.band.seed = 7;
+  in.wave = j;
+  in.depth = 0.5;
+  in.ramp_duration = 3.0;
+  const double D = 2.0, dt = 0.02, duration = 80.0;
+  const TargetElevation eta(in);
+  UniformRecord rec;
+  rec.dt = dt;
+  for (double t = 0.0; t < duration; t += dt) rec.eta.push_back(eta(D, t));
+  InversionSpec spec;
+  spec.depth = in.depth;
+  spec.distance = D;
+  // The paddle's band, so the inversion carries what the paddle made (and no more).
+  spec.f_lo = 0.5 / j.Tp;
+  spec.f_hi = 3.0 / j.Tp;
+  spec.taper = 0.05;
+  spec.ramp = 3.0;
+  const InvertedMotion inv = invert_linear(rec, spec);
+  ASSERT_FALSE(inv.motion.X.empty());
+  const WavemakerCommand paddle(in);
+  const MotionSpline inverted(inv.motion, 0.0);
+  double err2 = 0.0, var = 0.0;
+  for (double t = 15.0; t < duration - 15.0; t += 0.05) {
+    const double X = paddle.displacement(t);
+    err2 += std::pow(inverted(t + inv.lead).X - X, 2);
+    var += X * X;
+  }
+  EXPECT_LT(std::sqrt(err2 / var), 0.02);
+}
