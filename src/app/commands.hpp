@@ -35,6 +35,16 @@ int spectrum_command(const std::string& file, const std::string& column, std::st
 int run_command(const std::string& scene_path, const std::vector<std::string>& sets, std::string out_dir,
                 const RunFlags& flags, bool plot);
 
+// `sphflume invert RECORD.csv --depth d --distance D ...`: the options, in SI units.
+struct InvertRequest {
+  std::string record, out_dir = "out/invert";
+  std::string time_column = "t", column = "eta";
+  double depth = 0.0, distance = 0.0, gravity = 9.81, scale = 1.0, taper = 0.2, ramp = 0.0;
+  std::vector<double> band;  // {f_lo, f_hi} [Hz]; empty: 0.5 fp, 3 fp
+  double stroke_limit = 1e300, velocity_limit = 1e300;
+};
+int invert_command(const InvertRequest& request);
+
 struct TransferRequest {
   TransferOptions options;
   std::string kd_range;  // FROM:TO:N, added to options.periods

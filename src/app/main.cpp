@@ -1,6 +1,7 @@
 // sphflume: the command-line program. `check` validates and prints a scene; `run` runs it; `paddle` computes
 // the scene's paddle motion without SPH; `spectrum` analyses a record; `transfer` measures the paddle's
-// transfer function in SPH; `keys` prints the scene key table. The commands are app/commands.hpp.
+// transfer function in SPH; `invert` turns a gauge record into the paddle motion; `keys` prints the scene key
+// table. The commands are app/commands.hpp.
 // Exit codes: 0 ok, 1 unexpected failure, 2 bad input (scene, option, record file), 3 a run that went
 // unstable or a paddle that left its limits, 130 stopped by the user.
 #include <iostream>
@@ -22,6 +23,7 @@ struct Options {
   double segment = 0.0, start = 0.0;
   bool markdown = false, no_plot = false;
   sphflume::app::TransferRequest transfer;
+  sphflume::app::InvertRequest invert;
 };
 
 void add_scene(CLI::App* cmd, Options& o, const char* what = "scene file (.toml)") {
@@ -74,6 +76,24 @@ void add_transfer(CLI::App* transfer, Options& o) {
   add_run_flags(transfer, o.flags);
 }
 
+void add_invert(CLI::App* cmd, sphflume::app::InvertRequest& q) {
+  cmd->add_option("record", q.record, "elevation record: CSV or whitespace table with a time column [s]")->required();
+  cmd->add_option("--depth", q.depth, "still-water depth at the paddle [m]")->required()->check(CLI::PositiveNumber);
+  cmd->add_option("--distance", q.distance, "the gauge's distance in front of the paddle at rest [m]")
+      ->required()->check(CLI::PositiveNumber);
+  cmd->add_option("--column", q.column, "the elevation column, by name or 1-based number (default eta)");
+  cmd->add_option("--time-column", q.time_column, "the time column, by name or 1-based number (default t)");
+  cmd->add_option("--band", q.band, "f_lo,f_hi [Hz]: the band made in full (default 0.5 fp, 3 fp)")
+      ->delimiter(',')->expected(2);
+  cmd->add_option("--taper", q.taper, "cosine roll-off outside the band, relative (default 0.2)")->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--ramp", q.ramp, "taper of the record's ends [s] (default its peak period)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--scale", q.scale, "multiplies the record into metres (0.01 for cm)")->check(CLI::PositiveNumber);
+  cmd->add_option("--gravity", q.gravity, "[m/s^2] (default 9.81)")->check(CLI::PositiveNumber);
+  cmd->add_option("--stroke-limit", q.stroke_limit, "refuse a motion with a larger |X| [m]")->check(CLI::PositiveNumber);
+  cmd->add_option("--velocity-limit", q.velocity_limit, "refuse a motion with a larger |U| [m/s]")->check(CLI::PositiveNumber);
+  cmd->add_option("--out", q.out_dir, "output directory (default out/invert)");
+}
+
 // Bad input is exit 2 with its message; anything else unexpected is 1.
 template <class F>
 int exit_of(F&& command) {
@@ -111,6 +131,8 @@ int main(int argc, char** argv) {
   add_spectrum(spectrum, o);
   auto* transfer = app.add_subcommand("transfer", "paddle transfer function in SPH: transfer.csv, transfer.png");
   add_transfer(transfer, o);
+  auto* invert = app.add_subcommand("invert", "the piston motion that makes a recorded elevation at a gauge: paddle.csv, predicted.csv");
+  add_invert(invert, o.invert);
   auto* keys = app.add_subcommand("keys", "print the scene key table: path, type, default, unit, range, meaning");
   keys->add_option("prefix", o.key_prefix, "only the keys at and under this dotted path (e.g. paddle.wave, gauge)");
   keys->add_flag("--markdown", o.markdown, "as a markdown table (the key tables of docs/scene*.md)");
@@ -122,6 +144,7 @@ int main(int argc, char** argv) {
     if (*keys) return cmd::keys_command(o.key_prefix, o.markdown);
     if (*paddle) return cmd::paddle_command(o.scene_path, o.sets, o.out_dir);
     if (*spectrum) return cmd::spectrum_command(o.record_path, o.column, o.out_dir, o.segment, o.start);
+    if (*invert) return cmd::invert_command(o.invert);
     if (*transfer) return cmd::transfer_command(o.scene_path, o.sets, o.out_dir, o.transfer, o.flags);
     return cmd::run_command(o.scene_path, o.sets, o.out_dir, o.flags, !o.no_plot);
   });

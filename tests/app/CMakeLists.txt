@@ -85,6 +85,11 @@ add_test(NAME app.run_with_paddle_writes_gauges
   COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${REGULAR}
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_paddle -P ${CMAKE_CURRENT_SOURCE_DIR}/paddle_run.cmake)
 set_tests_properties(app.run_with_paddle_writes_gauges PROPERTIES LABELS integration)
+add_test(NAME app.invert_writes_the_paddle_and_refuses_bad_input
+  COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DRECORD=${EXAMPLES}/data/jonswap_record_x2.csv
+          -DSHORT=${CMAKE_CURRENT_SOURCE_DIR}/data/record_two_periods.csv -DOUT=${CMAKE_CURRENT_BINARY_DIR}/invert
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/invert_run.cmake)
+set_tests_properties(app.invert_writes_the_paddle_and_refuses_bad_input PROPERTIES LABELS unit)
 sphflume_refusal(spectrum_uneven "uneven.csv:7: t = 0.5 follows t = 0.3 \\(line 6\\)"
   spectrum ${CMAKE_CURRENT_SOURCE_DIR}/data/uneven.csv --column eta --out ${CMAKE_CURRENT_BINARY_DIR}/uneven)
 set(fixture FIXTURES_REQUIRED paddle_csv)

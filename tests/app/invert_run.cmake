@@ -1,0 +1,38 @@
+# `sphflume invert`: the example record at x = 2 m inverted to the paddle (paddle.csv, predicted.csv, the
+# summary), and two refusals that must exit 2 and leave no file: a record of two periods, a stroke past
+# --stroke-limit.
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${SPHFLUME} invert ${RECORD} --depth 0.5 --distance 2 --ramp 3 --out ${OUT}/ok
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "sphflume invert exited ${rc}: ${out} ${err}")
+endif()
+if(NOT out MATCHES "RMS\\(predicted - record\\) / RMS\\(record\\) = 0\\.[0-9]+%")
+  message(FATAL_ERROR "no band error under 1% in: ${out}")
+endif()
+file(STRINGS ${OUT}/ok/paddle.csv motion)
+list(GET motion 0 header)
+if(NOT header STREQUAL "t,X,U,A,X_cmd")
+  message(FATAL_ERROR "paddle.csv header: ${header}")
+endif()
+file(STRINGS ${OUT}/ok/predicted.csv predicted LIMIT_COUNT 1)
+if(NOT predicted STREQUAL "t,eta_record,eta_predicted")
+  message(FATAL_ERROR "predicted.csv header: ${predicted}")
+endif()
+
+execute_process(COMMAND ${SPHFLUME} invert ${SHORT} --depth 0.5 --distance 2 --out ${OUT}/short
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "a record of at least 3 peak periods")
+  message(FATAL_ERROR "a record of two periods: exit ${rc}, ${err}")
+endif()
+if(EXISTS ${OUT}/short)
+  message(FATAL_ERROR "a refused inversion wrote files")
+endif()
+execute_process(COMMAND ${SPHFLUME} invert ${RECORD} --depth 0.5 --distance 2 --stroke-limit 0.01 --out ${OUT}/limit
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "--stroke-limit = 0.01.*the record needs \\|X\\| = 0.03")
+  message(FATAL_ERROR "a stroke past the limit: exit ${rc}, ${err}")
+endif()
+if(EXISTS ${OUT}/limit/paddle.csv OR EXISTS ${OUT}/limit/predicted.csv)
+  message(FATAL_ERROR "a refused inversion wrote files")
+endif()
