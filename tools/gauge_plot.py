@@ -9,7 +9,8 @@ Each panel's title: the gauge's name, x, the still-water depth there, and H and 
 zero-down-crossing height and period over the window (run.json's "gauges"). The depth is read from the
 scene file named in run.json (fluid.level less the bed at x) when that file is found from the current
 folder and is still the one that ran (its fnv1a64 matches), and left out otherwise; a --set of fluid.level
-or of the bed at run time is not seen.
+or of the bed at run time is not seen. A run driven from a record ([paddle.wave] kind = "record") also draws the
+record (record.csv) on its driving gauge's panel, with run.json's "record" agreement in the title.
 Prints one line, "plot: PNG", on stdout and exits 0; exits 2 with a message on stderr when gauges.csv or
 run.json is missing or unreadable, or gauges.csv holds no gauge record.
 Needs Debian's python3-matplotlib and python3-numpy.
@@ -93,6 +94,16 @@ def title(name, g, depth):
     return "    ".join(parts)
 
 
+def read_record_csv(path):
+    """{t, eta_record, eta_sph} columns of record.csv, or None when there is none."""
+    if not os.path.isfile(path):
+        return None
+    with open(path) as f:
+        head = f.readline().strip().split(",")
+        rows = [[float(v) for v in line.split(",")] for line in f if line.strip()]
+    return {h: [r[i] for r in rows] for i, h in enumerate(head)}
+
+
 def main():
     ap = argparse.ArgumentParser(description="eta(t) of every gauge of a sphflume run, one PNG.")
     ap.add_argument("run_dir", metavar="RUN_DIR", help="output folder of `sphflume run` (gauges.csv, run.json)")
@@ -119,6 +130,9 @@ def main():
     depths = still_water_depths(report)
     window = report.get("gauge_window")
     t = cols["t"]
+    # A run driven from a record ([paddle.wave] kind = "record") compares its driving gauge with it.
+    record_fit = report.get("record", {})
+    record = read_record_csv(os.path.join(a.run_dir, "record.csv")) if record_fit else None
 
     fig, axes = plt.subplots(len(names), 1, figsize=(10, 1.2 + 1.75 * len(names)), sharex=True, sharey=True,
                              squeeze=False, layout="constrained")
@@ -127,10 +141,16 @@ def main():
         if window:
             ax.axvspan(window[0], window[1], color="C0", alpha=0.12, lw=0)
         ax.plot(t, cols["eta_" + name], "k-", lw=0.8)
+        if record and record_fit.get("gauge") == name:
+            ax.plot(record["t"], record["eta_record"], "-", color="C1", lw=0.8, alpha=0.9)
         if window and g and g.get("samples", 0) > 0 and math.isfinite(g["mean"]):
             ax.plot(window, [g["mean"], g["mean"]], "--", color="C3", lw=1.0)
         ax.axhline(0.0, color="0.5", lw=0.5)
-        ax.set_title(title(name, g, depths.get(name)), loc="left", fontsize=9)
+        label = title(name, g, depths.get(name))
+        if record and record_fit.get("gauge") == name:
+            label += (f"; orange: the record (correlation {record_fit['correlation']:.3f}, "
+                      f"RMS error / std {record_fit['rms_error_over_std']:.3f}, Hm0 {100 * record_fit['Hm0_error']:+.1f}%)")
+        ax.set_title(label, loc="left", fontsize=9)
         ax.set_ylabel("eta [m]")
         ax.grid(alpha=0.3)
     axes[-1, 0].set_xlabel("t [s]")

@@ -175,6 +175,7 @@ wavegen::MeasuredMotion read_motion_file(const FileWaveRequest& q, const wavegen
 wavegen::MeasuredMotion read_record_file(const FileWaveRequest& q, const wavegen::WaveInput& in, PaddleFileWave& fw) {
   const Samples s = read_samples(q, fw);
   fw.is_record = true;
+  fw.order = q.order;
   fw.gauge_x = q.gauge_x;
   const wavegen::UniformRecord rec = uniform_record(s, fw);
   warn_centimetres(fw, rec.eta, in.depth);
@@ -191,12 +192,14 @@ wavegen::MeasuredMotion read_record_file(const FileWaveRequest& q, const wavegen
   spec.taper = q.taper;
   spec.ramp = in.ramp_duration;
   spec.depth_at = q.depth_at;
-  wavegen::InvertedMotion inv = wavegen::invert_linear(rec, spec);
+  spec.order = q.order;
+  wavegen::InvertedMotion inv = wavegen::invert_record(rec, spec);
   for (const wavegen::Issue& i : inv.issues) {
     if (i.is_error) throw FileWaveError(i.key, q.file + ": " + num(i.value) + ": allowed " + i.allowed);
     fw.issues.push_back(i);
   }
   fw.lead = inv.lead;
+  fw.record_duration = static_cast<double>(rec.eta.size()) * rec.dt;
   fw.dt = inv.dt;
   fw.target = std::move(inv.target);
   fw.predicted = std::move(inv.predicted);

@@ -122,6 +122,16 @@ void warn_unresolved_band(const SceneReader& r, const Scene& s, const PaddleScen
                        " particles.dx: advised at least 10 (lower paddle.wave.f_max or particles.dx)");
 }
 
+// A run driven from a record compares the gauge standing where the record was measured with it.
+void warn_no_driving_gauge(const SceneReader& r, const Scene& s, const PaddleScene& ps, std::vector<std::string>& warnings) {
+  if (!ps.from_file || !ps.from_file->is_record) return;
+  for (const GaugeScene& g : s.gauges)
+    if (std::abs(g.x - ps.from_file->gauge_x) <= 0.5 * s.numerics.dx) return;
+  warnings.push_back(r.where(node_at(r.root(), "paddle.wave.gauge_x")) + ": key 'paddle.wave.gauge_x' = " +
+                     fmt_num(ps.from_file->gauge_x) +
+                     ": no [[gauge]] stands there; advised one, so that the run compares the SPH elevation with the record");
+}
+
 }  // namespace
 
 void check_paddle(const SceneReader& r, Scene& s, std::vector<std::string>& warnings) {
@@ -132,6 +142,7 @@ void check_paddle(const SceneReader& r, Scene& s, std::vector<std::string>& warn
   for (wavegen::Issue& i : wavegen::validate(ps.wave, ps.spec, s.time.end)) issues.push_back(std::move(i));
   report_paddle_issues(r, ps, issues, warnings);
   warn_unresolved_band(r, s, ps, warnings);
+  warn_no_driving_gauge(r, s, ps, warnings);
   warn_few_particles_per_height(r, ps.wave, s.numerics.dx, warnings);
   // 20 samples per period of the highest frequency in the signal, and at least 100 a second.
   if (ps.output_interval == 0.0) ps.output_interval = std::min(0.01, 1.0 / (20.0 * highest_frequency(ps.wave)));

@@ -73,9 +73,9 @@ std::vector<SceneKey> wave_keys() {
       {.path = "paddle.wave.drift_removal", .type = T::boolean, .value = true,
        .meaning = "cancel the mean offset the ramp leaves, so X oscillates about 0 after it"},
       {.path = "paddle.wave.order", .type = T::integer, .value = std::int64_t{1}, .integers = {1, 2},
-       .meaning = "1: linear; 2: second order, regular (no spurious free second harmonic) or spectral (sum and "
-                  "difference terms)",
-       .reference = "Madsen 1971; Schaffer 1996"},
+       .meaning = "1: linear; 2: second order, regular (no spurious free second harmonic), spectral (sum and "
+                  "difference terms), or a record (its bound second-order part removed before the inversion)",
+       .reference = "Madsen 1971; Schaffer 1996; Sharma & Dean 1981"},
       {.path = "paddle.wave.height", .value = 0.1, .unit = "m", .range = positive(),
        .rule = "warned about above the Miche breaking height, beyond the second-order Ursell limit and under 5 particles.dx",
        .meaning = "regular: wave height H"},

@@ -59,7 +59,7 @@ void wave_lines(std::ostream& o, const PaddleScene& ps) {
     const PaddleFileWave& f = *ps.from_file;
     if (f.is_record) {
       o << "record at x = " << f.gauge_x << " m, column " << f.column << " of " << f.file << " (" << f.rows
-        << " rows), linear inversion over " << f.f_lo << "-" << f.f_hi << " Hz (" << 100.0 * f.variance_outside
+        << " rows), " << (f.order >= 2 ? "second-order" : "linear") << " inversion over " << f.f_lo << "-" << f.f_hi << " Hz (" << 100.0 * f.variance_outside
         << "% of its variance outside)\n                 record Tp " << f.record_peak_period
         << " s; the gauge is to see its first sample at t = " << f.lead << " s";
     } else {

@@ -9,6 +9,7 @@ add_library(sphflume_app STATIC
   scene_commands.cpp
   transfer_command.cpp
   invert_command.cpp
+  record_agreement.cpp
 )
 target_include_directories(sphflume_app PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(sphflume_app PUBLIC sphflume_run sphflume_coupling wavegen PRIVATE nlohmann_json::nlohmann_json)

@@ -40,6 +40,7 @@ struct InvertRequest {
   std::string record, out_dir = "out/invert";
   std::string time_column = "t", column = "eta";
   double depth = 0.0, distance = 0.0, gravity = 9.81, scale = 1.0, taper = 0.2, ramp = 0.0;
+  int order = 1;
   std::vector<double> band;  // {f_lo, f_hi} [Hz]; empty: 0.5 fp, 3 fp
   double stroke_limit = 1e300, velocity_limit = 1e300;
 };

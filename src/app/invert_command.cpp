@@ -53,6 +53,7 @@ int invert_command(const InvertRequest& q) {
   r.f_lo = q.band.size() == 2 ? q.band[0] : 0.0;
   r.f_hi = q.band.size() == 2 ? q.band[1] : 0.0;
   r.taper = q.taper;
+  r.order = q.order;
   wavegen::WaveInput in;
   in.depth = q.depth;
   in.gravity = q.gravity;
@@ -88,12 +89,12 @@ int invert_command(const InvertRequest& q) {
   std::filesystem::create_directories(q.out_dir);
   write_atomically(std::filesystem::path(q.out_dir) / "paddle.csv", motion);
   write_atomically(std::filesystem::path(q.out_dir) / "predicted.csv", predicted);
-  std::printf("%s: %zu rows, record Hm0 %.4g m, Tp %.4g s; linear inversion to a piston %g m behind the gauge in %g m "
+  std::printf("%s: %zu rows, record Hm0 %.4g m, Tp %.4g s; %s inversion to a piston %g m behind the gauge in %g m "
               "of water\nband %.4g-%.4g Hz (taper %g): %.3g%% of the record's variance outside; RMS(predicted - "
               "record) / RMS(record) = %.3g%%\nthe gauge sees the record's first sample at t = %.4g s\n"
               "max |X| %.4g m at t = %.4g s, max |U| %.4g m/s at t = %.4g s, max |A| %.4g m/s^2 at t = %.4g s\n"
               "outputs in %s (paddle.csv, predicted.csv)\n",
-              q.record.c_str(), fw.rows, m.height, m.peak_period, q.distance, q.depth, fw.f_lo, fw.f_hi, q.taper,
+              q.record.c_str(), fw.rows, m.height, m.peak_period, q.order >= 2 ? "second-order" : "linear", q.distance, q.depth, fw.f_lo, fw.f_hi, q.taper,
               100.0 * fw.variance_outside, v2 > 0.0 ? 100.0 * std::sqrt(e2 / v2) : 0.0, fw.lead, X.value, X.t,
               U.value, U.t, A.value, A.t, std::filesystem::absolute(q.out_dir).string().c_str());
   return 0;

@@ -8,6 +8,7 @@
 
 #include "app/commands.hpp"
 #include "app/python_tool.hpp"
+#include "app/record_agreement.hpp"
 #include "sphflume/coupling/flume_scene.hpp"
 #include "sphflume/coupling/wavegen_paddle.hpp"
 
@@ -67,6 +68,13 @@ int run_command(const std::string& scene_path, const std::vector<std::string>& s
   stop_on_sigint();
   const RunResult r = run_scene(ls.scene, run_options(out_dir, flags));
   print_run_summary(ls.scene, r, out_dir, scene_path);
+  if (r.status == RunStatus::ok)
+    if (const auto a = compare_with_record(ls.scene, out_dir))
+      std::printf("record at gauge %s, x = %.3f m, t in [%.2f, %.2f] s: correlation %.3f, RMS error / std %.3f, lag %+.3f s, "
+                  "Hm0 %.4f m (record %.4f, %+.1f%%), Tp %.3f s (record %.3f s) (record.csv, run.json \"record\")\n",
+                  a->gauge.c_str(), a->x, a->t0, a->t1, a->c.correlation, a->c.relative_rms, a->c.lag, a->c.Hm0_model,
+                  a->c.Hm0_reference, 100.0 * (a->c.Hm0_model / a->c.Hm0_reference - 1.0), a->c.Tp_model,
+                  a->c.Tp_reference);
   if (plot && !r.gauges.empty()) {
     std::fflush(stdout);
     run_python_tool("gauge_plot.py", {out_dir}, "gauges.csv and run.json are complete");

@@ -90,6 +90,10 @@ add_test(NAME app.invert_writes_the_paddle_and_refuses_bad_input
           -DSHORT=${CMAKE_CURRENT_SOURCE_DIR}/data/record_two_periods.csv -DOUT=${CMAKE_CURRENT_BINARY_DIR}/invert
           -P ${CMAKE_CURRENT_SOURCE_DIR}/invert_run.cmake)
 set_tests_properties(app.invert_writes_the_paddle_and_refuses_bad_input PROPERTIES LABELS unit)
+add_test(NAME app.run_from_a_record_follows_it_at_the_driving_gauge
+  COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/flume_record.toml
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_record -P ${CMAKE_CURRENT_SOURCE_DIR}/record_run.cmake)
+set_tests_properties(app.run_from_a_record_follows_it_at_the_driving_gauge PROPERTIES LABELS integration TIMEOUT 600)
 sphflume_refusal(spectrum_uneven "uneven.csv:7: t = 0.5 follows t = 0.3 \\(line 6\\)"
   spectrum ${CMAKE_CURRENT_SOURCE_DIR}/data/uneven.csv --column eta --out ${CMAKE_CURRENT_BINARY_DIR}/uneven)
 set(fixture FIXTURES_REQUIRED paddle_csv)

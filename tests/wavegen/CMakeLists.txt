@@ -17,5 +17,7 @@ sphflume_add_gtest(wavegen_tests
     fourier_test.cpp
     measured_motion_test.cpp
     record_inversion_test.cpp
+    record_comparison_test.cpp
+    bound_waves_test.cpp
   LIBS wavegen)
 gtest_discover_tests(wavegen_tests PROPERTIES LABELS unit)

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <wavegen/bound_waves.hpp>
 #include <wavegen/dispersion.hpp>
 #include <wavegen/harmonic_analysis.hpp>
 #include <wavegen/measured_motion.hpp>
@@ -79,7 +80,7 @@ TEST(LinearInversion, BichromaticRecordGivesTheBieselStrokeAndPhaseAtEachFrequen
   spec.distance = D;
   spec.f_lo = 0.4;
   spec.f_hi = 1.2;
-  const InvertedMotion inv = invert_linear(record_at(cs, d, D, 0.02, 80.0), spec);
+  const InvertedMotion inv = invert_record(record_at(cs, d, D, 0.02, 80.0), spec);
   ASSERT_FALSE(inv.motion.X.empty());
   EXPECT_FALSE(has_errors(inv.issues));
   for (const Component& c : cs) {
@@ -106,7 +107,7 @@ TEST(LinearInversion, ForwardLinearTheoryFromTheMotionReproducesTheRecord) {
   spec.f_lo = 0.4;
   spec.f_hi = 1.5;
   const UniformRecord rec = record_at(cs, d, D, 0.025, 120.0);
-  const InvertedMotion inv = invert_linear(rec, spec);
+  const InvertedMotion inv = invert_record(rec, spec);
   ASSERT_FALSE(inv.motion.X.empty());
   WaveInput in;
   in.depth = d;
@@ -131,7 +132,7 @@ TEST(LinearInversion, ARecordShorterThanThreePeakPeriodsIsRefused) {
   InversionSpec spec;
   spec.depth = 0.5;
   spec.distance = 2.0;
-  const InvertedMotion inv = invert_linear(rec, spec);
+  const InvertedMotion inv = invert_record(rec, spec);
   EXPECT_TRUE(inv.motion.X.empty());
   ASSERT_TRUE(has_errors(inv.issues));
   EXPECT_EQ(inv.issues.front().key, "paddle.wave.file");
@@ -143,7 +144,7 @@ TEST(LinearInversion, VarianceOutsideTheBandIsReported) {
   InversionSpec spec;
   spec.depth = 0.5;
   spec.distance = 2.0;
-  const InvertedMotion inv = invert_linear(rec, spec);
+  const InvertedMotion inv = invert_record(rec, spec);
   EXPECT_NEAR(inv.variance_outside, 0.015 * 0.015 / (0.02 * 0.02 + 0.015 * 0.015), 0.05);
   bool warned = false;
   for (const Issue& i : inv.issues) warned |= !i.is_error && i.key == "paddle.wave.f_min";
@@ -175,7 +176,7 @@ TEST(LinearInversion, TheElevationOfAJonswapPaddleIsInvertedBackToItsMotion) {
   spec.f_hi = 3.0 / j.Tp;
   spec.taper = 0.05;
   spec.ramp = 3.0;
-  const InvertedMotion inv = invert_linear(rec, spec);
+  const InvertedMotion inv = invert_record(rec, spec);
   ASSERT_FALSE(inv.motion.X.empty());
   const WavemakerCommand paddle(in);
   const MotionSpline inverted(inv.motion, 0.0);
@@ -186,4 +187,75 @@ TEST(LinearInversion, TheElevationOfAJonswapPaddleIsInvertedBackToItsMotion) {
     var += X * X;
   }
   EXPECT_LT(std::sqrt(err2 / var), 0.02);
+}
+
+namespace {
+// A second-order JONSWAP record at the gauge: free components on the FFT grid of n samples at dt plus their bound
+// second-order elevation (Sharma & Dean 1981); Hs 0.1 m, Tp 1.5 s in 0.5 m of water (Hs / d = 0.2).
+struct SecondOrderRecord {
+  UniformRecord record;
+  std::vector<double> free;
+};
+SecondOrderRecord second_order_record(int n, double dt, double depth) {
+  WaveInput in;
+  JonswapWave j;
+  j.Hs = 0.1;
+  j.Tp = 1.5;
+  j.band.seed = 3;
+  in.wave = j;
+  in.depth = depth;
+  // The spectrum's components moved onto the FFT grid (the nearest bin, amplitudes kept).
+  const double df = 1.0 / (n * dt);
+  std::vector<WaveComponent> cs = wave_components(in);
+  for (WaveComponent& c : cs) {
+    c.f = std::round(c.f / df) * df;
+    c.omega = 2.0 * pi * c.f;
+    c.k = wavenumber(c.omega, depth);
+    c.df = df;
+  }
+  SecondOrderRecord r;
+  r.record.dt = dt;
+  const auto bound = bound_elevation(cs, depth, 0.0, n, dt);
+  for (int i = 0; i < n; ++i) {
+    double eta = 0.0;
+    for (const WaveComponent& c : cs) eta += c.amplitude * std::cos(c.omega * i * dt + c.phase);
+    r.free.push_back(eta);
+    r.record.eta.push_back(eta + bound[i]);
+  }
+  return r;
+}
+
+// RMS(predicted - record) / std(record) over the record's interior (away from the tapered ends).
+double round_trip_error(const InvertedMotion& inv, const UniformRecord& rec) {
+  const auto lead = static_cast<std::size_t>(std::lround(inv.lead / rec.dt));
+  double e2 = 0.0, v2 = 0.0;
+  for (std::size_t j = 500; j + 500 < rec.eta.size(); ++j) {
+    e2 += std::pow(inv.predicted[lead + j] - rec.eta[j], 2);
+    v2 += rec.eta[j] * rec.eta[j];
+  }
+  return std::sqrt(e2 / v2);
+}
+}  // namespace
+
+TEST(SecondOrderInversion, ASecondOrderRecordReproducesItselfWithinTwoPercentAndTheLinearPathDoesNot) {
+  // 120 s at 0.02 s. Order 2 finds the free part, whose first and second order together make the record again;
+  // the linear path makes the band-limited record as if it were free, losing the bound long waves and harmonics.
+  const double d = 0.5;
+  const SecondOrderRecord r = second_order_record(6000, 0.02, d);
+  InversionSpec spec;
+  spec.depth = d;
+  spec.distance = 2.0;
+  spec.f_lo = 0.5 / 1.5;
+  spec.f_hi = 3.0 / 1.5;
+  spec.taper = 0.05;
+  spec.ramp = 3.0;
+  spec.order = 2;
+  const InvertedMotion second = invert_record(r.record, spec);
+  spec.order = 1;
+  const InvertedMotion first = invert_record(r.record, spec);
+  const double e2 = round_trip_error(second, r.record), e1 = round_trip_error(first, r.record);
+  EXPECT_LT(e2, 0.02);
+  EXPECT_GT(e1, 2.0 * e2);
+  RecordProperty("order2_rms_over_std", std::to_string(e2));
+  RecordProperty("order1_rms_over_std", std::to_string(e1));
 }

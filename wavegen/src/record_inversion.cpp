@@ -5,8 +5,10 @@
 #include <complex>
 #include <sstream>
 
+#include <wavegen/bound_waves.hpp>
 #include <wavegen/dispersion.hpp>
 #include <wavegen/fourier.hpp>
+#include <wavegen/irregular_wave.hpp>
 #include <wavegen/ramp.hpp>
 #include <wavegen/spectral_analysis.hpp>
 #include <wavegen/transfer_function.hpp>
@@ -18,6 +20,9 @@ namespace {
 // Beds steeper than 1:10 are past where linear shoaling without reflection holds to a few per cent.
 constexpr double mild_slope_limit = 0.1;
 constexpr int path_panels = 400;
+// Fixed-point iterations for the free part of a second-order record: the bound part is O(ka) of the free one,
+// so each iteration gains a factor ka (4 leave ~1e-4 for ka = 0.1).
+constexpr int bound_iterations = 4;
 
 std::string num(double v) {
   std::ostringstream o;
@@ -83,14 +88,19 @@ Propagation propagate_to_paddle(double omega, const InversionSpec& spec) {
   return {phase * dx, std::sqrt(cg(spec.depth_at(spec.distance)) / cg(spec.depth_at(0.0)))};
 }
 
-InvertedMotion invert_linear(const UniformRecord& record, const InversionSpec& spec) {
-  InvertedMotion out;
+namespace {
+
+using cd = std::complex<double>;
+
+// The record made ready for the FFT: mean removed, checked (errors leave `out` with issues and return an empty
+// series), ends tapered, padded in front and behind by the slowest band component's travel time plus the ramp.
+std::vector<double> padded_record(const UniformRecord& record, const InversionSpec& spec, InvertedMotion& out) {
   const int n_rec = static_cast<int>(record.eta.size());
   const double dt = record.dt;
   out.dt = dt;
   if (n_rec < 8 || !(dt > 0.0)) {
     out.issues.push_back({"paddle.wave.file", static_cast<double>(n_rec), "a record of 8 or more uniform samples", true});
-    return out;
+    return {};
   }
   std::vector<double> eta = record.eta;
   for (double v : eta) out.mean += v / n_rec;
@@ -100,13 +110,13 @@ InvertedMotion invert_linear(const UniformRecord& record, const InversionSpec& s
   if (!(Tp > 0.0) || duration < 3.0 * Tp) {
     out.issues.push_back({"paddle.wave.file", duration,
                           "a record of at least 3 peak periods (3 Tp = " + num(3.0 * Tp) + " s)", true});
-    return out;
+    return {};
   }
   out.f_lo = spec.f_lo > 0.0 ? spec.f_lo : 0.5 / Tp;
   out.f_hi = spec.f_hi > 0.0 ? spec.f_hi : 3.0 / Tp;
   if (!(out.f_lo < out.f_hi)) {
     out.issues.push_back({"paddle.wave.f_min", out.f_lo, "< f_max = " + num(out.f_hi) + " Hz", true});
-    return out;
+    return {};
   }
   const double f_top = out.f_hi * (1.0 + spec.taper), f_bottom = out.f_lo * (1.0 - spec.taper);
   const double kd_top = wavenumber(2.0 * pi * f_top, spec.depth, spec.gravity) * spec.depth;
@@ -114,37 +124,27 @@ InvertedMotion invert_linear(const UniformRecord& record, const InversionSpec& s
     out.issues.push_back({"paddle.wave.f_max", f_top,
                           "kd <= " + num(kd_max) + " at the top of the band (here " + num(kd_top) + ")", false});
   warn_bed(spec, out.issues);
-
   double ramp = spec.ramp > 0.0 ? spec.ramp : Tp;
   if (2.0 * ramp > duration) ramp = 0.5 * duration;
-  for (int j = 0; j < n_rec; ++j) {
-    const double t = j * dt;
-    eta[j] *= ramp_factor(t, ramp) * ramp_factor(duration - dt - t, ramp);
-  }
+  for (int j = 0; j < n_rec; ++j) eta[j] *= ramp_factor(j * dt, ramp) * ramp_factor(duration - dt - j * dt, ramp);
   double slowest = 0.0;
   for (int i = 0; i <= 50; ++i) slowest = std::max(slowest, travel_time(f_bottom + (f_top - f_bottom) * i / 50.0, spec));
   const int n_lead = static_cast<int>(std::ceil((slowest + ramp) / dt));
-  const int n = fft_friendly_size(2 * n_lead + n_rec);
   out.lead = n_lead * dt;
-  std::vector<double> y(static_cast<std::size_t>(n), 0.0);
+  std::vector<double> y(static_cast<std::size_t>(fft_friendly_size(2 * n_lead + n_rec)), 0.0);
   std::copy(eta.begin(), eta.end(), y.begin() + n_lead);
+  return y;
+}
 
-  const std::vector<std::complex<double>> c = real_fft(y);
-  std::vector<std::complex<double>> X(c.size()), U(c.size()), P(c.size());
+// The band applied to the record's coefficients; the share of the variance it leaves out, warned about over 5%.
+std::vector<cd> band_limited(const std::vector<cd>& c, int n, const InversionSpec& spec, InvertedMotion& out) {
+  std::vector<cd> b(c.size(), 0.0);
   double total = 0.0, kept = 0.0;
-  const std::complex<double> i1(0.0, 1.0);
   for (int k = 1; 2 * k < n; ++k) {
-    const double f = k / (n * dt), w = band_weight(f, out.f_lo, out.f_hi, spec.taper);
+    const double w = band_weight(k / (n * out.dt), out.f_lo, out.f_hi, spec.taper);
     total += std::norm(c[k]);
     kept += w * w * std::norm(c[k]);
-    if (w == 0.0) continue;
-    const double omega = 2.0 * pi * f;
-    const double kd = wavenumber(omega, spec.depth, spec.gravity) * spec.depth;
-    const Propagation p = propagate_to_paddle(omega, spec);
-    const std::complex<double> a_paddle = c[k] * std::polar(p.amplitude_ratio, p.phase);
-    X[k] = -i1 * a_paddle / piston_height_to_stroke(kd) * w;
-    U[k] = i1 * omega * X[k];
-    P[k] = w * c[k];
+    b[k] = w * c[k];
   }
   out.variance_outside = total > 0.0 ? 1.0 - kept / total : 0.0;
   if (out.variance_outside > 0.05)
@@ -152,12 +152,103 @@ InvertedMotion invert_linear(const UniformRecord& record, const InversionSpec& s
                           "a band [" + num(out.f_lo) + ", " + num(out.f_hi) + "] Hz that carries the record: " +
                               num(100.0 * out.variance_outside) + "% of its variance lies outside and is not made",
                           false});
+  return b;
+}
+
+// The FFT bins of a free first-order elevation as components at x = 0 (amplitude 2|c|/n); bins under 1e-4 of
+// the largest are left out.
+std::vector<WaveComponent> components_of(const std::vector<cd>& c, int n, double dt, double depth, double g) {
+  double largest = 0.0;
+  for (const cd& z : c) largest = std::max(largest, std::abs(z));
+  std::vector<WaveComponent> out;
+  for (int k = 1; 2 * k < n; ++k) {
+    if (!(std::abs(c[k]) > 1e-4 * largest)) continue;
+    WaveComponent w;
+    w.f = k / (n * dt);
+    w.omega = 2.0 * pi * w.f;
+    w.k = wavenumber(w.omega, depth, g);
+    w.amplitude = 2.0 * std::abs(c[k]) / n;
+    w.phase = std::arg(c[k]);
+    w.df = 1.0 / (n * dt);
+    out.push_back(w);
+  }
+  return out;
+}
+
+double depth_at_gauge(const InversionSpec& spec) { return spec.depth_at ? spec.depth_at(spec.distance) : spec.depth; }
+
+// The record's free first-order part: the band-limited record less the bound second-order elevation its own
+// free part makes at the gauge (Sharma & Dean 1981), by fixed-point iteration (bound_iterations times).
+std::vector<cd> free_first_order(const std::vector<double>& y, const std::vector<cd>& c_band, const InversionSpec& spec,
+                                 InvertedMotion& out, std::vector<double>& bound) {
+  const int n = static_cast<int>(y.size());
+  std::vector<cd> c1 = c_band;
+  for (int it = 0; it < bound_iterations; ++it) {
+    bound = bound_elevation(components_of(c1, n, out.dt, depth_at_gauge(spec), spec.gravity), depth_at_gauge(spec), 0.0,
+                            n, out.dt);
+    std::vector<double> free = y;
+    for (int j = 0; j < n; ++j) free[j] -= bound[j];
+    const std::vector<cd> c = real_fft(free);
+    for (int k = 1; 2 * k < n; ++k) c1[k] = band_weight(k / (n * out.dt), out.f_lo, out.f_hi, spec.taper) * c[k];
+  }
+  return c1;
+}
+
+// The free elevation at the gauge carried back to the paddle, per bin (x = 0 values).
+std::vector<cd> at_the_paddle(const std::vector<cd>& c1, int n, double dt, const InversionSpec& spec) {
+  std::vector<cd> a(c1.size(), 0.0);
+  for (int k = 1; 2 * k < n; ++k) {
+    if (c1[k] == cd(0.0)) continue;
+    const Propagation p = propagate_to_paddle(2.0 * pi * k / (n * dt), spec);
+    a[k] = c1[k] * std::polar(p.amplitude_ratio, p.phase);
+  }
+  return a;
+}
+
+// First order: X = -i A / (H/S), U = i omega X per bin (Biesel & Suquet 1951).
+void linear_motion(const std::vector<cd>& a, int n, const InversionSpec& spec, InvertedMotion& out) {
+  std::vector<cd> X(a.size(), 0.0), U(a.size(), 0.0);
+  const cd i1(0.0, 1.0);
+  for (int k = 1; 2 * k < n; ++k) {
+    if (a[k] == cd(0.0)) continue;
+    const double omega = 2.0 * pi * k / (n * out.dt);
+    X[k] = -i1 * a[k] / piston_height_to_stroke(wavenumber(omega, spec.depth, spec.gravity) * spec.depth);
+    U[k] = i1 * omega * X[k];
+  }
   out.motion.X = inverse_real_fft(X, n);
   out.motion.U = inverse_real_fft(U, n);
-  out.predicted = inverse_real_fft(P, n);
+}
+
+// Second order: the first-order motion of the free components plus the sub- and super-harmonic paddle motion
+// that keeps the paddle from making spurious free second-order waves (Schaffer 1996), in the time domain.
+void second_order_motion(const std::vector<cd>& a, int n, const InversionSpec& spec, InvertedMotion& out) {
+  const IrregularPaddleMotion paddle(components_of(a, n, out.dt, spec.depth, spec.gravity), spec.depth, spec.gravity, 2);
+  out.motion.X.resize(static_cast<std::size_t>(n));
+  out.motion.U.resize(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j) {
+    const Kinematics k = paddle.evaluate(j * out.dt);
+    out.motion.X[j] = k.X, out.motion.U[j] = k.U;
+  }
+}
+
+}  // namespace
+
+InvertedMotion invert_record(const UniformRecord& record, const InversionSpec& spec) {
+  InvertedMotion out;
+  const std::vector<double> y = padded_record(record, spec, out);
+  if (y.empty()) return out;
+  const int n = static_cast<int>(y.size());
+  const std::vector<cd> c_band = band_limited(real_fft(y), n, spec, out);
+  std::vector<double> bound(static_cast<std::size_t>(n), 0.0);
+  const std::vector<cd> c1 = spec.order >= 2 ? free_first_order(y, c_band, spec, out, bound) : c_band;
+  const std::vector<cd> a = at_the_paddle(c1, n, out.dt, spec);
+  if (spec.order >= 2) second_order_motion(a, n, spec, out);
+  else linear_motion(a, n, spec, out);
+  out.predicted = inverse_real_fft(c1, n);
+  for (int j = 0; j < n; ++j) out.predicted[j] += bound[j];
   out.target = y;
   out.motion.t.resize(static_cast<std::size_t>(n));
-  for (int j = 0; j < n; ++j) out.motion.t[j] = j * dt;
+  for (int j = 0; j < n; ++j) out.motion.t[j] = j * out.dt;
   return out;
 }
 

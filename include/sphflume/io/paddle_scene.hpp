@@ -25,10 +25,12 @@ struct PaddleFileWave {
   double gauge_x = 0.0;  // where the record was measured [m]
   double lead = 0.0;     // simulation time at which the gauge is to see the record's first sample [s]
   double dt = 0.0;       // uniform step of the record as inverted [s]
+  double record_duration = 0.0;  // of the record as inverted; the gauge sees it over [lead, lead + duration] [s]
   std::vector<double> target, predicted;  // the record and linear theory's elevation at gauge_x, at j dt
   double f_lo = 0.0, f_hi = 0.0;          // the band made [Hz]
   double record_peak_period = 0.0;        // [s]
   double variance_outside = 0.0;          // share of the record's variance outside the band
+  int order = 1;                          // of the inversion
 };
 
 // A piston paddle at the offshore wall, x = 0 at rest, moving in +x into the tank.

@@ -25,6 +25,7 @@ struct InversionSpec {
   double f_lo = 0.0, f_hi = 0.0;  // band carried in full [Hz]; 0 = 0.5 fp and 3 fp of the record
   double taper = 0.2;             // cosine roll-off outside the band, over f_lo (1 - taper) .. f_hi (1 + taper)
   double ramp = 0.0;              // quintic taper of the record's first and last `ramp` seconds [s]; 0 = Tp
+  int order = 1;                  // 1 linear; 2 the bound second-order part removed, Schaffer (1996) paddle
   double gravity = default_gravity;
 };
 
@@ -33,7 +34,7 @@ struct InvertedMotion {
   double lead = 0.0;      // simulation time at which the gauge is to see the record's first sample [s]
   double dt = 0.0;
   std::vector<double> target;     // the record as the inversion used it (mean removed, tapered) at j dt
-  std::vector<double> predicted;  // linear theory's elevation at the gauge from the motion, at j dt
+  std::vector<double> predicted;  // the elevation the motion makes at the gauge by the theory of `order`, at j dt
   double f_lo = 0.0, f_hi = 0.0;  // the band used [Hz]
   double peak_period = 0.0;       // of the record [s]
   double mean = 0.0;              // the record's mean, removed [m]
@@ -52,12 +53,15 @@ struct Propagation {
 };
 Propagation propagate_to_paddle(double omega, const InversionSpec& spec);
 
-// Linear inversion: the record's mean removed, its ends tapered over `ramp`, padded in front by the slowest
-// band component's travel time from the paddle to the gauge plus the ramp (the paddle moves before the gauge
-// sees anything) and behind by as much; each FFT bin's elevation carried back to the paddle (times
-// exp(+i phase) and the amplitude ratio) and turned into the displacement X = -i A / (H/S) of the piston
-// (Biesel & Suquet 1951), band-limited by band_weight. Errors (a record under 3 peak periods, a band with
+// The inversion: the record's mean removed, its ends tapered over `ramp`, padded in front by the slowest band
+// component's travel time from the paddle to the gauge plus the ramp (the paddle moves before the gauge sees
+// anything) and behind by as much; band-limited by band_weight. Order 1: each FFT bin's elevation carried back to
+// the paddle (times exp(+i phase) and the amplitude ratio) and turned into X = -i A / (H/S) of the piston
+// (Biesel & Suquet 1951). Order 2: first the free part of the record, the record less the bound second-order
+// elevation (sharma_dean_kernels, bound_waves.hpp) of its own free part, by fixed-point iteration; then the free
+// part's first-order motion plus Schaffer's (1996) second-order paddle motion (IrregularPaddleMotion), so that
+// the paddle makes the bound waves and no spurious free ones. Errors (a record under 3 peak periods, a band with
 // f_lo >= f_hi) leave motion empty.
-InvertedMotion invert_linear(const UniformRecord& record, const InversionSpec& spec);
+InvertedMotion invert_record(const UniformRecord& record, const InversionSpec& spec);
 
 }  // namespace sphflume::wavegen

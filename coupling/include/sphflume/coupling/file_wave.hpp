@@ -34,6 +34,7 @@ struct FileWaveRequest {
   // record only:
   double gauge_x = 0.0;                        // [m] in front of the paddle at rest
   double f_lo = 0.0, f_hi = 0.0, taper = 0.2;  // band [Hz] (0 = 0.5 fp, 3 fp) and its roll-off
+  int order = 1;                               // 1 linear, 2 second order (record_inversion.hpp)
   std::function<double(double)> depth_at;      // still-water depth over [0, gauge_x]; empty: flat
 };
 

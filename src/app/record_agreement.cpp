@@ -1,0 +1,94 @@
+#include "app/record_agreement.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "sphflume/io/number_table.hpp"
+
+namespace sphflume::app {
+
+const GaugeScene* driving_gauge(const Scene& s) {
+  if (!s.paddle || !s.paddle->from_file || !s.paddle->from_file->is_record) return nullptr;
+  for (const GaugeScene& g : s.gauges)
+    if (std::abs(g.x - s.paddle->from_file->gauge_x) <= 0.5 * s.numerics.dx) return &g;
+  return nullptr;
+}
+
+namespace {
+
+// The record as inverted, at simulation time t: linear between its samples (fw.target[j] at t = j dt).
+double record_at(const PaddleFileWave& fw, double t) {
+  const double u = t / fw.dt;
+  const auto j = static_cast<std::size_t>(std::floor(u));
+  if (j + 1 >= fw.target.size()) return 0.0;
+  const double w = u - static_cast<double>(j);
+  return (1.0 - w) * fw.target[j] + w * fw.target[j + 1];
+}
+
+void add_to_run_json(const std::string& out_dir, const RecordAgreement& a, const PaddleFileWave& fw) {
+  const auto path = std::filesystem::path(out_dir) / "run.json";
+  nlohmann::ordered_json j;
+  {
+    std::ifstream in(path);
+    if (!in) return;
+    j = nlohmann::ordered_json::parse(in);
+  }
+  const wavegen::RecordComparison& c = a.c;
+  j["record"] = {{"file", fw.file},
+                 {"gauge", a.gauge},
+                 {"x", a.x},
+                 {"window", {a.t0, a.t1}},
+                 {"samples", c.samples},
+                 {"correlation", c.correlation},
+                 {"rms_error", c.rms_error},
+                 {"rms_error_over_std", c.relative_rms},
+                 {"willmott_skill", c.willmott_skill},
+                 {"lag", c.lag},
+                 {"Hm0_sph", c.Hm0_model},
+                 {"Hm0_record", c.Hm0_reference},
+                 {"Hm0_error", c.Hm0_model / c.Hm0_reference - 1.0},
+                 {"Tp_sph", c.Tp_model},
+                 {"Tp_record", c.Tp_reference},
+                 {"Tp_error", c.Tp_model / c.Tp_reference - 1.0}};
+  const auto tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << j.dump(2) << "\n";
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace
+
+std::optional<RecordAgreement> compare_with_record(const Scene& s, const std::string& out_dir) {
+  const GaugeScene* g = driving_gauge(s);
+  if (!g) return std::nullopt;
+  const PaddleFileWave& fw = *s.paddle->from_file;
+  const auto csv = std::filesystem::path(out_dir) / "gauges.csv";
+  const NumberTable tab = read_number_table(csv.string(), csv.string());
+  const std::vector<double>& t = tab.columns[column_index(tab, "t", "gauges.csv")];
+  const std::vector<double>& eta = tab.columns[column_index(tab, "eta_" + g->name, "gauges.csv")];
+  RecordAgreement a;
+  a.gauge = g->name;
+  a.x = g->x;
+  a.t0 = fw.lead;
+  a.t1 = std::min(t.back(), fw.lead + fw.record_duration);
+  std::vector<double> sph, rec, times;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= a.t0 && t[i] <= a.t1) times.push_back(t[i]), sph.push_back(eta[i]), rec.push_back(record_at(fw, t[i]));
+  if (a.t1 - a.t0 < 3.0 * fw.record_peak_period || sph.size() < 8) return std::nullopt;
+  a.c = wavegen::compare_records(sph, rec, s.gauge_settings.interval, 0.5 * fw.record_peak_period);
+  {
+    std::ofstream out(std::filesystem::path(out_dir) / "record.csv");
+    out << "t,eta_record,eta_sph\n";
+    out.precision(9);
+    for (std::size_t i = 0; i < times.size(); ++i) out << times[i] << "," << rec[i] << "," << sph[i] << "\n";
+  }
+  add_to_run_json(out_dir, a, fw);
+  return a;
+}
+
+}  // namespace sphflume::app
