@@ -5,11 +5,14 @@
 // 2. A JONSWAP paddle (wavegen, 200 components): its elevation at the gauge by linear theory, inverted; the
 //    motion against the paddle's own, RMS over std.
 // 3. The round trip at the gauge: the record, inverted and made again by linear theory from the motion.
+// 4. A second-order record (free JONSWAP components plus their Sharma & Dean bound elevation) inverted with
+//    order 2 and with order 1: each one's prediction at the gauge against the record.
 // Each with its wall time.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 
+#include <wavegen/bound_waves.hpp>
 #include <wavegen/dispersion.hpp>
 #include <wavegen/harmonic_analysis.hpp>
 #include <wavegen/measured_motion.hpp>
@@ -103,6 +106,51 @@ void jonswap(double depth, double D, int seed) {
               "RMS/std; round trip at the gauge %.3f%% RMS/std; lead %.2f s; wall %.3f s\n",
               seed, depth, D, 100 * std::sqrt(e2 / v2), 100 * std::sqrt(r2 / s2), inv.lead, seconds_since(t0));
 }
+void second_order(double depth, double Hs) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int n = 6000;
+  const double dt = 0.02, df = 1.0 / (n * dt);
+  WaveInput in;
+  JonswapWave j;
+  j.Hs = Hs;
+  j.Tp = 1.5;
+  j.band.seed = 3;
+  in.wave = j;
+  in.depth = depth;
+  std::vector<WaveComponent> cs = wave_components(in);
+  for (WaveComponent& c : cs) c.f = std::round(c.f / df) * df, c.omega = 2 * pi * c.f, c.k = wavenumber(c.omega, depth), c.df = df;
+  const auto bound = bound_elevation(cs, depth, 0.0, n, dt);
+  UniformRecord rec;
+  rec.dt = dt;
+  for (int i = 0; i < n; ++i) {
+    double eta = bound[i];
+    for (const WaveComponent& c : cs) eta += c.amplitude * std::cos(c.omega * i * dt + c.phase);
+    rec.eta.push_back(eta);
+  }
+  InversionSpec spec;
+  spec.depth = depth;
+  spec.distance = 2.0;
+  spec.f_lo = 0.5 / 1.5;
+  spec.f_hi = 3.0 / 1.5;
+  spec.taper = 0.05;
+  spec.ramp = 3.0;
+  double err[2];
+  double wall[2];
+  for (int order : {1, 2}) {
+    const auto t1 = std::chrono::steady_clock::now();
+    spec.order = order;
+    const InvertedMotion inv = invert_record(rec, spec);
+    wall[order - 1] = seconds_since(t1);
+    const auto lead = static_cast<std::size_t>(std::lround(inv.lead / dt));
+    double e2 = 0, v2 = 0;
+    for (std::size_t i = 500; i + 500 < rec.eta.size(); ++i)
+      e2 += std::pow(inv.predicted[lead + i] - rec.eta[i], 2), v2 += rec.eta[i] * rec.eta[i];
+    err[order - 1] = std::sqrt(e2 / v2);
+  }
+  std::printf("second-order JONSWAP record Hs %g m, Tp 1.5 s, d = %g m (Hs/d %.2f), 120 s: round trip order 2 %.3f%% "
+              "(%.2f s), order 1 %.3f%% (%.2f s) RMS/std; wall %.2f s\n",
+              Hs, depth, Hs / depth, 100 * err[1], wall[1], 100 * err[0], wall[0], seconds_since(t0));
+}
 }  // namespace
 
 int main() {
@@ -110,5 +158,7 @@ int main() {
   bichromatic(0.3, 0.9);
   for (int seed : {7, 42}) jonswap(0.5, 2.0, seed);
   jonswap(0.3, 0.9, 42);
+  second_order(0.5, 0.05);
+  second_order(0.5, 0.1);
   return 0;
 }

@@ -103,7 +103,8 @@ std::vector<SceneKey> spectrum_keys() {
        .rule = "below the resolved f_max; kd there under 0.05 warned about; record: over 5% of its variance below warned about",
        .meaning = "spectra and records: lower band edge; 0 = 0.5 fp"},
       {.path = "paddle.wave.f_max", .value = 0.0, .unit = "Hz", .range = non_negative(),
-       .rule = "kd there over 4 pi warned about; record: a wavelength under 10 particles.dx warned about",
+       .rule = "kd there over 4 pi warned about; record: f_max (1 + taper) past kd = 4 pi or the record's Nyquist "
+               "refused, a wavelength under 10 particles.dx warned about",
        .meaning = "spectra and records: upper band edge; 0 = 3 fp"},
       {.path = "paddle.wave.spacing", .type = T::choice, .options = {"equal", "stretched"}, .value = "equal",
        .meaning = "spectra: equal bins (the signal repeats after 1/df) or geometric ones, constant df/f (no repeat)"},

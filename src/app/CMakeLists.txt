@@ -9,6 +9,7 @@ add_library(sphflume_app STATIC
   scene_commands.cpp
   transfer_command.cpp
   invert_command.cpp
+  loop_command.cpp
   record_agreement.cpp
 )
 target_include_directories(sphflume_app PUBLIC ${CMAKE_SOURCE_DIR}/src)

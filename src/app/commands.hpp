@@ -46,6 +46,16 @@ struct InvertRequest {
 };
 int invert_command(const InvertRequest& request);
 
+// `sphflume invert --iterate N SCENE`: N closed-loop corrections of a record-driven scene.
+struct LoopRequest {
+  std::string scene, out_dir;
+  std::vector<std::string> sets;
+  int iterations = 0;
+  double gain_limit = 2.0;
+  RunFlags flags;
+};
+int loop_command(const LoopRequest& request);
+
 struct TransferRequest {
   TransferOptions options;
   std::string kd_range;  // FROM:TO:N, added to options.periods

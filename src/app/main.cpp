@@ -24,6 +24,7 @@ struct Options {
   bool markdown = false, no_plot = false;
   sphflume::app::TransferRequest transfer;
   sphflume::app::InvertRequest invert;
+  sphflume::app::LoopRequest loop;
 };
 
 void add_scene(CLI::App* cmd, Options& o, const char* what = "scene file (.toml)") {
@@ -76,11 +77,19 @@ void add_transfer(CLI::App* transfer, Options& o) {
   add_run_flags(transfer, o.flags);
 }
 
-void add_invert(CLI::App* cmd, sphflume::app::InvertRequest& q) {
-  cmd->add_option("record", q.record, "elevation record: CSV or whitespace table with a time column [s]")->required();
-  cmd->add_option("--depth", q.depth, "still-water depth at the paddle [m]")->required()->check(CLI::PositiveNumber);
-  cmd->add_option("--distance", q.distance, "the gauge's distance in front of the paddle at rest [m]")
-      ->required()->check(CLI::PositiveNumber);
+void add_invert(CLI::App* cmd, sphflume::app::InvertRequest& q, sphflume::app::LoopRequest& loop) {
+  cmd->add_option("record", q.record, "elevation record: CSV or whitespace table with a time column [s]; with "
+                                      "--iterate, a scene with [paddle.wave] kind = \"record\"")->required();
+  cmd->add_option("--depth", q.depth, "still-water depth at the paddle [m] (required without --iterate)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--distance", q.distance, "the gauge's distance in front of the paddle at rest [m] (required without --iterate)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--iterate", loop.iterations, "closed loop: run the scene, correct the paddle by the ratio of the "
+                                                "record to the tank's gauge, N times")->check(CLI::Range(1, 50));
+  cmd->add_option("--gain-limit", loop.gain_limit, "closed loop: largest correction factor per band (default 2)")
+      ->check(CLI::Range(1.0, 10.0));
+  cmd->add_option("--set", loop.sets, "closed loop: override a scene key: key.path=value (repeatable)");
+  cmd->add_option("--threads", loop.flags.threads, "closed loop: OpenMP threads (default: all)")->check(CLI::PositiveNumber);
   cmd->add_option("--order", q.order, "1 linear, 2 second order: the record's bound part removed, Schaffer's paddle")
       ->check(CLI::Range(1, 2));
   cmd->add_option("--column", q.column, "the elevation column, by name or 1-based number (default eta)");
@@ -134,7 +143,7 @@ int main(int argc, char** argv) {
   auto* transfer = app.add_subcommand("transfer", "paddle transfer function in SPH: transfer.csv, transfer.png");
   add_transfer(transfer, o);
   auto* invert = app.add_subcommand("invert", "the piston motion that makes a recorded elevation at a gauge: paddle.csv, predicted.csv");
-  add_invert(invert, o.invert);
+  add_invert(invert, o.invert, o.loop);
   auto* keys = app.add_subcommand("keys", "print the scene key table: path, type, default, unit, range, meaning");
   keys->add_option("prefix", o.key_prefix, "only the keys at and under this dotted path (e.g. paddle.wave, gauge)");
   keys->add_flag("--markdown", o.markdown, "as a markdown table (the key tables of docs/scene*.md)");
@@ -146,7 +155,16 @@ int main(int argc, char** argv) {
     if (*keys) return cmd::keys_command(o.key_prefix, o.markdown);
     if (*paddle) return cmd::paddle_command(o.scene_path, o.sets, o.out_dir);
     if (*spectrum) return cmd::spectrum_command(o.record_path, o.column, o.out_dir, o.segment, o.start);
-    if (*invert) return cmd::invert_command(o.invert);
+    if (*invert && o.loop.iterations > 0) {
+      o.loop.scene = o.invert.record;
+      o.loop.out_dir = o.invert.out_dir == sphflume::app::InvertRequest{}.out_dir ? "" : o.invert.out_dir;
+      return cmd::loop_command(o.loop);
+    }
+    if (*invert) {
+      if (!(o.invert.depth > 0.0) || !(o.invert.distance > 0.0))
+        throw sphflume::SceneError("sphflume invert: --depth and --distance are required (or --iterate N with a scene)");
+      return cmd::invert_command(o.invert);
+    }
     if (*transfer) return cmd::transfer_command(o.scene_path, o.sets, o.out_dir, o.transfer, o.flags);
     return cmd::run_command(o.scene_path, o.sets, o.out_dir, o.flags, !o.no_plot);
   });

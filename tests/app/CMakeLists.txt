@@ -94,6 +94,12 @@ add_test(NAME app.run_from_a_record_follows_it_at_the_driving_gauge
   COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/flume_record.toml
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_record -P ${CMAKE_CURRENT_SOURCE_DIR}/record_run.cmake)
 set_tests_properties(app.run_from_a_record_follows_it_at_the_driving_gauge PROPERTIES LABELS integration TIMEOUT 600)
+add_test(NAME app.closed_loop_correction_brings_the_gauge_closer_to_the_record
+  COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/flume_record.toml
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/loop_record -P ${CMAKE_CURRENT_SOURCE_DIR}/loop_run.cmake)
+set_tests_properties(app.closed_loop_correction_brings_the_gauge_closer_to_the_record PROPERTIES LABELS integration TIMEOUT 900)
+sphflume_refusal(invert_loop_without_record "needs \\[paddle.wave\\] kind = \"record\" and a \\[\\[gauge\\]\\] at"
+  invert --iterate 1 ${REGULAR})
 sphflume_refusal(spectrum_uneven "uneven.csv:7: t = 0.5 follows t = 0.3 \\(line 6\\)"
   spectrum ${CMAKE_CURRENT_SOURCE_DIR}/data/uneven.csv --column eta --out ${CMAKE_CURRENT_BINARY_DIR}/uneven)
 set(fixture FIXTURES_REQUIRED paddle_csv)

@@ -1,6 +1,6 @@
 # `sphflume invert`: the example record at x = 2 m inverted to the paddle (paddle.csv, predicted.csv, the
-# summary), and two refusals that must exit 2 and leave no file: a record of two periods, a stroke past
-# --stroke-limit.
+# summary), and three refusals that must exit 2 and leave no file: a record of two periods, a band past
+# kd = 4 pi, a stroke past --stroke-limit.
 file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND ${SPHFLUME} invert ${RECORD} --depth 0.5 --distance 2 --ramp 3 --out ${OUT}/ok
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -34,5 +34,13 @@ if(NOT rc EQUAL 2 OR NOT err MATCHES "--stroke-limit = 0.01.*the record needs \\
   message(FATAL_ERROR "a stroke past the limit: exit ${rc}, ${err}")
 endif()
 if(EXISTS ${OUT}/limit/paddle.csv OR EXISTS ${OUT}/limit/predicted.csv)
+  message(FATAL_ERROR "a refused inversion wrote files")
+endif()
+execute_process(COMMAND ${SPHFLUME} invert ${RECORD} --depth 0.5 --distance 2 --band 0.3,4 --out ${OUT}/band
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "a band top f_max \\(1 \\+ taper\\) = 4.8 Hz under")
+  message(FATAL_ERROR "a band past kd = 4 pi: exit ${rc}, ${err}")
+endif()
+if(EXISTS ${OUT}/band)
   message(FATAL_ERROR "a refused inversion wrote files")
 endif()

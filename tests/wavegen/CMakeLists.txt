@@ -19,5 +19,6 @@ sphflume_add_gtest(wavegen_tests
     record_inversion_test.cpp
     record_comparison_test.cpp
     bound_waves_test.cpp
+    closed_loop_test.cpp
   LIBS wavegen)
 gtest_discover_tests(wavegen_tests PROPERTIES LABELS unit)

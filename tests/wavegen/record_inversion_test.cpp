@@ -259,3 +259,24 @@ TEST(SecondOrderInversion, ASecondOrderRecordReproducesItselfWithinTwoPercentAnd
   RecordProperty("order2_rms_over_std", std::to_string(e2));
   RecordProperty("order1_rms_over_std", std::to_string(e1));
 }
+
+TEST(LinearInversion, ABandPastWhatTheTankOrTheRecordCanCarryIsRefusedNamingTheFrequency) {
+  const UniformRecord rec = record_at({{0.02, 1.5, 0.0}}, 0.5, 2.0, 0.02, 60.0);
+  InversionSpec spec;
+  spec.depth = 0.5;
+  spec.distance = 2.0;
+  spec.f_hi = 4.0;  // kd = 32 at 4.8 Hz (with the taper): past 4 pi
+  InvertedMotion inv = invert_record(rec, spec);
+  ASSERT_TRUE(has_errors(inv.issues));
+  EXPECT_EQ(inv.issues.back().key, "paddle.wave.f_max");
+  EXPECT_NE(inv.issues.back().allowed.find("4.8 Hz"), std::string::npos) << inv.issues.back().allowed;
+  EXPECT_TRUE(inv.motion.X.empty());
+  // Sampled at 0.2 s, the record's Nyquist is 2.5 Hz: a band to 2.4 Hz (2.88 with the taper) is past it.
+  UniformRecord coarse;
+  coarse.dt = 0.2;
+  for (std::size_t j = 0; j < rec.eta.size(); j += 10) coarse.eta.push_back(rec.eta[j]);
+  spec.f_hi = 2.4;
+  inv = invert_record(coarse, spec);
+  ASSERT_TRUE(has_errors(inv.issues));
+  EXPECT_NE(inv.issues.back().allowed.find("Nyquist frequency 2.5 Hz"), std::string::npos) << inv.issues.back().allowed;
+}

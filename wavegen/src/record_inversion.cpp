@@ -119,10 +119,17 @@ std::vector<double> padded_record(const UniformRecord& record, const InversionSp
     return {};
   }
   const double f_top = out.f_hi * (1.0 + spec.taper), f_bottom = out.f_lo * (1.0 - spec.taper);
+  // A band the tank cannot carry is refused: past kd = 4 pi (as any wave input), or past the record's Nyquist.
   const double kd_top = wavenumber(2.0 * pi * f_top, spec.depth, spec.gravity) * spec.depth;
-  if (kd_top > kd_max)
-    out.issues.push_back({"paddle.wave.f_max", f_top,
-                          "kd <= " + num(kd_max) + " at the top of the band (here " + num(kd_top) + ")", false});
+  if (kd_top > kd_max || f_top > 0.5 / dt) {
+    const double f_kd = angular_frequency(kd_max / spec.depth, spec.depth, spec.gravity) / (2.0 * pi);
+    out.issues.push_back({"paddle.wave.f_max", out.f_hi,
+                          "a band top f_max (1 + taper) = " + num(f_top) + " Hz under " + num(std::min(f_kd, 0.5 / dt)) +
+                              " Hz: kd <= 4 pi at the paddle's depth (here " + num(kd_top) +
+                              ") and the record's Nyquist frequency " + num(0.5 / dt) + " Hz",
+                          true});
+    return {};
+  }
   warn_bed(spec, out.issues);
   double ramp = spec.ramp > 0.0 ? spec.ramp : Tp;
   if (2.0 * ramp > duration) ramp = 0.5 * duration;
