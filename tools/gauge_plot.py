@@ -10,7 +10,8 @@ zero-down-crossing height and period over the window (run.json's "gauges"). The 
 scene file named in run.json (fluid.level less the bed at x) when that file is found from the current
 folder and is still the one that ran (its fnv1a64 matches), and left out otherwise; a --set of fluid.level
 or of the bed at run time is not seen. A run driven from a record ([paddle.wave] kind = "record") also draws the
-record (record.csv) on its driving gauge's panel, with run.json's "record" agreement in the title.
+record (record.csv) on its driving gauge's panel, with run.json's "record" agreement in the title, and a last
+panel with the two records' spectra up to three times the record's peak frequency.
 Prints one line, "plot: PNG", on stdout and exits 0; exits 2 with a message on stderr when gauges.csv or
 run.json is missing or unreadable, or gauges.csv holds no gauge record.
 Needs Debian's python3-matplotlib and python3-numpy.
@@ -104,6 +105,30 @@ def read_record_csv(path):
     return {h: [r[i] for r in rows] for i, h in enumerate(head)}
 
 
+def draw_record_spectra(ax, record, fit):
+    """Periodograms (Hann window) of the SPH gauge and the record over the compared window, up to 3 fp."""
+    import numpy as np  # noqa: E402
+
+    t = np.asarray(record["t"])
+    dt = (t[-1] - t[0]) / (len(t) - 1)
+    window = np.hanning(len(t))
+    f = np.fft.rfftfreq(len(t), dt)
+    scale = 2.0 * dt / np.sum(window ** 2)
+    for key, style, label in (("eta_record", "C1-", "record"), ("eta_sph", "k-", "SPH")):
+        x = np.asarray(record[key])
+        ax.plot(f, scale * np.abs(np.fft.rfft((x - x.mean()) * window)) ** 2, style, lw=0.8, label=label)
+    fp = 1.0 / fit["Tp_record"] if fit.get("Tp_record") else f[-1] / 3.0
+    ax.set_xlim(0.0, 3.0 * fp)
+    ax.set_yscale("log")
+    ax.set_xlabel("f [Hz]")
+    ax.set_ylabel("S [m^2/Hz]")
+    ax.set_title(f"{fit['gauge']}: spectra over {fit['window'][0]:g}-{fit['window'][1]:g} s, to 3 fp; "
+                 f"Hm0 SPH {fit['Hm0_sph']:.4f} m, record {fit['Hm0_record']:.4f} m; Tp {fit['Tp_sph']:.3f} / "
+                 f"{fit['Tp_record']:.3f} s", loc="left", fontsize=9)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+
+
 def main():
     ap = argparse.ArgumentParser(description="eta(t) of every gauge of a sphflume run, one PNG.")
     ap.add_argument("run_dir", metavar="RUN_DIR", help="output folder of `sphflume run` (gauges.csv, run.json)")
@@ -134,8 +159,13 @@ def main():
     record_fit = report.get("record", {})
     record = read_record_csv(os.path.join(a.run_dir, "record.csv")) if record_fit else None
 
-    fig, axes = plt.subplots(len(names), 1, figsize=(10, 1.2 + 1.75 * len(names)), sharex=True, sharey=True,
-                             squeeze=False, layout="constrained")
+    rows = len(names) + (1 if record else 0)
+    fig = plt.figure(figsize=(10, 1.2 + 1.75 * rows), layout="constrained")
+    grid = fig.add_gridspec(rows, 1)
+    first = fig.add_subplot(grid[0, 0])
+    axes = [[first]] + [[fig.add_subplot(grid[i, 0], sharex=first, sharey=first)] for i in range(1, len(names))]
+    import numpy as np  # noqa: E402  (only here: the gauge panels need no numpy)
+    axes = np.array(axes, dtype=object)
     for ax, name in zip(axes[:, 0], names):
         g = stats.get(name)
         if window:
@@ -155,6 +185,8 @@ def main():
         ax.grid(alpha=0.3)
     axes[-1, 0].set_xlabel("t [s]")
     axes[-1, 0].set_xlim(t[0], t[-1])
+    if record:
+        draw_record_spectra(fig.add_subplot(grid[rows - 1, 0]), record, record_fit)
     scene = report.get("scene", os.path.basename(os.path.abspath(a.run_dir)))
     head = f"{scene}: free-surface elevation at the gauges"
     if window:
