@@ -92,8 +92,12 @@ add_test(NAME app.invert_writes_the_paddle_and_refuses_bad_input
 set_tests_properties(app.invert_writes_the_paddle_and_refuses_bad_input PROPERTIES LABELS unit)
 add_test(NAME app.run_from_a_record_follows_it_at_the_driving_gauge
   COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/flume_record.toml
-          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_record -P ${CMAKE_CURRENT_SOURCE_DIR}/record_run.cmake)
+          -DCOARSE=ON -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_record -P ${CMAKE_CURRENT_SOURCE_DIR}/record_run.cmake)
 set_tests_properties(app.run_from_a_record_follows_it_at_the_driving_gauge PROPERTIES LABELS integration TIMEOUT 600)
+add_test(NAME app.flume_record_follows_the_record_at_full_resolution
+  COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/flume_record.toml
+          -DCOARSE=OFF -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_record_full -P ${CMAKE_CURRENT_SOURCE_DIR}/record_run.cmake)
+set_tests_properties(app.flume_record_follows_the_record_at_full_resolution PROPERTIES LABELS validation TIMEOUT 3600)
 add_test(NAME app.closed_loop_correction_brings_the_gauge_closer_to_the_record
   COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/flume_record.toml
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/loop_record -P ${CMAKE_CURRENT_SOURCE_DIR}/loop_run.cmake)

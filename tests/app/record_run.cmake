@@ -1,10 +1,14 @@
-# A coarse, short run of cases/flume_record.toml (dx = 0.02, 15 s): the SPH gauge where the record was
-# measured must follow the record (the linear inversion's phase and the piston transfer right): correlation at
-# least 0.95 and Hm0 within 10% over the 10 s it sees (measured at this resolution: 0.981 and -6.0%), the lag
-# under a tenth of a second; record.csv and run.json "record" written.
+# A run of cases/flume_record.toml: the SPH gauge where the record was measured must follow the record (the
+# inversion's phase and the piston transfer right): correlation at least 0.95 and Hm0 within 10%, the lag under a
+# tenth of a second; record.csv and run.json "record" written. COARSE=ON: dx = 0.02, 15 s (the integration tier;
+# measured 0.981 and -6.0%); otherwise the scene as it is (the validation tier; measured 0.962 and -5.5%).
 file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${SPHFLUME} run ${SCENE} --out ${OUT} --no-plot --set particles.dx=0.02 --set time.end=15
-                --set gauges.analysis_end=15 --set output.particles=false
+if(COARSE)
+  set(sets --set particles.dx=0.02 --set time.end=15 --set gauges.analysis_end=15 --set output.particles=false)
+else()
+  set(sets --set output.particles=false)
+endif()
+execute_process(COMMAND ${SPHFLUME} run ${SCENE} --out ${OUT} --no-plot ${sets}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "sphflume run exited ${rc}: ${out} ${err}")
