@@ -109,7 +109,7 @@ void jonswap(double depth, double D, int seed) {
 void second_order(double depth, double Hs) {
   const auto t0 = std::chrono::steady_clock::now();
   const int n = 6000;
-  const double dt = 0.02, df = 1.0 / (n * dt);
+  const double dt = 0.02;
   WaveInput in;
   JonswapWave j;
   j.Hs = Hs;
@@ -117,16 +117,9 @@ void second_order(double depth, double Hs) {
   j.band.seed = 3;
   in.wave = j;
   in.depth = depth;
-  std::vector<WaveComponent> cs = wave_components(in);
-  for (WaveComponent& c : cs) c.f = std::round(c.f / df) * df, c.omega = 2 * pi * c.f, c.k = wavenumber(c.omega, depth), c.df = df;
-  const auto bound = bound_elevation(cs, depth, 0.0, n, dt);
   UniformRecord rec;
   rec.dt = dt;
-  for (int i = 0; i < n; ++i) {
-    double eta = bound[i];
-    for (const WaveComponent& c : cs) eta += c.amplitude * std::cos(c.omega * i * dt + c.phase);
-    rec.eta.push_back(eta);
-  }
+  rec.eta = synthesise_record(in, 0.0, n, dt, 2);
   InversionSpec spec;
   spec.depth = depth;
   spec.distance = 2.0;

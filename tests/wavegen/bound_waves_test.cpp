@@ -65,3 +65,22 @@ TEST(BoundElevation, ABichromaticPairHasItsSumAndDifferenceTerms) {
     EXPECT_NEAR(eta2[j], expected, 1e-12) << j;
   }
 }
+
+TEST(SynthesiseRecord, ARegularWaveToSecondOrderHasItsStokesHarmonicAtTheGauge) {
+  // H = 0.06 m, T = 1.25 s (32 whole periods in 40 s) in 0.4 m of water, at x = 2 m: the first harmonic is the
+  // input's, the second Stokes's, the mean the set-down.
+  WaveInput in;
+  in.wave = RegularWave{0.06, 1.25, 1, 0.0};
+  in.depth = 0.4;
+  const int n = 4000;
+  const double dt = 0.01, w = 2.0 * pi / 1.25, k = wavenumber(w, 0.4);
+  const auto eta1 = synthesise_record(in, 2.0, n, dt, 1), eta2 = synthesise_record(in, 2.0, n, dt, 2);
+  std::vector<double> t(n);
+  for (int j = 0; j < n; ++j) t[j] = j * dt;
+  const HarmonicFit f1 = fit_harmonics(t, eta1, w, 2), f2 = fit_harmonics(t, eta2, w, 2);
+  EXPECT_NEAR(std::abs(f1.amplitude[0]), 0.03, 1e-9);
+  EXPECT_NEAR(std::abs(f1.amplitude[1]), 0.0, 1e-9);
+  EXPECT_NEAR(std::abs(f2.amplitude[0]), 0.03, 1e-9);
+  EXPECT_NEAR(std::abs(f2.amplitude[1]), stokes_second_harmonic_amplitude(0.03, k, 0.4), 1e-9);
+  EXPECT_NEAR(f2.mean, -0.03 * 0.03 * k / (2.0 * std::sinh(2.0 * k * 0.4)), 1e-9);
+}

@@ -190,13 +190,9 @@ TEST(LinearInversion, TheElevationOfAJonswapPaddleIsInvertedBackToItsMotion) {
 }
 
 namespace {
-// A second-order JONSWAP record at the gauge: free components on the FFT grid of n samples at dt plus their bound
-// second-order elevation (Sharma & Dean 1981); Hs 0.1 m, Tp 1.5 s in 0.5 m of water (Hs / d = 0.2).
-struct SecondOrderRecord {
-  UniformRecord record;
-  std::vector<double> free;
-};
-SecondOrderRecord second_order_record(int n, double dt, double depth) {
+// A second-order JONSWAP record at the gauge (synthesise_record): Hs 0.1 m, Tp 1.5 s in 0.5 m of water
+// (Hs / d = 0.2).
+UniformRecord second_order_record(int n, double dt, double depth) {
   WaveInput in;
   JonswapWave j;
   j.Hs = 0.1;
@@ -204,24 +200,9 @@ SecondOrderRecord second_order_record(int n, double dt, double depth) {
   j.band.seed = 3;
   in.wave = j;
   in.depth = depth;
-  // The spectrum's components moved onto the FFT grid (the nearest bin, amplitudes kept).
-  const double df = 1.0 / (n * dt);
-  std::vector<WaveComponent> cs = wave_components(in);
-  for (WaveComponent& c : cs) {
-    c.f = std::round(c.f / df) * df;
-    c.omega = 2.0 * pi * c.f;
-    c.k = wavenumber(c.omega, depth);
-    c.df = df;
-  }
-  SecondOrderRecord r;
-  r.record.dt = dt;
-  const auto bound = bound_elevation(cs, depth, 0.0, n, dt);
-  for (int i = 0; i < n; ++i) {
-    double eta = 0.0;
-    for (const WaveComponent& c : cs) eta += c.amplitude * std::cos(c.omega * i * dt + c.phase);
-    r.free.push_back(eta);
-    r.record.eta.push_back(eta + bound[i]);
-  }
+  UniformRecord r;
+  r.dt = dt;
+  r.eta = synthesise_record(in, 0.0, n, dt, 2);
   return r;
 }
 
@@ -241,7 +222,7 @@ TEST(SecondOrderInversion, ASecondOrderRecordReproducesItselfWithinTwoPercentAnd
   // 120 s at 0.02 s. Order 2 finds the free part, whose first and second order together make the record again;
   // the linear path makes the band-limited record as if it were free, losing the bound long waves and harmonics.
   const double d = 0.5;
-  const SecondOrderRecord r = second_order_record(6000, 0.02, d);
+  const UniformRecord rec = second_order_record(6000, 0.02, d);
   InversionSpec spec;
   spec.depth = d;
   spec.distance = 2.0;
@@ -250,10 +231,10 @@ TEST(SecondOrderInversion, ASecondOrderRecordReproducesItselfWithinTwoPercentAnd
   spec.taper = 0.05;
   spec.ramp = 3.0;
   spec.order = 2;
-  const InvertedMotion second = invert_record(r.record, spec);
+  const InvertedMotion second = invert_record(rec, spec);
   spec.order = 1;
-  const InvertedMotion first = invert_record(r.record, spec);
-  const double e2 = round_trip_error(second, r.record), e1 = round_trip_error(first, r.record);
+  const InvertedMotion first = invert_record(rec, spec);
+  const double e2 = round_trip_error(second, rec), e1 = round_trip_error(first, rec);
   EXPECT_LT(e2, 0.02);
   EXPECT_GT(e1, 2.0 * e2);
   RecordProperty("order2_rms_over_std", std::to_string(e2));

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <wavegen/dispersion.hpp>
 #include <wavegen/fourier.hpp>
 
 namespace sphflume::wavegen {
@@ -51,6 +52,21 @@ std::vector<double> bound_elevation(const std::vector<WaveComponent>& c, double 
   for (std::size_t k = 1; k < C.size(); ++k) coef[k] = 0.5 * static_cast<double>(n) * C[k];
   if (n % 2 == 0) coef.back() = static_cast<double>(n) * C.back().real();
   return inverse_real_fft(coef, n);
+}
+
+std::vector<double> synthesise_record(const WaveInput& input, double x, int n, double dt, int order) {
+  const double df = 1.0 / (n * dt);
+  std::vector<WaveComponent> cs = wave_components(input);
+  for (WaveComponent& c : cs) {
+    c.f = std::round(c.f / df) * df;
+    c.omega = 2.0 * pi * c.f;
+    c.k = wavenumber(c.omega, input.depth, input.gravity);
+    c.df = df;
+  }
+  std::vector<double> eta = order >= 2 ? bound_elevation(cs, input.depth, x, n, dt) : std::vector<double>(n, 0.0);
+  for (int j = 0; j < n; ++j)
+    for (const WaveComponent& c : cs) eta[j] += c.amplitude * std::cos(c.omega * j * dt - c.k * x + c.phase);
+  return eta;
 }
 
 }  // namespace sphflume::wavegen

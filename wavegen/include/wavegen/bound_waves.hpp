@@ -31,4 +31,9 @@ BoundKernels sharma_dean_kernels(double k_m, double k_n, double depth);
 std::vector<double> bound_elevation(const std::vector<WaveComponent>& components, double depth, double x, int n,
                                     double dt);
 
+// An elevation record at x synthesised from a wave input: its components moved to the nearest bin of the FFT grid
+// of n samples at dt (amplitudes and phases kept), the free linear sum, plus at order 2 their bound elevation.
+// eta[j] at t = j dt. The record a laboratory gauge would show of that sea, to second order.
+std::vector<double> synthesise_record(const WaveInput& input, double x, int n, double dt, int order);
+
 }  // namespace sphflume::wavegen
