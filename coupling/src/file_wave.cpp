@@ -4,34 +4,22 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include <wavegen/measured_motion.hpp>
 #include <wavegen/record_inversion.hpp>
+#include <wavegen/record_statistics.hpp>
+#include <wavegen/spectral_analysis.hpp>
 
 #include "sphflume/io/number_table.hpp"
+#include "sphflume/io/scene_keys.hpp"
 
 namespace sphflume {
 namespace {
-
-std::string num(double v) {
-  std::ostringstream o;
-  o.precision(6);
-  o << v;
-  return o.str();
-}
 
 struct Samples {
   std::vector<double> t, v, u;
   std::vector<int> lines;
 };
-
-double median_step(const std::vector<double>& t) {
-  std::vector<double> h;
-  for (std::size_t i = 1; i < t.size(); ++i) h.push_back(t[i] - t[i - 1]);
-  std::nth_element(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(h.size() / 2), h.end());
-  return h[h.size() / 2];
-}
 
 // Finite values at strictly increasing times, no step longer than max_gap: else an error naming the line.
 void check_rows(const std::string& file, const Samples& s, double max_gap) {
@@ -43,18 +31,18 @@ void check_rows(const std::string& file, const Samples& s, double max_gap) {
     if (!std::isfinite(s.v[i]) || (!s.u.empty() && !std::isfinite(s.u[i])))
       row_fail(i, "a value is not a number (NaN or an empty cell)");
     if (i > 0 && !(s.t[i] > s.t[i - 1]))
-      row_fail(i, "time " + num(s.t[i]) + " s is not after the previous row's " + num(s.t[i - 1]) +
+      row_fail(i, "time " + fmt_num(s.t[i]) + " s is not after the previous row's " + fmt_num(s.t[i - 1]) +
                       " s: allowed strictly increasing times (a duplicate or a decreasing time)");
   }
   if (s.t.size() < 4)
     throw FileWaveError("paddle.wave.file", file + ": " + std::to_string(s.t.size()) + " rows: allowed 4 or more");
-  const double gap = max_gap > 0.0 ? max_gap : 3.0 * median_step(s.t);
+  const double gap = max_gap > 0.0 ? max_gap : 3.0 * wavegen::median_step(s.t);
   for (std::size_t i = 1; i < s.t.size(); ++i)
     if (s.t[i] - s.t[i - 1] > gap * (1.0 + 1e-9))
       throw FileWaveError("paddle.wave.max_gap", file + ":" + std::to_string(s.lines[i]) + ": a gap of " +
-                                                     num(s.t[i] - s.t[i - 1]) + " s after line " +
+                                                     fmt_num(s.t[i] - s.t[i - 1]) + " s after line " +
                                                      std::to_string(s.lines[i - 1]) + ": allowed steps up to " +
-                                                     num(gap) + " s (paddle.wave.max_gap)");
+                                                     fmt_num(gap) + " s (paddle.wave.max_gap)");
 }
 
 Samples read_samples(const FileWaveRequest& q, PaddleFileWave& fw) {
@@ -86,7 +74,7 @@ void warn_centimetres(PaddleFileWave& fw, const std::vector<double>& v, double d
   for (double x : v) largest = std::max(largest, std::abs(x));
   if (largest > depth)
     warn(fw, "paddle.wave.scale", largest,
-         "values in metres: the largest is " + num(largest) + " m, more than the depth " + num(depth) +
+         "values in metres: the largest is " + fmt_num(largest) + " m, more than the depth " + fmt_num(depth) +
              " m (centimetres? paddle.wave.scale = 0.01)");
 }
 
@@ -100,14 +88,14 @@ void warn_inconsistent_velocity(PaddleFileWave& fw, const wavegen::MeasuredMotio
   if (u2 > 0.0 && std::sqrt(d2 / u2) > 0.1)
     warn(fw, "paddle.wave.velocity_column", std::sqrt(d2 / u2),
          "a velocity consistent with the displacement: its RMS difference from the displacement's slope is " +
-             num(100.0 * std::sqrt(d2 / u2)) + "% of its RMS (another unit, sign or time base?)");
+             fmt_num(100.0 * std::sqrt(d2 / u2)) + "% of its RMS (another unit, sign or time base?)");
 }
 
 // Uniform steps for the FFT: an irregular record resampled at its median step by the cubic spline.
 wavegen::UniformRecord uniform_record(const Samples& s, PaddleFileWave& fw) {
   wavegen::UniformRecord u;
   u.t0 = s.t.front();
-  u.dt = median_step(s.t);
+  u.dt = wavegen::median_step(s.t);
   bool irregular = false;
   for (std::size_t i = 1; i < s.t.size(); ++i) irregular |= std::abs(s.t[i] - s.t[i - 1] - u.dt) > 1e-6 * u.dt;
   if (!irregular) {
@@ -118,28 +106,15 @@ wavegen::UniformRecord uniform_record(const Samples& s, PaddleFileWave& fw) {
   const auto n = static_cast<std::size_t>(std::floor((s.t.back() - u.t0) / u.dt + 1e-9)) + 1;
   for (std::size_t j = 0; j < n; ++j) u.eta.push_back(spline(u.t0 + static_cast<double>(j) * u.dt).X);
   warn(fw, "paddle.wave.file", u.dt,
-       "uniform sampling: the record was resampled at its median step " + num(u.dt) + " s by a cubic spline");
+       "uniform sampling: the record was resampled at its median step " + fmt_num(u.dt) + " s by a cubic spline");
   return u;
 }
 
-void warn_mean(PaddleFileWave& fw, const std::vector<double>& eta) {
-  double mean = 0.0, var = 0.0;
-  const auto n = static_cast<double>(eta.size());
-  for (double v : eta) mean += v / n;
-  for (double v : eta) var += (v - mean) * (v - mean) / n;
-  if (std::abs(mean) > 0.1 * std::sqrt(var))
-    warn(fw, "paddle.wave.file", mean,
-         "a record about still water: its mean " + num(mean) + " m is over a tenth of its standard deviation " +
-             num(std::sqrt(var)) + " m (removed before the inversion)");
-}
-
-// Hm0 = 4 std of the record (IAHR 1989's spectral height, from the variance).
-double record_height(const std::vector<double>& eta) {
-  double mean = 0.0, var = 0.0;
-  const auto n = static_cast<double>(eta.size());
-  for (double v : eta) mean += v / n;
-  for (double v : eta) var += (v - mean) * (v - mean) / n;
-  return 4.0 * std::sqrt(var);
+void warn_mean(PaddleFileWave& fw, const wavegen::MomentStats& m) {
+  if (std::abs(m.mean) > 0.1 * m.std)
+    warn(fw, "paddle.wave.file", m.mean,
+         "a record about still water: its mean " + fmt_num(m.mean) + " m is over a tenth of its standard deviation " +
+             fmt_num(m.std) + " m (removed before the inversion)");
 }
 
 }  // namespace
@@ -155,9 +130,9 @@ wavegen::MeasuredMotion read_motion_file(const FileWaveRequest& q, const wavegen
     if (!s.u.empty()) m.U.push_back(s.u[i]);
   }
   if (m.t.size() < 4)
-    throw FileWaveError("paddle.wave.time_offset", "= " + num(fw.time_offset) + " s leaves " + std::to_string(m.t.size()) +
+    throw FileWaveError("paddle.wave.time_offset", "= " + fmt_num(fw.time_offset) + " s leaves " + std::to_string(m.t.size()) +
                                                        " samples of " + q.file + ": allowed up to its 4th last time " +
-                                                       num(s.t[s.t.size() - 4]) + " s");
+                                                       fmt_num(s.t[s.t.size() - 4]) + " s");
   // The paddle stands at rest at x = 0 before the motion: displacements from the first sample.
   const double x0 = m.X.front();
   for (double& x : m.X) x -= x0;
@@ -167,7 +142,7 @@ wavegen::MeasuredMotion read_motion_file(const FileWaveRequest& q, const wavegen
   const double u_start = std::abs(m.X[1] - m.X[0]) / (m.t[1] - m.t[0]);
   if (in.ramp_duration == 0.0 && u_start > 0.05 * u_max)
     warn(fw, "paddle.wave.ramp", 0.0,
-         "> 0 s: the motion starts moving (" + num(u_start) + " m/s at its first sample) and the paddle would jump to it");
+         "> 0 s: the motion starts moving (" + fmt_num(u_start) + " m/s at its first sample) and the paddle would jump to it");
   warn_inconsistent_velocity(fw, m);
   return wavegen::describe_motion(std::move(m), in.ramp_duration, in.depth, in.gravity);
 }
@@ -179,10 +154,11 @@ wavegen::MeasuredMotion read_record_file(const FileWaveRequest& q, const wavegen
   fw.gauge_x = q.gauge_x;
   const wavegen::UniformRecord rec = uniform_record(s, fw);
   warn_centimetres(fw, rec.eta, in.depth);
-  warn_mean(fw, rec.eta);
+  const wavegen::MomentStats stats = wavegen::moments(rec.eta);
+  warn_mean(fw, stats);
   if (q.gauge_x < 3.0 * in.depth)
     warn(fw, "paddle.wave.gauge_x", q.gauge_x,
-         ">= 3 depths (" + num(3.0 * in.depth) + " m): closer, the paddle's evanescent near field reaches the gauge");
+         ">= 3 depths (" + fmt_num(3.0 * in.depth) + " m): closer, the paddle's evanescent near field reaches the gauge");
   wavegen::InversionSpec spec;
   spec.depth = in.depth;
   spec.distance = q.gauge_x;
@@ -195,7 +171,7 @@ wavegen::MeasuredMotion read_record_file(const FileWaveRequest& q, const wavegen
   spec.order = q.order;
   wavegen::InvertedMotion inv = wavegen::invert_record(rec, spec);
   for (const wavegen::Issue& i : inv.issues) {
-    if (i.is_error) throw FileWaveError(i.key, q.file + ": " + num(i.value) + ": allowed " + i.allowed);
+    if (i.is_error) throw FileWaveError(i.key, q.file + ": " + fmt_num(i.value) + ": allowed " + i.allowed);
     fw.issues.push_back(i);
   }
   fw.lead = inv.lead;
@@ -209,9 +185,16 @@ wavegen::MeasuredMotion read_record_file(const FileWaveRequest& q, const wavegen
   fw.variance_outside = inv.variance_outside;
   wavegen::MeasuredMotion m = wavegen::describe_motion(std::move(inv.motion), in.ramp_duration, in.depth, in.gravity);
   // The motion's span holds the lead and the tail at rest: the record says better what wave it is.
-  m.height = record_height(rec.eta);
+  m.height = wavegen::significant_height_m0(stats.std * stats.std);
   m.peak_period = inv.peak_period;
   return m;
+}
+
+const GaugeScene* driving_gauge(const Scene& s) {
+  if (!s.paddle || !s.paddle->from_file || !s.paddle->from_file->is_record) return nullptr;
+  for (const GaugeScene& g : s.gauges)
+    if (std::abs(g.x - s.paddle->from_file->gauge_x) <= 0.5 * s.numerics.dx) return &g;
+  return nullptr;
 }
 
 }  // namespace sphflume

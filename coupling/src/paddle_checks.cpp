@@ -9,6 +9,7 @@
 #include <wavegen/wavemaker.hpp>
 
 #include "paddle_section_parts.hpp"
+#include "sphflume/coupling/file_wave.hpp"
 #include "sphflume/io/scene_loader.hpp"
 
 namespace sphflume {
@@ -124,9 +125,7 @@ void warn_unresolved_band(const SceneReader& r, const Scene& s, const PaddleScen
 
 // A run driven from a record compares the gauge standing where the record was measured with it.
 void warn_no_driving_gauge(const SceneReader& r, const Scene& s, const PaddleScene& ps, std::vector<std::string>& warnings) {
-  if (!ps.from_file || !ps.from_file->is_record) return;
-  for (const GaugeScene& g : s.gauges)
-    if (std::abs(g.x - ps.from_file->gauge_x) <= 0.5 * s.numerics.dx) return;
+  if (!ps.from_file || !ps.from_file->is_record || driving_gauge(s)) return;
   warnings.push_back(r.where(node_at(r.root(), "paddle.wave.gauge_x")) + ": key 'paddle.wave.gauge_x' = " +
                      fmt_num(ps.from_file->gauge_x) +
                      ": no [[gauge]] stands there; advised one, so that the run compares the SPH elevation with the record");

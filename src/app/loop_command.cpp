@@ -11,7 +11,7 @@
 
 #include "app/commands.hpp"
 #include "app/record_agreement.hpp"
-#include "sphflume/io/number_table.hpp"
+#include "sphflume/coupling/file_wave.hpp"
 
 namespace sphflume::app {
 namespace {
@@ -25,9 +25,8 @@ void write_motion(const std::filesystem::path& p, const wavegen::MeasuredMotion&
   for (std::size_t i = 0; i < m.t.size(); ++i) o << m.t[i] << "," << m.X[i] << "," << m.U[i] << "\n";
 }
 
-wavegen::MeasuredMotion next_motion(const Scene& s, const std::string& run_dir, double gain_limit, int& clipped) {
-  const auto path = (std::filesystem::path(run_dir) / "record.csv").string();
-  const NumberTable rec = read_number_table(path, path);
+// The motion of the next iteration: this one's corrected by what the run made against the record.
+wavegen::MeasuredMotion next_motion(const Scene& s, const RecordAgreement& a, double gain_limit, int& clipped) {
   const PaddleFileWave& fw = *s.paddle->from_file;
   wavegen::LoopCorrection lc;
   lc.f_lo = fw.f_lo;
@@ -36,8 +35,7 @@ wavegen::MeasuredMotion next_motion(const Scene& s, const std::string& run_dir, 
   wavegen::CorrectionReport report;
   const wavegen::MeasuredMotion& now = std::get<wavegen::MeasuredMotion>(s.paddle->wave.wave);
   const wavegen::MeasuredMotion next =
-      wavegen::corrected_motion(now, rec.columns[column_index(rec, "eta_sph", path)],
-                                rec.columns[column_index(rec, "eta_record", path)], s.gauge_settings.interval, lc, &report);
+      wavegen::corrected_motion(now, a.sph, a.record, s.gauge_settings.interval, lc, &report);
   clipped = report.clipped;
   const wavegen::WaveInput& in = s.paddle->wave;
   return wavegen::describe_motion(next, in.ramp_duration, in.depth, in.gravity);
@@ -78,7 +76,7 @@ int loop_command(const LoopRequest& q) {
         << c.Tp_model / c.Tp_reference - 1.0 << "," << c.lag << "," << (i > 0 ? clipped : 0) << "," << r.wall_seconds
         << std::endl;
     if (i == q.iterations) break;
-    s.paddle->wave.wave = next_motion(s, dir, q.gain_limit, clipped);
+    s.paddle->wave.wave = next_motion(s, *a, q.gain_limit, clipped);
     write_motion(std::filesystem::path(out) / ("paddle_after_" + std::to_string(i + 1) + ".csv"),
                  std::get<wavegen::MeasuredMotion>(s.paddle->wave.wave));
   }

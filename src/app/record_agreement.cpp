@@ -6,16 +6,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sphflume/coupling/file_wave.hpp"
 #include "sphflume/io/number_table.hpp"
 
 namespace sphflume::app {
-
-const GaugeScene* driving_gauge(const Scene& s) {
-  if (!s.paddle || !s.paddle->from_file || !s.paddle->from_file->is_record) return nullptr;
-  for (const GaugeScene& g : s.gauges)
-    if (std::abs(g.x - s.paddle->from_file->gauge_x) <= 0.5 * s.numerics.dx) return &g;
-  return nullptr;
-}
 
 namespace {
 
@@ -76,16 +70,15 @@ std::optional<RecordAgreement> compare_with_record(const Scene& s, const std::st
   a.x = g->x;
   a.t0 = fw.lead;
   a.t1 = std::min(t.back(), fw.lead + fw.record_duration);
-  std::vector<double> sph, rec, times;
   for (std::size_t i = 0; i < t.size(); ++i)
-    if (t[i] >= a.t0 && t[i] <= a.t1) times.push_back(t[i]), sph.push_back(eta[i]), rec.push_back(record_at(fw, t[i]));
-  if (a.t1 - a.t0 < 3.0 * fw.record_peak_period || sph.size() < 8) return std::nullopt;
-  a.c = wavegen::compare_records(sph, rec, s.gauge_settings.interval, 0.5 * fw.record_peak_period);
+    if (t[i] >= a.t0 && t[i] <= a.t1) a.t.push_back(t[i]), a.sph.push_back(eta[i]), a.record.push_back(record_at(fw, t[i]));
+  if (a.t1 - a.t0 < 3.0 * fw.record_peak_period || a.sph.size() < 8) return std::nullopt;
+  a.c = wavegen::compare_records(a.sph, a.record, s.gauge_settings.interval, 0.5 * fw.record_peak_period);
   {
     std::ofstream out(std::filesystem::path(out_dir) / "record.csv");
     out << "t,eta_record,eta_sph\n";
     out.precision(9);
-    for (std::size_t i = 0; i < times.size(); ++i) out << times[i] << "," << rec[i] << "," << sph[i] << "\n";
+    for (std::size_t i = 0; i < a.t.size(); ++i) out << a.t[i] << "," << a.record[i] << "," << a.sph[i] << "\n";
   }
   add_to_run_json(out_dir, a, fw);
   return a;

@@ -3,6 +3,7 @@
 // record was measured against the record, over the span the gauge sees it.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <wavegen/record_comparison.hpp>
 
@@ -11,14 +12,12 @@
 namespace sphflume::app {
 
 struct RecordAgreement {
-  std::string gauge;   // the scene's [[gauge]] at paddle.wave.gauge_x
+  std::string gauge;   // the scene's [[gauge]] at paddle.wave.gauge_x (driving_gauge, coupling/file_wave.hpp)
   double x = 0.0;      // [m]
   double t0 = 0.0, t1 = 0.0;  // the window compared [s]
+  std::vector<double> t, record, sph;  // the series compared (record.csv), every gauges.interval
   wavegen::RecordComparison c;
 };
-
-// The [[gauge]] standing at paddle.wave.gauge_x (within half a particle spacing), if the scene has one.
-const GaugeScene* driving_gauge(const Scene& s);
 
 // Reads out_dir/gauges.csv, compares the driving gauge with the record over [lead, lead + duration] (clipped to
 // the run), writes out_dir/record.csv (t, eta_record, eta_sph) and adds "record" to out_dir/run.json. nullopt

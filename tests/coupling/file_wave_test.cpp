@@ -11,26 +11,19 @@
 #include <wavegen/transfer_function.hpp>
 #include <wavegen/wavemaker.hpp>
 
+#include "coupling/paddle_tank_scene.hpp"
 #include "io/scene_error_of.hpp"
 #include "sphflume/coupling/flume_scene.hpp"
 
 namespace sphflume {
 namespace {
 
-// A 10 m flat tank, 0.5 m deep; a test appends its [paddle.wave] keys.
-const char* kTank = R"(name = "p"
-[tank]
-length = 10.0
-height = 0.8
-[fluid]
-level = 0.5
-[particles]
-dx = 0.02
-[time]
-end = 30.0
-[paddle]
-[paddle.wave]
-)";
+// The paddle tests' tank with an empty [paddle] and a [paddle.wave] a test appends its keys to; the run is made
+// 30 s long (kRun) so that the records fit it.
+const std::string kTank = std::string(testing::kPaddleTank) + "[paddle]\n[paddle.wave]\n";
+const std::vector<std::string> kRun = {"time.end=30"};
+
+LoadedScene load(const std::string& text) { return load_flume_scene_text(text, "scene.toml", kRun); }
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -52,18 +45,18 @@ std::string paddle_log(double T = 1.5, int periods = 12, double dt = 0.05) {
 }
 
 std::string motion_scene(const std::string& file, const std::string& extra = "") {
-  return std::string(kTank) + "kind = \"motion\"\nfile = \"" + file + "\"\ntime_column = \"time_s\"\ncolumn = \"stroke_cm\"\n" + extra;
+  return kTank + "kind = \"motion\"\nfile = \"" + file + "\"\ntime_column = \"time_s\"\ncolumn = \"stroke_cm\"\n" + extra;
 }
 
 std::string error_of(const std::string& text) {
-  return testing::scene_error_of(text, "scene.toml", {}, flume_sections());
+  return testing::scene_error_of(text, "scene.toml", kRun, flume_sections());
 }
 
 bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 TEST(FileWave, AMotionLogInCentimetresWithATimeOffsetIsFollowedInMetresFromRest) {
   const std::string f = write_file("log.csv", paddle_log());
-  const auto ls = load_flume_scene_text(motion_scene(f, "scale = 0.01\ntime_offset = 5.0\n"), "scene.toml");
+  const auto ls = load(motion_scene(f, "scale = 0.01\ntime_offset = 5.0\n"));
   const auto& m = std::get<wavegen::MeasuredMotion>(ls.scene.paddle->wave.wave);
   EXPECT_NEAR(m.t.front(), 0.0, 1e-9);
   EXPECT_NEAR(m.peak_period, 1.5, 0.02);
@@ -76,7 +69,7 @@ TEST(FileWave, AMotionLogInCentimetresWithATimeOffsetIsFollowedInMetresFromRest)
 
 TEST(FileWave, CentimetresReadAsMetresAreWarnedAbout) {
   const std::string f = write_file("log_cm.csv", paddle_log());
-  const auto ls = load_flume_scene_text(motion_scene(f), "scene.toml");
+  const auto ls = load(motion_scene(f));
   bool warned = false;
   for (const auto& w : ls.warnings) warned |= has(w, "paddle.wave.scale") && has(w, "centimetres");
   EXPECT_TRUE(warned);
@@ -106,7 +99,7 @@ TEST(FileWave, ARepeatedTimeAndAGapAreNamedByTheirLine) {
 
 TEST(FileWave, AMissingColumnListsTheColumnsThereAre) {
   const std::string f = write_file("cols.csv", paddle_log());
-  const std::string e = error_of(std::string(kTank) + "kind = \"motion\"\nfile = \"" + f + "\"\n");
+  const std::string e = error_of(kTank + "kind = \"motion\"\nfile = \"" + f + "\"\n");
   EXPECT_TRUE(has(e, "key 'paddle.wave.time_column' = \"t\": no such column")) << e;
   EXPECT_TRUE(has(e, "1 'time_s', 2 'stroke_cm'")) << e;
 }
@@ -116,8 +109,8 @@ TEST(FileWave, AWhitespaceTableWithoutHeaderIsReadByColumnNumbers) {
   for (double t = 0.0; t <= 18.0 + 1e-9; t += 0.05)
     log += std::to_string(t) + "  " + std::to_string(0.02 * (1.0 - std::cos(2.0 * kPi * t / 1.5))) + "\n";
   const std::string f = write_file("log.dat", "# paddle log, metres\n" + log);
-  const auto ls = load_flume_scene_text(
-      std::string(kTank) + "kind = \"motion\"\nfile = \"" + f + "\"\ntime_column = \"1\"\ncolumn = \"2\"\n", "scene.toml");
+  const auto ls = load(
+      kTank + "kind = \"motion\"\nfile = \"" + f + "\"\ntime_column = \"1\"\ncolumn = \"2\"\n");
   EXPECT_NEAR(std::get<wavegen::MeasuredMotion>(ls.scene.paddle->wave.wave).peak_period, 1.5, 0.02);
 }
 
@@ -130,8 +123,8 @@ TEST(FileWave, AVelocityThatIsNotTheDisplacementsSlopeIsWarnedAbout) {
            std::to_string(2.0 * w * std::sin(w * t)) + "\n";
   }
   const std::string f = write_file("xu.csv", log);
-  const auto ls = load_flume_scene_text(
-      std::string(kTank) + "kind = \"motion\"\nfile = \"" + f + "\"\nvelocity_column = \"U\"\n", "scene.toml");
+  const auto ls = load(
+      kTank + "kind = \"motion\"\nfile = \"" + f + "\"\nvelocity_column = \"U\"\n");
   bool warned = false;
   for (const auto& w : ls.warnings) warned |= has(w, "paddle.wave.velocity_column");
   EXPECT_TRUE(warned);
@@ -147,8 +140,7 @@ std::string regular_record(double duration) {
 
 TEST(FileWave, ARecordIsInvertedToThePaddleThatMakesItsHeight) {
   const std::string f = write_file("rec.csv", regular_record(60.0));
-  const auto ls = load_flume_scene_text(std::string(kTank) + "kind = \"record\"\nfile = \"" + f + "\"\ngauge_x = 2.0\nramp = 3.0\n",
-                                        "scene.toml");
+  const auto ls = load(kTank + "kind = \"record\"\nfile = \"" + f + "\"\ngauge_x = 2.0\nramp = 3.0\n");
   const PaddleScene& ps = *ls.scene.paddle;
   ASSERT_TRUE(ps.from_file.has_value());
   EXPECT_TRUE(ps.from_file->is_record);
@@ -167,7 +159,7 @@ TEST(FileWave, ARecordIsInvertedToThePaddleThatMakesItsHeight) {
 
 TEST(FileWave, ARecordShorterThanThreePeakPeriodsIsRefused) {
   const std::string f = write_file("short.csv", regular_record(4.0));
-  const std::string e = error_of(std::string(kTank) + "kind = \"record\"\nfile = \"" + f + "\"\ngauge_x = 2.0\n");
+  const std::string e = error_of(kTank + "kind = \"record\"\nfile = \"" + f + "\"\ngauge_x = 2.0\n");
   EXPECT_TRUE(has(e, "a record of at least 3 peak periods")) << e;
 }
 

@@ -12,24 +12,14 @@
 
 #include <gtest/gtest.h>
 
+#include "coupling/paddle_tank_scene.hpp"
 #include "io/scene_error_of.hpp"
 #include "sphflume/coupling/flume_scene.hpp"
 
 namespace sphflume {
 namespace {
 
-// A 10 m tank, 0.5 m deep (lines 1-10); a test appends its [paddle] tables from line 11 on.
-const char* kTank = R"(name = "p"
-[tank]
-length = 10.0
-height = 0.8
-[fluid]
-level = 0.5
-[particles]
-dx = 0.02
-[time]
-end = 10.0
-)";
+const char* const kTank = testing::kPaddleTank;
 
 std::string error_of(const std::string& text, const std::vector<std::string>& sets = {}) {
   return testing::scene_error_of(text, "scene.toml", sets, flume_sections());

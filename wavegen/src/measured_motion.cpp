@@ -71,14 +71,12 @@ Kinematics MotionSpline::operator()(double t) const {
   return {r * k.X, r1 * k.X + r * k.U, r2 * k.X + 2.0 * r1 * k.U + r * k.A};
 }
 
-namespace {
 double median_step(const std::vector<double>& t) {
   std::vector<double> h(t.size() - 1);
   for (std::size_t i = 0; i + 1 < t.size(); ++i) h[i] = t[i + 1] - t[i];
   std::nth_element(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(h.size() / 2), h.end());
   return h[h.size() / 2];
 }
-}  // namespace
 
 std::vector<WaveComponent> motion_components(const MeasuredMotion& m, double ramp, double depth, double g) {
   const MotionSpline spline(m, ramp);
@@ -99,7 +97,7 @@ std::vector<WaveComponent> motion_components(const MeasuredMotion& m, double ram
   const std::vector<std::complex<double>> c = real_fft(x);
   const double df = 1.0 / (n * dt);
   double a_max = 0.0;
-  std::vector<WaveComponent> all, out;
+  std::vector<WaveComponent> all;
   for (int k = 1; k < (n + 1) / 2; ++k) {
     WaveComponent w;
     w.f = k * df;
@@ -113,9 +111,8 @@ std::vector<WaveComponent> motion_components(const MeasuredMotion& m, double ram
     a_max = std::max(a_max, w.amplitude);
     all.push_back(w);
   }
-  for (const WaveComponent& w : all)
-    if (w.amplitude >= 1e-4 * a_max && a_max > 0.0) out.push_back(w);
-  return out;
+  std::erase_if(all, [a_max](const WaveComponent& w) { return !(w.amplitude >= 1e-4 * a_max && a_max > 0.0); });
+  return all;
 }
 
 MeasuredMotion describe_motion(MeasuredMotion m, double ramp, double depth, double g) {

@@ -37,18 +37,30 @@ double record_peak_period(const std::vector<double>& eta, double dt) {
   return fp > 0.0 ? 1.0 / fp : 0.0;
 }
 
+// The integral from the paddle to the gauge of a quantity of the local still-water depth: D q(depth) on a flat
+// bed, the trapezoidal rule over path_panels panels on a sloping one.
+template <class OfDepth>
+double along_path(const InversionSpec& spec, OfDepth q) {
+  if (!spec.depth_at) return spec.distance * q(spec.depth);
+  const double dx = spec.distance / path_panels;
+  double sum = 0.5 * (q(spec.depth_at(0.0)) + q(spec.depth_at(spec.distance)));
+  for (int i = 1; i < path_panels; ++i) sum += q(spec.depth_at(i * dx));
+  return sum * dx;
+}
+
+// Group speed of the angular frequency omega at depth d (Rayleigh 1877).
+double group_speed_of(double omega, double d, double g) {
+  const double k = wavenumber(omega, d, g);
+  return group_velocity_ratio(k * d) * omega / k;
+}
+
 // Travel time from the paddle to the gauge of the frequency f at its group speed.
 double travel_time(double f, const InversionSpec& spec) {
   const double omega = 2.0 * pi * f;
-  auto slowness = [&](double d) {
+  return along_path(spec, [&](double d) {
     const double k = wavenumber(omega, d, spec.gravity);
     return k / (group_velocity_ratio(k * d) * omega);
-  };
-  if (!spec.depth_at) return spec.distance * slowness(spec.depth);
-  const double dx = spec.distance / path_panels;
-  double t = 0.5 * (slowness(spec.depth_at(0.0)) + slowness(spec.depth_at(spec.distance)));
-  for (int i = 1; i < path_panels; ++i) t += slowness(spec.depth_at(i * dx));
-  return t * dx;
+  });
 }
 
 void warn_bed(const InversionSpec& spec, std::vector<Issue>& issues) {
@@ -76,16 +88,10 @@ double band_weight(double f, double f_lo, double f_hi, double taper) {
 
 Propagation propagate_to_paddle(double omega, const InversionSpec& spec) {
   const double g = spec.gravity;
-  if (!spec.depth_at) return {wavenumber(omega, spec.depth, g) * spec.distance, 1.0};
-  const double dx = spec.distance / path_panels;
-  auto k_at = [&](double x) { return wavenumber(omega, spec.depth_at(x), g); };
-  double phase = 0.5 * (k_at(0.0) + k_at(spec.distance));
-  for (int i = 1; i < path_panels; ++i) phase += k_at(i * dx);
-  auto cg = [&](double d) {
-    const double k = wavenumber(omega, d, g);
-    return group_velocity_ratio(k * d) * omega / k;
-  };
-  return {phase * dx, std::sqrt(cg(spec.depth_at(spec.distance)) / cg(spec.depth_at(0.0)))};
+  const double phase = along_path(spec, [&](double d) { return wavenumber(omega, d, g); });
+  if (!spec.depth_at) return {phase, 1.0};
+  const double cg_gauge = group_speed_of(omega, spec.depth_at(spec.distance), g);
+  return {phase, std::sqrt(cg_gauge / group_speed_of(omega, spec.depth_at(0.0), g))};
 }
 
 namespace {

@@ -26,6 +26,10 @@ class MotionSpline {
   double ramp_;
 };
 
+// The median of the steps between successive times (>= 2 of them): the sampling step of a record that may have
+// gaps or jitter.
+double median_step(const std::vector<double>& t);
+
 // Slopes at the knots of the C2 cubic spline through (t, x) with zero end slopes (the tridiagonal system of
 // de Boor 1978, ch. IV, solved by the Thomas algorithm).
 std::vector<double> clamped_spline_slopes(const std::vector<double>& t, const std::vector<double>& x);

@@ -10,6 +10,7 @@
 #include <wavegen/wave_input.hpp>
 
 #include "sphflume/io/paddle_scene.hpp"
+#include "sphflume/io/scene.hpp"
 
 namespace sphflume {
 
@@ -42,5 +43,9 @@ struct FileWaveRequest {
 // fills `out` (its issues are warnings). Throws FileWaveError.
 wavegen::MeasuredMotion read_motion_file(const FileWaveRequest& request, const wavegen::WaveInput& in, PaddleFileWave& out);
 wavegen::MeasuredMotion read_record_file(const FileWaveRequest& request, const wavegen::WaveInput& in, PaddleFileWave& out);
+
+// The [[gauge]] standing at paddle.wave.gauge_x (within half a particle spacing) of a scene driven from a record:
+// where the run is compared with the record. nullptr for another scene or without such a gauge.
+const GaugeScene* driving_gauge(const Scene& s);
 
 }  // namespace sphflume
