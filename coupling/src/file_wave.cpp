@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include <wavegen/measured_motion.hpp>
+#include <wavegen/periodic_record.hpp>
 #include <wavegen/record_inversion.hpp>
 #include <wavegen/record_statistics.hpp>
 #include <wavegen/spectral_analysis.hpp>
@@ -110,6 +111,41 @@ wavegen::UniformRecord uniform_record(const Samples& s, PaddleFileWave& fw) {
   return u;
 }
 
+// The samples' harmonics of 1 / record_period repeated over whole periods covering the duration.
+wavegen::UniformRecord repeated_record(const FileWaveRequest& q, const Samples& s, PaddleFileWave& fw) {
+  const double span = s.t.back() - s.t.front();
+  if (span < q.record_period)
+    throw FileWaveError("paddle.wave.record_period", q.file + ": its samples span " + fmt_num(span) + " s: allowed a " +
+                                                         "record_period up to that (at least one period of samples), got " +
+                                                         fmt_num(q.record_period) + " s");
+  if (static_cast<int>(s.t.size()) < 2 * q.harmonics + 1)
+    throw FileWaveError("paddle.wave.harmonics", q.file + ": " + std::to_string(s.t.size()) + " samples fit at most " +
+                                                     std::to_string((s.t.size() - 1) / 2) + " harmonics, got " +
+                                                     std::to_string(q.harmonics));
+  // 64 samples a period carry the 8th harmonic at 8 points a wavelength in time.
+  const int per_period = std::max(64, 8 * q.harmonics);
+  const int periods = static_cast<int>(std::ceil(std::max(q.duration, span) / q.record_period));
+  const wavegen::PeriodicRecord p =
+      wavegen::periodic_record(s.t, s.v, q.record_period, q.harmonics, periods, per_period, q.period_search);
+  fw.samples_period = p.samples_period;
+  if (std::abs(p.samples_period / q.record_period - 1.0) > 0.002)
+    warn(fw, "paddle.wave.period_search", p.samples_period,
+         "samples repeating with record_period: they repeat best every " + fmt_num(p.samples_period) + " s, " +
+             fmt_num(100.0 * (p.samples_period / q.record_period - 1.0)) + "% off " + fmt_num(q.record_period) +
+             " s, and were stretched to it (a digitised figure's time axis? else set paddle.wave.period_search = 0)");
+  const double left = p.sample_std > 0.0 ? p.fit.residual_rms / p.sample_std : 0.0;
+  fw.record_period = q.record_period;
+  fw.harmonics = q.harmonics;
+  fw.repeated_periods = periods;
+  fw.harmonic_residual = left;
+  if (left > 0.1)
+    warn(fw, "paddle.wave.harmonics", left,
+         "a record of a regular wave of period " + fmt_num(q.record_period) + " s: " + std::to_string(q.harmonics) +
+             " harmonics leave " + fmt_num(100.0 * left) + "% of its standard deviation unexplained (another period, "
+             "more harmonics, or not a regular wave?)");
+  return p.record;
+}
+
 void warn_mean(PaddleFileWave& fw, const wavegen::MomentStats& m) {
   if (std::abs(m.mean) > 0.1 * m.std)
     warn(fw, "paddle.wave.file", m.mean,
@@ -152,11 +188,11 @@ wavegen::MeasuredMotion read_record_file(const FileWaveRequest& q, const wavegen
   fw.is_record = true;
   fw.order = q.order;
   fw.gauge_x = q.gauge_x;
-  const wavegen::UniformRecord rec = uniform_record(s, fw);
+  const wavegen::UniformRecord rec = q.record_period > 0.0 ? repeated_record(q, s, fw) : uniform_record(s, fw);
   warn_centimetres(fw, rec.eta, in.depth);
   const wavegen::MomentStats stats = wavegen::moments(rec.eta);
   warn_mean(fw, stats);
-  if (q.gauge_x < 3.0 * in.depth)
+  if (q.gauge_x < 3.0 * in.depth * (1.0 - 1e-9))
     warn(fw, "paddle.wave.gauge_x", q.gauge_x,
          ">= 3 depths (" + fmt_num(3.0 * in.depth) + " m): closer, the paddle's evanescent near field reaches the gauge");
   wavegen::InversionSpec spec;

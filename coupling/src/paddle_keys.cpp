@@ -142,6 +142,18 @@ std::vector<SceneKey> file_keys() {
       {.path = "paddle.wave.gauge_x", .unit = "m", .range = open_closed(0.0, "tank.length"),
        .rule = "under 3 depths warned about (the paddle's evanescent near field reaches the gauge)",
        .meaning = "record: where the record was measured, the distance in front of the paddle at rest"},
+      {.path = "paddle.wave.record_period", .absent = "none: the record is played once, as sampled", .unit = "s",
+       .range = positive(), .rule = "at most the samples' span (one period of samples at least)",
+       .meaning = "record: the record holds whole periods of a regular wave of this period (a short measurement "
+                  "or points digitised from a figure): its harmonics are fitted and repeated over time.end"},
+      {.path = "paddle.wave.harmonics", .type = T::integer, .value = std::int64_t{8}, .integers = {1, 50},
+       .rule = "at most (samples - 1) / 2; a fit leaving over 10% of the samples' std warned about",
+       .meaning = "record with record_period: harmonics of 1 / record_period fitted by least squares"},
+      {.path = "paddle.wave.period_search", .value = 0.03, .range = closed(0.0, 0.1),
+       .rule = "a stretch over 0.2% warned about",
+       .meaning = "record with record_period: the period the samples repeat with best is sought within "
+                  "record_period (1 +- this) and their times stretched to record_period (the scale error of a "
+                  "digitised figure's time axis); 0: the times as given"},
       {.path = "paddle.wave.taper", .value = 0.2, .range = closed(0.0, 1.0),
        .meaning = "record: cosine roll-off outside [f_min, f_max], to f_min (1 - taper) and f_max (1 + taper)"},
   };

@@ -62,6 +62,10 @@ void wave_lines(std::ostream& o, const PaddleScene& ps) {
         << " rows), " << (f.order >= 2 ? "second-order" : "linear") << " inversion over " << f.f_lo << "-" << f.f_hi << " Hz (" << 100.0 * f.variance_outside
         << "% of its variance outside)\n                 record Tp " << f.record_peak_period
         << " s; the gauge is to see its first sample at t = " << f.lead << " s";
+      if (f.record_period > 0.0)
+        o << "\n                 " << f.harmonics << " harmonics of T = " << f.record_period << " s repeated over "
+          << f.repeated_periods << " periods (they leave " << 100.0 * f.harmonic_residual
+          << "% of the samples' std; the samples' own period " << f.samples_period << " s)";
     } else {
       o << "motion, column " << f.column << " of " << f.file << " (" << f.rows << " rows, file time "
         << f.time_offset << " s at t = 0)";

@@ -43,6 +43,9 @@ struct InvertRequest {
   int order = 1;
   std::vector<double> band;  // {f_lo, f_hi} [Hz]; empty: 0.5 fp, 3 fp
   double stroke_limit = 1e300, velocity_limit = 1e300;
+  double period = 0.0, duration = 0.0;  // a record of whole periods repeated: T [s], at least `duration` [s]
+  int harmonics = 8;
+  double period_search = 0.03;
 };
 int invert_command(const InvertRequest& request);
 

@@ -54,6 +54,10 @@ int invert_command(const InvertRequest& q) {
   r.f_hi = q.band.size() == 2 ? q.band[1] : 0.0;
   r.taper = q.taper;
   r.order = q.order;
+  r.record_period = q.period;
+  r.harmonics = q.harmonics;
+  r.period_search = q.period_search;
+  r.duration = q.duration > 0.0 ? q.duration : 30.0 * q.period;
   wavegen::WaveInput in;
   in.depth = q.depth;
   in.gravity = q.gravity;
@@ -97,6 +101,10 @@ int invert_command(const InvertRequest& q) {
               q.record.c_str(), fw.rows, m.height, m.peak_period, q.order >= 2 ? "second-order" : "linear", q.distance, q.depth, fw.f_lo, fw.f_hi, q.taper,
               100.0 * fw.variance_outside, v2 > 0.0 ? 100.0 * std::sqrt(e2 / v2) : 0.0, fw.lead, X.value, X.t,
               U.value, U.t, A.value, A.t, std::filesystem::absolute(q.out_dir).string().c_str());
+  if (fw.record_period > 0.0)
+    std::printf("the record as %d harmonics of T = %.4g s repeated over %d periods (they leave %.3g%% of the samples' "
+                "std; the samples' own period %.4g s)\n",
+                fw.harmonics, fw.record_period, fw.repeated_periods, 100.0 * fw.harmonic_residual, fw.samples_period);
   return 0;
 }
 

@@ -98,6 +98,14 @@ void add_invert(CLI::App* cmd, sphflume::app::InvertRequest& q, sphflume::app::L
       ->delimiter(',')->expected(2);
   cmd->add_option("--taper", q.taper, "cosine roll-off outside the band, relative (default 0.2)")->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--ramp", q.ramp, "taper of the record's ends [s] (default its peak period)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--period", q.period, "the record holds whole periods of a regular wave of period T [s]: its "
+                                       "harmonics fitted and repeated")->check(CLI::PositiveNumber);
+  cmd->add_option("--harmonics", q.harmonics, "with --period: harmonics fitted (default 8)")->check(CLI::Range(1, 50));
+  cmd->add_option("--period-search", q.period_search, "with --period: seek the samples' own period within T (1 +- this) "
+                                                    "and stretch their times to T (default 0.03; 0: times as given)")
+      ->check(CLI::Range(0.0, 0.1));
+  cmd->add_option("--duration", q.duration, "with --period: the repeated record's least length [s] (default 30 periods)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--scale", q.scale, "multiplies the record into metres (0.01 for cm)")->check(CLI::PositiveNumber);
   cmd->add_option("--gravity", q.gravity, "[m/s^2] (default 9.81)")->check(CLI::PositiveNumber);
   cmd->add_option("--stroke-limit", q.stroke_limit, "refuse a motion with a larger |X| [m]")->check(CLI::PositiveNumber);

@@ -11,9 +11,14 @@ set_tests_properties(app.check_dam_break_buchner PROPERTIES LABELS unit
                      PASS_REGULAR_EXPRESSION "fluid 7200.*pressure sensors 2: P1_020H \\(x = 3.22 m, z = 0.12 m\\)")
 # Every shipped flume case loads and resolves its paddle (a case that no longer parses is caught here).
 foreach(c flume regular_slope_test1 regular_slope_test2 regular_slope_test3 regular_slope_test1_coarse regular_slope
-          hansen_svendsen_031041 transfer_flat awas_check bed_pressure_flat)
+          hansen_svendsen_031041 transfer_flat awas_check bed_pressure_flat luth_bar_case_c
+          flume_record irregular_test irregular_test_paper boers_1c)
   add_test(NAME app.check_case_${c} COMMAND sphflume check ${CMAKE_SOURCE_DIR}/cases/${c}.toml)
   set_tests_properties(app.check_case_${c} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "paddle +piston at x = 0")
+endforeach()
+# The second-order inversion of a long record takes seconds (O(N^2) in the band's bins).
+foreach(c irregular_test irregular_test_paper boers_1c)
+  set_tests_properties(app.check_case_${c} PROPERTIES LABELS integration)
 endforeach()
 # A scene without XSPH (the preset) builds no XSPH sums, and says so.
 add_test(NAME app.check_preset_lists_no_xsph COMMAND sphflume check ${CMAKE_SOURCE_DIR}/cases/regular_slope.toml)
@@ -88,6 +93,7 @@ set_tests_properties(app.run_with_paddle_writes_gauges PROPERTIES LABELS integra
 add_test(NAME app.invert_writes_the_paddle_and_refuses_bad_input
   COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DRECORD=${EXAMPLES}/data/jonswap_record_x2.csv
           -DSHORT=${CMAKE_CURRENT_SOURCE_DIR}/data/record_two_periods.csv -DOUT=${CMAKE_CURRENT_BINARY_DIR}/invert
+          -DPERIODIC=${CMAKE_SOURCE_DIR}/cases/data/luth_case_c_22m.txt
           -P ${CMAKE_CURRENT_SOURCE_DIR}/invert_run.cmake)
 set_tests_properties(app.invert_writes_the_paddle_and_refuses_bad_input PROPERTIES LABELS unit)
 add_test(NAME app.run_from_a_record_follows_it_at_the_driving_gauge
@@ -98,6 +104,16 @@ add_test(NAME app.flume_record_follows_the_record_at_full_resolution
   COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/flume_record.toml
           -DCOARSE=OFF -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_record_full -P ${CMAKE_CURRENT_SOURCE_DIR}/record_run.cmake)
 set_tests_properties(app.flume_record_follows_the_record_at_full_resolution PROPERTIES LABELS validation TIMEOUT 3600)
+add_test(NAME app.luth_bar_case_c_follows_the_measured_harmonics
+  COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/luth_bar_case_c.toml
+          -DTOOL=${CMAKE_SOURCE_DIR}/tools/periodic_gauges.py -DDATA=${SPHFLUME_DATA_DIR}/luth_1994_beji_battjes_bar/CaseC
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_luth_c -P ${CMAKE_CURRENT_SOURCE_DIR}/luth_bar_run.cmake)
+set_tests_properties(app.luth_bar_case_c_follows_the_measured_harmonics PROPERTIES LABELS validation TIMEOUT 5400)
+add_test(NAME app.boers_1c_follows_the_record_offshore_of_the_bar
+  COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/boers_1c.toml
+          -DCOARSE=OFF "-DGAUGE=x0, x = 2.250 m" -DMIN_CORRELATION=0.90 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_boers
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/record_run.cmake)
+set_tests_properties(app.boers_1c_follows_the_record_offshore_of_the_bar PROPERTIES LABELS validation TIMEOUT 5400)
 add_test(NAME app.closed_loop_correction_brings_the_gauge_closer_to_the_record
   COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/flume_record.toml
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/loop_record -P ${CMAKE_CURRENT_SOURCE_DIR}/loop_run.cmake)

@@ -1,6 +1,7 @@
 # `sphflume invert`: the example record at x = 2 m inverted to the paddle (paddle.csv, predicted.csv, the
 # summary), and three refusals that must exit 2 and leave no file: a record of two periods, a band past
-# kd = 4 pi, a stroke past --stroke-limit.
+# kd = 4 pi, a stroke past --stroke-limit. PERIODIC: digitised points of a regular wave (about 4 periods of
+# 1.01 s on a figure's time axis 1.3% short) repeated with --period, and refused with a period longer than them.
 file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND ${SPHFLUME} invert ${RECORD} --depth 0.5 --distance 2 --ramp 3 --out ${OUT}/ok
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -42,5 +43,21 @@ if(NOT rc EQUAL 2 OR NOT err MATCHES "a band top f_max \\(1 \\+ taper\\) = 4.8 H
   message(FATAL_ERROR "a band past kd = 4 pi: exit ${rc}, ${err}")
 endif()
 if(EXISTS ${OUT}/band)
+  message(FATAL_ERROR "a refused inversion wrote files")
+endif()
+
+execute_process(COMMAND ${SPHFLUME} invert ${PERIODIC} --depth 0.4 --distance 1.2 --period 1.01 --harmonics 4
+                        --band 0.5,2.1 --order 2 --out ${OUT}/periodic
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "repeated over 30 periods" OR NOT out MATCHES "own period 0\\.99[67]"
+   OR NOT out MATCHES "record Hm0 0\\.05[78]")
+  message(FATAL_ERROR "a repeated record: exit ${rc}, ${out} ${err}")
+endif()
+execute_process(COMMAND ${SPHFLUME} invert ${PERIODIC} --depth 0.4 --distance 1.2 --period 5 --out ${OUT}/too_long
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "its samples span 3\\.9[0-9]* s: allowed a record_period up to that")
+  message(FATAL_ERROR "a period longer than the samples: exit ${rc}, ${err}")
+endif()
+if(EXISTS ${OUT}/too_long)
   message(FATAL_ERROR "a refused inversion wrote files")
 endif()

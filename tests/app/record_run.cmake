@@ -1,7 +1,15 @@
-# A run of cases/flume_record.toml: the SPH gauge where the record was measured must follow the record (the
-# inversion's phase and the piston transfer right): correlation at least 0.95 and Hm0 within 10%, the lag under a
-# tenth of a second; record.csv and run.json "record" written. COARSE=ON: dx = 0.02, 15 s (the integration tier;
-# measured 0.981 and -6.0%); otherwise the scene as it is (the validation tier; measured 0.962 and -5.5%).
+# A run of a record-driven scene (cases/flume_record.toml unless SCENE says otherwise): the SPH gauge where the
+# record was measured must follow the record (the inversion's phase and the piston transfer right): correlation
+# at least MIN_CORRELATION (default 0.95) and Hm0 within 10%, the lag under a tenth of a second; record.csv and
+# run.json "record" written. GAUGE: the driving gauge as the record line names it (default the flume's "drive").
+# COARSE=ON: dx = 0.02, 15 s (the integration tier; measured 0.981 and -6.0%); otherwise the scene as it is (the
+# validation tier; flume_record measured 0.962 and -5.5%).
+if(NOT DEFINED GAUGE)
+  set(GAUGE "drive, x = 0.900 m")
+endif()
+if(NOT DEFINED MIN_CORRELATION)
+  set(MIN_CORRELATION 0.95)
+endif()
 file(REMOVE_RECURSE ${OUT})
 if(COARSE)
   set(sets --set particles.dx=0.02 --set time.end=15 --set gauges.analysis_end=15 --set output.particles=false)
@@ -13,7 +21,7 @@ execute_process(COMMAND ${SPHFLUME} run ${SCENE} --out ${OUT} --no-plot ${sets}
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "sphflume run exited ${rc}: ${out} ${err}")
 endif()
-if(NOT out MATCHES "record at gauge drive, x = 0.900 m")
+if(NOT out MATCHES "record at gauge ${GAUGE}")
   message(FATAL_ERROR "no record line in: ${out}")
 endif()
 file(READ ${OUT}/run.json json)
@@ -21,8 +29,8 @@ string(JSON r GET "${json}" record correlation)
 string(JSON hm0 GET "${json}" record Hm0_error)
 string(JSON lag GET "${json}" record lag)
 message(STATUS "correlation ${r}, Hm0 error ${hm0}, lag ${lag} s")
-if(r LESS 0.95)
-  message(FATAL_ERROR "correlation at the driving gauge ${r} < 0.95")
+if(r LESS ${MIN_CORRELATION})
+  message(FATAL_ERROR "correlation at the driving gauge ${r} < ${MIN_CORRELATION}")
 endif()
 if(hm0 LESS -0.10 OR hm0 GREATER 0.10)
   message(FATAL_ERROR "Hm0 error at the driving gauge ${hm0} outside +-10%")

@@ -163,6 +163,46 @@ TEST(FileWave, ARecordShorterThanThreePeakPeriodsIsRefused) {
   EXPECT_TRUE(has(e, "a record of at least 3 peak periods")) << e;
 }
 
+// Two periods of the 1.6 s wave above, at uneven times as if digitised, on a time axis 1.5% short.
+std::string digitised_periods(double squeeze = 0.985) {
+  const double w = 2.0 * kPi / 1.6, k = wavegen::wavenumber(w, 0.5), a = 0.03;
+  std::string s = "t,eta\n";
+  for (int i = 0; i < 40; ++i) {
+    const double t = 0.08 * i + 0.02 * std::sin(1.7 * i);
+    s += std::to_string(squeeze * t) + "," + std::to_string(a * std::cos(w * t - k * 2.0)) + "\n";
+  }
+  return s;
+}
+
+TEST(FileWave, AFewDigitisedPeriodsAreRepeatedOverTheRunAtTheirOwnPeriodStretched) {
+  const std::string f = write_file("periods.csv", digitised_periods());
+  const auto ls = load(kTank + "kind = \"record\"\nfile = \"" + f + "\"\ngauge_x = 2.0\nrecord_period = 1.6\nramp = 3.0\n");
+  const PaddleFileWave& fw = *ls.scene.paddle->from_file;
+  EXPECT_NEAR(fw.samples_period, 0.985 * 1.6, 1e-4);
+  EXPECT_LT(fw.harmonic_residual, 1e-3);
+  EXPECT_GE(fw.record_duration, 30.0);  // the whole run (time.end = 30 s)
+  bool stretch_said = false;
+  for (const auto& i : fw.issues) stretch_said |= i.key == "paddle.wave.period_search";
+  EXPECT_TRUE(stretch_said);
+  // The paddle makes the full wave long after the two periods the file holds.
+  const double kd = wavegen::wavenumber(2.0 * kPi / 1.6, 0.5) * 0.5;
+  const double S = 0.06 / wavegen::piston_height_to_stroke(kd);
+  const wavegen::WavemakerCommand cmd(ls.scene.paddle->wave);
+  double lo = 1e9, hi = -1e9;
+  for (double t = fw.lead + 15.0; t < fw.lead + 25.0; t += 0.01)
+    lo = std::min(lo, cmd.displacement(t)), hi = std::max(hi, cmd.displacement(t));
+  EXPECT_NEAR(hi - lo, S, 0.02 * S);
+}
+
+TEST(FileWave, ARepeatedRecordNeedsAPeriodOfSamplesAndSamplesForItsHarmonics) {
+  const std::string f = write_file("periods2.csv", digitised_periods(1.0));
+  const std::string base = kTank + "kind = \"record\"\nfile = \"" + f + "\"\ngauge_x = 2.0\n";
+  const std::string longer = error_of(base + "record_period = 4.0\n");
+  EXPECT_TRUE(has(longer, "paddle.wave.record_period") && has(longer, "span 3.1")) << longer;
+  const std::string many = error_of(base + "record_period = 1.6\nharmonics = 25\n");
+  EXPECT_TRUE(has(many, "paddle.wave.harmonics") && has(many, "40 samples fit at most 19 harmonics")) << many;
+}
+
 TEST(FileWave, ARecordKeyUnderKindMotionIsAnUnknownKey) {
   const std::string f = write_file("log2.csv", paddle_log());
   const std::string e = error_of(motion_scene(f, "scale = 0.01\ngauge_x = 2.0\n"));

@@ -31,6 +31,12 @@ struct PaddleFileWave {
   double record_peak_period = 0.0;        // [s]
   double variance_outside = 0.0;          // share of the record's variance outside the band
   int order = 1;                          // of the inversion
+  // A record of whole periods repeated (paddle.wave.record_period):
+  double record_period = 0.0;     // [s]; 0: played once as sampled
+  int harmonics = 0;              // fitted
+  double samples_period = 0.0;    // the samples' own period, stretched to record_period [s]
+  int repeated_periods = 0;       // periods in the record as inverted
+  double harmonic_residual = 0.0; // RMS the harmonics leave of the samples, over their std
 };
 
 // A piston paddle at the offshore wall, x = 0 at rest, moving in +x into the tank.

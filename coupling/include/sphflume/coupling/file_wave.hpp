@@ -37,6 +37,12 @@ struct FileWaveRequest {
   double f_lo = 0.0, f_hi = 0.0, taper = 0.2;  // band [Hz] (0 = 0.5 fp, 3 fp) and its roll-off
   int order = 1;                               // 1 linear, 2 second order (record_inversion.hpp)
   std::function<double(double)> depth_at;      // still-water depth over [0, gauge_x]; empty: flat
+  // A record of whole periods of a regular wave (wavegen/periodic_record.hpp): period > 0 fits `harmonics`
+  // harmonics of 1 / period to the samples and plays them over at least `duration` seconds.
+  double record_period = 0.0;  // [s]; 0: the record is played once, as sampled
+  int harmonics = 8;
+  double period_search = 0.03; // the samples' own period sought within record_period (1 +- this); 0: times as given
+  double duration = 0.0;       // [s]
 };
 
 // The motion the paddle follows, described (wavegen::describe_motion) with the depth, gravity and ramp of `in`;
