@@ -132,7 +132,7 @@ def draw(rows, period, png):
         td, ed, Td, a_dat, w_sph = r["_fold"]
         s = np.arange(len(w_sph)) / len(w_sph)
         # The data folded onto one period and shifted by the best shift, in the run's phase.
-        ph = ((td / Td) - r["shift"]) % 1.0
+        ph = ((td / Td) + r["shift"]) % 1.0
         a.plot(ph * period, ed - np.mean(ed), ".", color="k", ms=3, label="data")
         a.plot(s * period, w_sph, "-", color="C0", label="SPH")
         a.set_ylabel("%s\neta [m]" % r["gauge"], fontsize=8)

@@ -27,8 +27,10 @@ wavegen::MeasuredMotion read_file_wave(SceneReader& r, const toml::table& w, boo
     q.taper = r.number(w, kWave, "taper");
     q.order = static_cast<int>(r.integer(w, kWave, "order"));
     q.record_period = r.optional_number(w, kWave, "record_period").value_or(0.0);
-    q.harmonics = static_cast<int>(r.integer(w, kWave, "harmonics"));
-    q.period_search = r.number(w, kWave, "period_search");
+    if (q.record_period > 0.0) {  // the fit's keys mean nothing for a record played once
+      q.harmonics = static_cast<int>(r.integer(w, kWave, "harmonics"));
+      q.period_search = r.number(w, kWave, "period_search");
+    }
     q.duration = s.time.end;
     bool flat = true;
     for (int i = 0; i <= 100; ++i) flat &= std::abs(s.tank.bed_z(q.gauge_x * i / 100.0) - s.tank.bed_z(0.0)) < 1e-9;

@@ -29,6 +29,16 @@ void print_run_summary(const Scene& s, const RunResult& r, const std::string& ou
               !s.gauges.empty()             ? ", gauges.csv, stats.csv"
               : !s.pressure_sensors.empty() ? ", gauges.csv"
                                             : "");
+  const DensityExtreme &df = r.density.fluid, &dw = r.density.walls;
+  std::printf("density: largest abs(rho - rho0) / rho0 %.2f%% in the fluid (id %d at t = %.3f s, x = %.3f m, z = %.3f m), "
+              "%.2f%% in the walls (id %d at t = %.3f s, x = %.3f m, z = %.3f m)\n",
+              100.0 * df.deviation, df.id, df.t, df.x, df.z, 100.0 * dw.deviation, dw.id, dw.t, dw.x, dw.z);
+  if (df.deviation > s.stability.density_warning || dw.deviation > s.stability.density_warning)
+    std::fprintf(stderr, "warning: the density left rho0 (1 +- %g) (stability.density_warning): %s%s%s; weak "
+                 "compressibility holds it within about 1%% (a sound speed too low, a wall pocket?)\n",
+                 s.stability.density_warning, df.deviation > s.stability.density_warning ? "fluid " : "",
+                 df.deviation > s.stability.density_warning && dw.deviation > s.stability.density_warning ? "and " : "",
+                 dw.deviation > s.stability.density_warning ? "walls" : "");
   if (!r.removed.empty())
     std::printf("removed: %zu fluid particles (stability.leaked = \"remove\"), the first id %d %s at t = %.4f s\n",
                 r.removed.size(), r.removed.front().id, r.removed.front().where.c_str(), r.removed.front().t);

@@ -51,6 +51,10 @@ void write_checkpoint(const std::string& path, const RunCheckpoint& c) {
     for (const auto& r : c.removed)
       removed.insert(removed.end(), {static_cast<double>(r.id), r.t, r.x, r.z, r.where == "inside the bed" ? 1.0 : 0.0});
     h5::write_array(f.id, "removed", removed, 5);
+    std::vector<double> density;  // deviation, t, x, z, id: fluid, then walls
+    for (const DensityExtreme& e : {c.density.fluid, c.density.walls})
+      density.insert(density.end(), {e.deviation, e.t, e.x, e.z, static_cast<double>(e.id)});
+    h5::write_array(f.id, "density_extremes", density, 5);
     h5::write_array(f.id, "gauge_t", c.gauge_t);
     std::vector<double> eta;
     for (const auto& g : c.gauge_eta) {
@@ -120,6 +124,13 @@ RunCheckpoint read_checkpoint(const std::string& path) {
   for (std::size_t k = 0; k + 4 < removed.size(); k += 5)
     c.removed.push_back({static_cast<int>(removed[k]), removed[k + 1], removed[k + 2], removed[k + 3],
                          removed[k + 4] != 0.0 ? "inside the bed" : "outside the tank"});
+  if (H5Lexists(f.id, "density_extremes", H5P_DEFAULT) > 0) {
+    const auto d = h5::read_array<double>(f.id, "density_extremes", path);
+    if (d.size() != 10) throw std::runtime_error(path + ": density_extremes holds " + std::to_string(d.size()) + " values, allowed 10");
+    for (int k = 0; k < 2; ++k)
+      (k == 0 ? c.density.fluid : c.density.walls) = {d[5 * k], d[5 * k + 1], d[5 * k + 2], d[5 * k + 3],
+                                                      static_cast<int>(d[5 * k + 4])};
+  }
   c.gauge_t = h5::read_array<double>(f.id, "gauge_t", path);
   const auto eta = h5::read_array<double>(f.id, "gauge_eta", path);
   const auto gauges = h5::read_attribute<std::int32_t>(f.id, "gauges", path);

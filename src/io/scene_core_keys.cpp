@@ -126,7 +126,10 @@ std::vector<SceneKey> time_output_and_stability_keys() {
       {.path = "output.particles", .type = T::boolean, .value = true, .meaning = "write particles.h5 and particles.xdmf"},
       {.path = "stability", .type = T::table, .absent = "every key at its default", .meaning = "the stability watch"},
       {.path = "stability.density_band", .value = 0.3, .range = open_closed(0.0, 1.0),
-       .meaning = "a fluid density outside rho0 (1 +- band) stops the run"},
+       .meaning = "a fluid or wall particle's density outside rho0 (1 +- band) stops the run"},
+      {.path = "stability.density_warning", .value = 0.03, .range = open_closed(0.0, "stability.density_band"),
+       .meaning = "the largest abs(rho - rho0) / rho0 of the fluid and of the walls is written to run.json, and "
+                  "warned about past this (weak compressibility holds the fluid within about 1%)"},
       {.path = "stability.leaked", .type = T::choice, .options = {"stop", "remove"}, .value = "stop",
        .meaning = "what a fluid particle outside the tank or inside the bed does: stops the run, or is taken out of it"},
   };

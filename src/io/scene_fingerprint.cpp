@@ -66,7 +66,8 @@ void add_solver_parameters(ValueLines& o, const FlumeParameters& s) {
   o.add("shifting.correct_velocity", n.shift_correct_velocity);
   o.add("time.end", s.time.end); o.add("time.integrator", s.time.integrator); o.add("time.cfl", s.time.cfl);
   o.add("time.dt", s.time.fixed_dt); o.add("time.dt_min", s.time.dt_min);
-  o.add("stability.density_band", s.stability.density_band); o.add("stability.leaked", s.stability.leaked);
+  o.add("stability.density_band", s.stability.density_band);
+  o.add("stability.density_warning", s.stability.density_warning); o.add("stability.leaked", s.stability.leaked);
   if (s.damping) {
     o.add("damping.x_start", s.damping->x_start); o.add("damping.x_end", s.damping->x_end);
     o.add("damping.strength", s.damping->strength);

@@ -20,6 +20,7 @@ void read_time(SceneReader& r, Scene& s) {
   s.output.particles = r.boolean(o, "output", "particles");
   const toml::table& st = r.table(r.root(), "", "stability");
   s.stability.density_band = r.number(st, "stability", "density_band");
+  s.stability.density_warning = r.number(st, "stability", "density_warning", {.hi = s.stability.density_band});
   s.stability.leaked = r.choice(st, "stability", "leaked", {LeakAction::stop, LeakAction::remove});
 }
 

@@ -137,6 +137,7 @@ void SceneRun::resume_from_checkpoint() {
       gauges_ = std::make_unique<GaugeRecorder>(scene_.gauges, scene_.pressure_sensors, probe_, scene_.tank,
                                                 swl_, csv_, c.gauge_t, c.gauge_eta);
     res_.removed = std::move(c.removed);
+    res_.density = c.density;
     res_.segments = c.segments + 1;
     next_output_ = c.next_output;
     next_gauge_ = c.next_gauge;
@@ -182,6 +183,7 @@ void SceneRun::save_checkpoint() {
   c.threads = res_.threads;
   c.build = build_;
   c.removed = res_.removed;
+  c.density = res_.density;
   if (gauges_) {
     gauges_->flush();  // gauges.csv holds at least the checkpoint's rows from now on
     c.gauge_t = gauges_->times();
@@ -238,7 +240,7 @@ bool SceneRun::step_once() {
     if (writer_) writer_->write(integ_.particles(), eos_, integ_.time());
     return false;
   }
-  if (integ_.has_paddle()) watch_.set_left_wall(std::min(0.0, integ_.paddle_state().x));
+  if (integ_.has_paddle()) watch_.set_paddle_face(integ_.paddle_state().x);
   if (scene_.stability.leaked == LeakAction::remove) take_out_leaked();
   if (auto bad = watch_.check(integ_.particles(), rep.dt, integ_.steps(), integ_.time())) {
     res_.status = RunStatus::unstable;
@@ -247,6 +249,7 @@ bool SceneRun::step_once() {
     if (writer_) writer_->write(integ_.particles(), eos_, integ_.time());
     return false;
   }
+  watch_.track_density(integ_.particles(), integ_.time(), res_.density);
   last_dt_ = rep.dt;
   dt_sum_ += rep.dt;
   res_.dt_min = std::min(res_.dt_min, rep.dt);

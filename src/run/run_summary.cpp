@@ -20,6 +20,16 @@ nlohmann::ordered_json removed_json(const std::vector<RemovedParticle>& removed)
   return rm;  // the first 100
 }
 
+nlohmann::ordered_json extreme_json(const DensityExtreme& e) {
+  return {{"max_deviation", e.deviation}, {"t", e.t}, {"id", e.id}, {"x", e.x}, {"z", e.z}};
+}
+
+// The largest abs(rho - rho0) / rho0 of fluid and walls, and whether either passed stability.density_warning.
+nlohmann::ordered_json density_json(const DensityExtremes& d, double warning) {
+  return {{"fluid", extreme_json(d.fluid)}, {"walls", extreme_json(d.walls)}, {"warning_band", warning},
+          {"past_warning", d.fluid.deviation > warning || d.walls.deviation > warning}};
+}
+
 void add_gauges(nlohmann::ordered_json& j, const Scene& s, const std::vector<GaugeStatistics>& gauges) {
   nlohmann::ordered_json g = nlohmann::ordered_json::object();
   for (const auto& st : gauges)
@@ -58,6 +68,7 @@ void write_run_json(const std::string& dir, const Scene& s, const RunResult& r) 
   j["status"] = run_status_word(r.status);
   j["stability"] = r.stability();
   j["particles_removed"] = r.removed.size();
+  j["density"] = density_json(r.density, s.stability.density_warning);
   if (!r.removed.empty()) j["removed"] = removed_json(r.removed);
   if (!r.gauges.empty()) add_gauges(j, s, r.gauges);
   std::ofstream out(dir + "/run.json.tmp");

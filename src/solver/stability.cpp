@@ -12,11 +12,12 @@ StabilityWatch::StabilityWatch(const FlumeParameters& s)
       rho_hi_(s.fluid.rho0 * (1.0 + s.stability.density_band)) {}
 
 namespace {
-enum Fault : int { none = 0, non_finite, density, outside, in_bed };
+enum Fault : int { none = 0, non_finite, density, wall_density, outside, in_bed };
 const char* fault_text(int f) {
   switch (f) {
     case non_finite: return "non-finite state (NaN/Inf)";
     case density: return "density outside the band";
+    case wall_density: return "wall particle density outside the band";
     case outside: return "fluid particle outside the tank";
     case in_bed: return "fluid particle inside the bed";
     default: return "";
@@ -30,8 +31,9 @@ int StabilityWatch::fault_of(const Particles& p, std::size_t i) const {
   if (!(std::isfinite(p.x[i]) && std::isfinite(p.z[i]) && std::isfinite(p.u[i]) && std::isfinite(p.w[i]) &&
         std::isfinite(p.rho[i])))
     return non_finite;
-  if (p.kind[i] != Kind::fluid) return none;
-  if (p.rho[i] < rho_lo_ || p.rho[i] > rho_hi_) return density;
+  const bool out_of_band = p.rho[i] < rho_lo_ || p.rho[i] > rho_hi_;
+  if (p.kind[i] != Kind::fluid) return out_of_band ? wall_density : none;
+  if (out_of_band) return density;
   if (p.x[i] < left_ - 0.5 * dx || p.x[i] > L + 0.5 * dx || p.z[i] > H) return outside;
   if (p.z[i] < bed_.at(p.x[i]) - 0.5 * dx) return in_bed;
   return none;
@@ -44,6 +46,29 @@ std::vector<Leak> StabilityWatch::leaked(const Particles& p) const {
     if (f == outside || f == in_bed) out.push_back({i, f == outside ? "outside the tank" : "inside the bed"});
   }
   return out;
+}
+
+void StabilityWatch::track_density(const Particles& p, double t, DensityExtremes& seen) const {
+  const double rho0 = par_.fluid.rho0;
+  const std::size_t n = p.size();
+  double fluid = 0.0, walls = 0.0;
+#pragma omp parallel for reduction(max : fluid, walls) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double d = std::abs(p.rho[i] - rho0) / rho0;
+    if (p.kind[i] == Kind::fluid) fluid = std::max(fluid, d);
+    else walls = std::max(walls, d);
+  }
+  // Where: looked up only when a maximum is raised (after the first steps, rarely).
+  auto raise = [&](DensityExtreme& e, double value, bool want_fluid) {
+    if (value <= e.deviation) return;
+    for (std::size_t i = 0; i < n; ++i)
+      if ((p.kind[i] == Kind::fluid) == want_fluid && std::abs(p.rho[i] - rho0) / rho0 == value) {
+        e = {value, t, p.x[i], p.z[i], p.id[i]};
+        return;
+      }
+  };
+  raise(seen.fluid, fluid, true);
+  raise(seen.walls, walls, false);
 }
 
 std::optional<Instability> StabilityWatch::check(const Particles& p, double dt, long step, double t) const {

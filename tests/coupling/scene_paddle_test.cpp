@@ -348,13 +348,18 @@ struct Example {
   const char* file;
   int kind;  // index in WaveKind
   int order;
+  bool focused = false;  // shows the keys of one variant only (kRepeatedRecordKeys); the rest shown elsewhere
 };
+// A record of whole periods: its keys, shown by paddle_record_periods.toml (paddle_record.toml plays its record once).
+const std::set<std::string> kRepeatedRecordKeys = {"paddle.wave.record_period", "paddle.wave.harmonics",
+                                                   "paddle.wave.period_search"};
 const Example kExamples[] = {{"paddle_regular_order1.toml", 0, 1},
                              {"paddle_regular_order2.toml", 0, 2},
                              {"paddle_jonswap.toml", 1, 1},
                              {"paddle_pierson_moskowitz.toml", 2, 1},
                              {"paddle_motion.toml", 3, 1},
-                             {"paddle_record.toml", 3, 1}};
+                             {"paddle_record.toml", 3, 1},
+                             {"paddle_record_periods.toml", 3, 1, true}};  // a motion's order is 1 once made
 
 TEST(ExampleScenes, LoadCleanlyWithTheirWave) {
   for (const auto& ex : kExamples) {
@@ -382,6 +387,7 @@ TEST(ExampleScenes, ShowEveryPaddleAndGaugeKeyWithAComment) {
           key == "paddle.awas")
         continue;  // tables
       all_keys.insert(key);
+      if (ex.focused != (kRepeatedRecordKeys.count(key) > 0)) continue;
       EXPECT_TRUE(shown.count(key)) << ex.file << " does not show '" << key << "' with a comment";
     }
   }
@@ -391,8 +397,8 @@ TEST(ExampleScenes, ShowEveryPaddleAndGaugeKeyWithAComment) {
                         "paddle.wave.velocity_column", "paddle.wave.gauge_x"})
     EXPECT_TRUE(all_keys.count(k)) << k;
   // 8 [paddle] + 2 servo + 5 awas + 5 common wave + 4 regular (order shared) + 11 spectral + 3 gauge + 3 gauges
-  // + 9 of the file kinds (f_min, f_max shared with the spectra)
-  EXPECT_EQ(all_keys.size(), 50u);
+  // + 12 of the file kinds (f_min, f_max shared with the spectra)
+  EXPECT_EQ(all_keys.size(), 53u);
 }
 
 }  // namespace

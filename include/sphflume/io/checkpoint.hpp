@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "sphflume/solver/integrator.hpp"
+#include "sphflume/solver/stability.hpp"
 
 namespace sphflume {
 
@@ -27,6 +28,7 @@ struct RunCheckpoint {
   int threads = 1;            // the pair sweep's blocks follow the thread count: another count is not bit for bit
   std::string build;          // version and build type of the program that wrote it
   std::vector<RemovedParticle> removed;
+  DensityExtremes density;    // the largest density deviations so far (absent from older files: zero)
   // the gauge samples so far (gauges.csv keeps its first gauge_t.size() rows on resume)
   std::vector<double> gauge_t;
   std::vector<std::vector<double>> gauge_eta;  // per gauge, one value per sample

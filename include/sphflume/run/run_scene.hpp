@@ -51,6 +51,7 @@ struct RunResult {
   std::string fingerprint;        // scene_fingerprint() of the scene run
   std::vector<GaugeStatistics> gauges;  // over the scene's analysis window
   std::vector<RemovedParticle> removed;  // in the order they were taken out
+  DensityExtremes density;        // the largest abs(rho - rho0) / rho0 of fluid and walls over the run
 };
 
 // Throws std::runtime_error naming the checkpoint when opt.resume finds none, or one of another scene.

@@ -83,7 +83,8 @@ struct TimeControl {
 enum class LeakAction { stop, remove };
 
 struct Stability {
-  double density_band = 0.3;  // allowed rho in [rho0 (1 - band), rho0 (1 + band)]
+  double density_band = 0.3;  // allowed rho in [rho0 (1 - band), rho0 (1 + band)], fluid and walls
+  double density_warning = 0.03;  // a deviation past rho0 (1 +- this) is reported at the run's end
   LeakAction leaked = LeakAction::stop;
 };
 

@@ -1,6 +1,7 @@
 #pragma once
-// The stability watch: after each step, the first particle that is non-finite, outside the density band,
-// outside the tank or inside the bed, or a time step under the floor, stops the run with a one-line cause.
+// The stability watch: after each step, the first particle that is non-finite, outside the density band (fluid
+// or wall), outside the tank or inside the bed, or a time step under the floor, stops the run with a one-line
+// cause; and the largest density deviations of fluid and walls are kept for run.json.
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +16,17 @@ struct Instability {
   std::string cause;  // one line: what, step, time, particle id and position
 };
 
+// The largest abs(rho - rho0) / rho0 seen, and where: of the fluid, or of the walls (boundary and paddle
+// particles, whose density the dynamic boundary model evolves like the fluid's).
+struct DensityExtreme {
+  double deviation = 0.0;
+  double t = 0.0, x = 0.0, z = 0.0;
+  int id = -1;
+};
+struct DensityExtremes {
+  DensityExtreme fluid, walls;
+};
+
 struct Leak {
   std::size_t index;  // into the particle arrays
   const char* where;  // "outside the tank" or "inside the bed"
@@ -27,8 +39,11 @@ class StabilityWatch {
   // The fluid particles that have left the fluid region (outside the tank or inside the bed) but are finite
   // and within the density band: what `stability.leaked = "remove"` takes out before check().
   std::vector<Leak> leaked(const Particles& p) const;
-  // The offshore end of the tank: x = 0, or the moving paddle's face.
-  void set_left_wall(double x) { left_ = x; }
+  // Raises `seen` to this state's largest density deviations of fluid and walls (at time t).
+  void track_density(const Particles& p, double t, DensityExtremes& seen) const;
+  // The offshore end of the fluid region with a paddle: its face at displacement X, forward (X > 0) as well as
+  // back; a fluid particle more than half a spacing behind it has passed through the paddle.
+  void set_paddle_face(double x) { left_ = x; }
 
  private:
   int fault_of(const Particles& p, std::size_t i) const;  // 0: none, else the first fault (stability.cpp)
