@@ -21,30 +21,22 @@ if(NOT predicted STREQUAL "t,eta_record,eta_predicted")
   message(FATAL_ERROR "predicted.csv header: ${predicted}")
 endif()
 
-execute_process(COMMAND ${SPHFLUME} invert ${SHORT} --depth 0.5 --distance 2 --out ${OUT}/short
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 2 OR NOT err MATCHES "a record of at least 3 peak periods")
-  message(FATAL_ERROR "a record of two periods: exit ${rc}, ${err}")
-endif()
-if(EXISTS ${OUT}/short)
-  message(FATAL_ERROR "a refused inversion wrote files")
-endif()
-execute_process(COMMAND ${SPHFLUME} invert ${RECORD} --depth 0.5 --distance 2 --stroke-limit 0.01 --out ${OUT}/limit
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 2 OR NOT err MATCHES "--stroke-limit = 0.01.*the record needs \\|X\\| = 0.03")
-  message(FATAL_ERROR "a stroke past the limit: exit ${rc}, ${err}")
-endif()
-if(EXISTS ${OUT}/limit/paddle.csv OR EXISTS ${OUT}/limit/predicted.csv)
-  message(FATAL_ERROR "a refused inversion wrote files")
-endif()
-execute_process(COMMAND ${SPHFLUME} invert ${RECORD} --depth 0.5 --distance 2 --band 0.3,4 --out ${OUT}/band
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 2 OR NOT err MATCHES "a band top f_max \\(1 \\+ taper\\) = 4.8 Hz under")
-  message(FATAL_ERROR "a band past kd = 4 pi: exit ${rc}, ${err}")
-endif()
-if(EXISTS ${OUT}/band)
-  message(FATAL_ERROR "a refused inversion wrote files")
-endif()
+# A refusal: exit 2, stderr matching `pattern`, and nothing written under ${OUT}/<name>.
+function(expect_refusal name what pattern)
+  execute_process(COMMAND ${SPHFLUME} invert ${ARGN} --out ${OUT}/${name}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 2 OR NOT err MATCHES "${pattern}")
+    message(FATAL_ERROR "${what}: exit ${rc}, ${err}")
+  endif()
+  if(EXISTS ${OUT}/${name})
+    message(FATAL_ERROR "${what}: the refused inversion wrote files")
+  endif()
+endfunction()
+expect_refusal(short "a record of two periods" "a record of at least 3 peak periods" ${SHORT} --depth 0.5 --distance 2)
+expect_refusal(limit "a stroke past the limit" "--stroke-limit = 0.01.*the record needs \\|X\\| = 0.03"
+               ${RECORD} --depth 0.5 --distance 2 --stroke-limit 0.01)
+expect_refusal(band "a band past kd = 4 pi" "a band top f_max \\(1 \\+ taper\\) = 4.8 Hz under"
+               ${RECORD} --depth 0.5 --distance 2 --band 0.3,4)
 
 execute_process(COMMAND ${SPHFLUME} invert ${PERIODIC} --depth 0.4 --distance 1.2 --period 1.01 --harmonics 4
                         --band 0.5,2.1 --order 2 --out ${OUT}/periodic
@@ -53,11 +45,5 @@ if(NOT rc EQUAL 0 OR NOT out MATCHES "repeated over 30 periods" OR NOT out MATCH
    OR NOT out MATCHES "record Hm0 0\\.05[78]")
   message(FATAL_ERROR "a repeated record: exit ${rc}, ${out} ${err}")
 endif()
-execute_process(COMMAND ${SPHFLUME} invert ${PERIODIC} --depth 0.4 --distance 1.2 --period 5 --out ${OUT}/too_long
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 2 OR NOT err MATCHES "its samples span 3\\.9[0-9]* s: allowed a record_period up to that")
-  message(FATAL_ERROR "a period longer than the samples: exit ${rc}, ${err}")
-endif()
-if(EXISTS ${OUT}/too_long)
-  message(FATAL_ERROR "a refused inversion wrote files")
-endif()
+expect_refusal(too_long "a period longer than the samples" "its samples span 3\\.9[0-9]* s: allowed a record_period up to that"
+               ${PERIODIC} --depth 0.4 --distance 1.2 --period 5)

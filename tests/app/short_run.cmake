@@ -1,4 +1,5 @@
-# A short run must exit 0 and leave run.json, particles.h5 and particles.xdmf with the promised keys.
+# A short run must exit 0 and leave run.json, particles.h5 and particles.xdmf with the promised keys, the density
+# watch's among them.
 file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND ${SPHFLUME} run ${SCENE} --out ${OUT} --set time.end=0.01 --set output.interval=0.005 --threads 1
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -21,6 +22,20 @@ foreach(key scene scene_file_hash build_type threads fluid boundary steps simula
     message(FATAL_ERROR "run.json lacks ${key}: ${json}")
   endif()
 endforeach()
+# The density watch: fluid and walls, each with the particle and time; a still start stays well inside 3%.
+foreach(part fluid walls)
+  string(JSON dev ERROR_VARIABLE e GET "${json}" density ${part} max_deviation)
+  if(e)
+    message(FATAL_ERROR "run.json lacks density.${part}.max_deviation: ${json}")
+  endif()
+  if(dev GREATER 0.03)
+    message(FATAL_ERROR "density.${part}.max_deviation = ${dev} after 0.01 s")
+  endif()
+endforeach()
+string(JSON past GET "${json}" density past_warning)
+if(NOT past STREQUAL "OFF" AND NOT past STREQUAL "false")
+  message(FATAL_ERROR "density.past_warning = ${past}")
+endif()
 string(JSON stab GET "${json}" stability)
 if(NOT stab STREQUAL "ok")
   message(FATAL_ERROR "stability: ${stab}")
