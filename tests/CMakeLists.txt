@@ -22,7 +22,7 @@ if(SPHFLUME_BUILD_CORE)
             kern/pair_terms_test.cpp kern/shifting_test.cpp kern/xsph_test.cpp
             sweep/neighbour_grid_test.cpp sweep/support_list_test.cpp
             solver/flume_test.cpp solver/shifting_test.cpp solver/integrator_test.cpp solver/rates_test.cpp
-            solver/stability_test.cpp
+            solver/stability_test.cpp solver/rates_analytic_test.cpp
             io/scene_loader_test.cpp io/scene_keys_test.cpp io/probes_test.cpp io/gauge_recorder_test.cpp
             io/checkpoint_test.cpp io/break_point_test.cpp io/scene_fingerprint_test.cpp
     LIBS sphflume_core)

@@ -57,5 +57,42 @@ end = 0.1
   EXPECT_EQ(P.size(), n - 3);
 }
 
+// A lone fluid particle falling far from every wall: each integrator is second order, so under a constant
+// acceleration it must give z0 - g t^2 / 2 and w = -g t to round-off after 100 fixed steps (a first-order
+// update, such as the position advanced with the old velocity, is off by g t dt / 2 = 5e-4 m here).
+TEST(Integrator, ALoneParticleFallsFreelyAsTheExactSolution) {
+  for (const char* integrator : {"predictor_corrector", "symplectic"}) {
+    const Scene s = load_scene_text(R"(
+[tank]
+length = 1.0
+height = 1.0
+[[fluid.block]]
+x_min = 0.48
+x_max = 0.50
+z_min = 0.58
+z_max = 0.60
+[particles]
+dx = 0.02
+[time]
+end = 0.1
+dt = 0.001
+)", "fall.toml", {std::string("time.integrator=\"") + integrator + "\""}).scene;
+    Integrator it(s, build_flume(s));
+    std::size_t k = 0;
+    while (it.particles().kind[k] != Kind::fluid) ++k;
+    const int id = it.particles().id[k];
+    const double z0 = it.particles().z[k], x0 = it.particles().x[k];
+    for (int n = 0; n < 100; ++n) it.step(0.001);
+    const Particles& P = it.particles();
+    std::size_t j = 0;
+    while (P.id[j] != id) ++j;
+    const double t = it.time(), g = s.fluid.gravity;
+    EXPECT_NEAR(t, 0.1, 1e-12) << integrator;
+    EXPECT_NEAR(P.z[j], z0 - 0.5 * g * t * t, 1e-10) << integrator;
+    EXPECT_NEAR(P.w[j], -g * t, 1e-10) << integrator;
+    EXPECT_NEAR(P.x[j], x0, 1e-12) << integrator;
+  }
+}
+
 }  // namespace
 }  // namespace sphflume
