@@ -55,6 +55,7 @@ struct LoopRequest {
   std::vector<std::string> sets;
   int iterations = 0;
   double gain_limit = 2.0;
+  double relaxation = 1.0;  // the fraction of each correction applied (wavegen::LoopCorrection)
   RunFlags flags;
 };
 int loop_command(const LoopRequest& request);

@@ -26,12 +26,14 @@ void write_motion(const std::filesystem::path& p, const wavegen::MeasuredMotion&
 }
 
 // The motion of the next iteration: this one's corrected by what the run made against the record.
-wavegen::MeasuredMotion next_motion(const Scene& s, const RecordAgreement& a, double gain_limit, int& clipped) {
+wavegen::MeasuredMotion next_motion(const Scene& s, const RecordAgreement& a, double gain_limit, double relaxation,
+                                    int& clipped) {
   const PaddleFileWave& fw = *s.paddle->from_file;
   wavegen::LoopCorrection lc;
   lc.f_lo = fw.f_lo;
   lc.f_hi = fw.f_hi;
   lc.gain_limit = gain_limit;
+  lc.relaxation = relaxation;
   wavegen::CorrectionReport report;
   const wavegen::MeasuredMotion& now = std::get<wavegen::MeasuredMotion>(s.paddle->wave.wave);
   const wavegen::MeasuredMotion next =
@@ -76,7 +78,7 @@ int loop_command(const LoopRequest& q) {
         << c.Tp_model / c.Tp_reference - 1.0 << "," << c.lag << "," << (i > 0 ? clipped : 0) << "," << r.wall_seconds
         << std::endl;
     if (i == q.iterations) break;
-    s.paddle->wave.wave = next_motion(s, *a, q.gain_limit, clipped);
+    s.paddle->wave.wave = next_motion(s, *a, q.gain_limit, q.relaxation, clipped);
     write_motion(std::filesystem::path(out) / ("paddle_after_" + std::to_string(i + 1) + ".csv"),
                  std::get<wavegen::MeasuredMotion>(s.paddle->wave.wave));
   }

@@ -88,6 +88,9 @@ void add_invert(CLI::App* cmd, sphflume::app::InvertRequest& q, sphflume::app::L
                                                 "record to the tank's gauge, N times")->check(CLI::Range(1, 50));
   cmd->add_option("--gain-limit", loop.gain_limit, "closed loop: largest correction factor per band (default 2)")
       ->check(CLI::Range(1.0, 10.0));
+  cmd->add_option("--relaxation", loop.relaxation, "closed loop: the fraction of each correction applied, in the "
+                                                    "log of the transfer (default 1: all of it)")
+      ->check(CLI::Range(0.01, 1.0));
   cmd->add_option("--set", loop.sets, "closed loop: override a scene key: key.path=value (repeatable)");
   cmd->add_option("--threads", loop.flags.threads, "closed loop: OpenMP threads (default: all)")->check(CLI::PositiveNumber);
   cmd->add_option("--order", q.order, "1 linear, 2 second order: the record's bound part removed, Schaffer's paddle")

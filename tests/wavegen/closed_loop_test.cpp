@@ -1,6 +1,7 @@
 #include <wavegen/closed_loop.hpp>
 
 #include <cmath>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
@@ -61,4 +62,29 @@ TEST(ClosedLoop, TheGainIsHeldWithinItsLimit) {
   corrected_motion(motion, series(0.2, 0.0, dt, 3000), series(1.0, 0.0, dt, 3000), dt, spec, &report);
   EXPECT_GT(report.clipped, 0);
   for (double g : report.gain) EXPECT_LE(g, 1.5 + 1e-12);
+}
+
+// Half the correction: the gain's square root and half the phase, and a stroke between the old and the whole
+// correction's.
+TEST(ClosedLoop, AnUnderRelaxedCorrectionAppliesAFractionOfTheLogTransfer) {
+  const double dt = 0.02, lag = 20.0 * pi / 180.0;
+  MeasuredMotion motion;
+  for (int i = 0; i < 4000; ++i) motion.t.push_back(i * dt), motion.X.push_back(0.03 * std::sin(2 * pi * 0.6 * i * dt));
+  LoopCorrection spec;
+  spec.f_lo = 0.4;
+  spec.f_hi = 1.2;
+  spec.relaxation = 0.5;
+  CorrectionReport report;
+  const MeasuredMotion next =
+      corrected_motion(motion, series(0.64, lag, dt, 3000), series(1.0, 0.0, dt, 3000), dt, spec, &report);
+  for (std::size_t b = 0; b < report.f.size(); ++b) {
+    if (std::abs(report.f[b] - 0.6) > 0.03) continue;
+    EXPECT_NEAR(report.gain[b], 1.25, 0.01) << report.f[b];  // sqrt(1 / 0.64)
+    EXPECT_NEAR(report.phase[b], 0.5 * lag, 0.01) << report.f[b];
+  }
+  std::vector<double> t(next.t.begin() + 500, next.t.end() - 500), x(next.X.begin() + 500, next.X.end() - 500);
+  EXPECT_NEAR(std::abs(fit_harmonics(t, x, 2 * pi * 0.6, 1).amplitude[0]), 0.03 * 1.25, 0.0005);
+  spec.relaxation = 0.0;
+  EXPECT_THROW(corrected_motion(motion, series(0.64, lag, dt, 3000), series(1.0, 0.0, dt, 3000), dt, spec),
+               std::invalid_argument);
 }

@@ -37,8 +37,10 @@ cd ratio_at(double f, const CorrectionReport& r, const LoopCorrection& s) {
 MeasuredMotion corrected_motion(const MeasuredMotion& motion, const std::vector<double>& measured,
                                 const std::vector<double>& target, double dt, const LoopCorrection& s,
                                 CorrectionReport* out_report) {
-  if (measured.size() != target.size() || measured.size() < 16 || !(dt > 0.0) || !(s.f_lo < s.f_hi))
-    throw std::invalid_argument("corrected_motion: two records of equal length (16 or more), dt > 0, f_lo < f_hi");
+  if (measured.size() != target.size() || measured.size() < 16 || !(dt > 0.0) || !(s.f_lo < s.f_hi) ||
+      !(s.relaxation > 0.0 && s.relaxation <= 1.0))
+    throw std::invalid_argument("corrected_motion: two records of equal length (16 or more), dt > 0, f_lo < f_hi, "
+                                "relaxation in (0, 1]");
   const int n = static_cast<int>(measured.size());
   const std::vector<cd> M = hann_fft(measured), T = hann_fft(target);
   const double df = 1.0 / (n * dt);
@@ -66,8 +68,8 @@ MeasuredMotion corrected_motion(const MeasuredMotion& motion, const std::vector<
     if (g > s.gain_limit || g < 1.0 / s.gain_limit) ++r.clipped;
     g = std::clamp(g, 1.0 / s.gain_limit, s.gain_limit);
     r.f.push_back(b.f);
-    r.gain.push_back(g);
-    r.phase.push_back(std::arg(R));
+    r.gain.push_back(std::pow(g, s.relaxation));
+    r.phase.push_back(s.relaxation * std::arg(R));
   }
   // The motion's own uniform samples (the inversion's grid).
   const int m = static_cast<int>(motion.X.size());

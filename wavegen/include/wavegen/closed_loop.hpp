@@ -11,10 +11,14 @@ struct LoopCorrection {
   double f_lo = 0.0, f_hi = 0.0;  // the band corrected [Hz]; outside it the motion is left as it is
   double band_width = 0.05;       // width of the frequency bands the ratio is estimated over [Hz]
   double gain_limit = 2.0;        // the ratio's magnitude is held within [1 / gain_limit, gain_limit]
+  // Under-relaxation r in (0, 1]: R applied as |R|^r exp(i r arg R), a fraction r of the correction in the log
+  // of the transfer. 1: the whole correction (a linear tank is then right after one step); below 1 for a tank
+  // whose response is not linear in the stroke, which a whole correction overshoots.
+  double relaxation = 1.0;
 };
 
 struct CorrectionReport {
-  std::vector<double> f, gain, phase;  // per band: centre [Hz], |R|, arg R [rad] as applied
+  std::vector<double> f, gain, phase;  // per band: centre [Hz], |R|, arg R [rad] as applied (limited, relaxed)
   int clipped = 0;                     // bands whose gain reached the limit
 };
 
