@@ -120,6 +120,8 @@ add_test(NAME app.closed_loop_correction_brings_the_gauge_closer_to_the_record
 set_tests_properties(app.closed_loop_correction_brings_the_gauge_closer_to_the_record PROPERTIES LABELS integration TIMEOUT 900)
 sphflume_refusal(invert_loop_without_record "needs \\[paddle.wave\\] kind = \"record\" and a \\[\\[gauge\\]\\] at"
   invert --iterate 1 ${REGULAR})
+sphflume_refusal(invert_loop_relaxation_out_of_range "--relaxation: Value 0 not in range 0.01"
+  invert --iterate 1 ${REGULAR} --relaxation 0)
 sphflume_refusal(spectrum_uneven "uneven.csv:7: t = 0.5 follows t = 0.3 \\(line 6\\)"
   spectrum ${CMAKE_CURRENT_SOURCE_DIR}/data/uneven.csv --column eta --out ${CMAKE_CURRENT_BINARY_DIR}/uneven)
 set(fixture FIXTURES_REQUIRED paddle_csv)
