@@ -70,12 +70,11 @@ int loop_command(const LoopRequest& q) {
     const wavegen::RecordComparison& c = a->c;
     std::printf("iteration %d: correlation %.4f, RMS error / std %.4f, Hm0 %+.2f%%, Tp %+.2f%%, lag %+.3f s, "
                 "%.1f s wall, %.3g particle-steps/s%s\n",
-                i, c.correlation, c.relative_rms, 100.0 * (c.Hm0_model / c.Hm0_reference - 1.0),
-                100.0 * (c.Tp_model / c.Tp_reference - 1.0), c.lag, r.wall_seconds, r.particle_steps_per_second,
+                i, c.correlation, c.relative_rms, 100.0 * c.Hm0_error(),
+                100.0 * c.Tp_error(), c.lag, r.wall_seconds, r.particle_steps_per_second,
                 i > 0 && clipped > 0 ? (", bands at the gain limit: " + std::to_string(clipped)).c_str() : "");
     std::fflush(stdout);
-    csv << i << "," << c.correlation << "," << c.relative_rms << "," << c.Hm0_model / c.Hm0_reference - 1.0 << ","
-        << c.Tp_model / c.Tp_reference - 1.0 << "," << c.lag << "," << (i > 0 ? clipped : 0) << "," << r.wall_seconds
+    csv << i << "," << c.correlation << "," << c.relative_rms << "," << c.Hm0_error() << "," << c.Tp_error() << "," << c.lag << "," << (i > 0 ? clipped : 0) << "," << r.wall_seconds
         << std::endl;
     if (i == q.iterations) break;
     s.paddle->wave.wave = next_motion(s, *a, q.gain_limit, q.relaxation, clipped);

@@ -43,10 +43,10 @@ void add_to_run_json(const std::string& out_dir, const RecordAgreement& a, const
                  {"lag", c.lag},
                  {"Hm0_sph", c.Hm0_model},
                  {"Hm0_record", c.Hm0_reference},
-                 {"Hm0_error", c.Hm0_model / c.Hm0_reference - 1.0},
+                 {"Hm0_error", c.Hm0_error()},
                  {"Tp_sph", c.Tp_model},
                  {"Tp_record", c.Tp_reference},
-                 {"Tp_error", c.Tp_model / c.Tp_reference - 1.0}};
+                 {"Tp_error", c.Tp_error()}};
   const auto tmp = path.string() + ".tmp";
   {
     std::ofstream out(tmp);

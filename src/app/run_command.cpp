@@ -33,12 +33,13 @@ void print_run_summary(const Scene& s, const RunResult& r, const std::string& ou
   std::printf("density: largest abs(rho - rho0) / rho0 %.2f%% in the fluid (id %d at t = %.3f s, x = %.3f m, z = %.3f m), "
               "%.2f%% in the walls (id %d at t = %.3f s, x = %.3f m, z = %.3f m)\n",
               100.0 * df.deviation, df.id, df.t, df.x, df.z, 100.0 * dw.deviation, dw.id, dw.t, dw.x, dw.z);
-  if (df.deviation > s.stability.density_warning || dw.deviation > s.stability.density_warning)
-    std::fprintf(stderr, "warning: the density left rho0 (1 +- %g) (stability.density_warning): %s%s%s; weak "
+  const double band = s.stability.density_warning;
+  if (r.density.past(band)) {
+    const bool f = df.deviation > band, w = dw.deviation > band;
+    std::fprintf(stderr, "warning: the density left rho0 (1 +- %g) (stability.density_warning): %s; weak "
                  "compressibility holds it within about 1%% (a sound speed too low, a wall pocket?)\n",
-                 s.stability.density_warning, df.deviation > s.stability.density_warning ? "fluid " : "",
-                 df.deviation > s.stability.density_warning && dw.deviation > s.stability.density_warning ? "and " : "",
-                 dw.deviation > s.stability.density_warning ? "walls" : "");
+                 band, f && w ? "fluid and walls" : f ? "fluid" : "walls");
+  }
   if (!r.removed.empty())
     std::printf("removed: %zu fluid particles (stability.leaked = \"remove\"), the first id %d %s at t = %.4f s\n",
                 r.removed.size(), r.removed.front().id, r.removed.front().where.c_str(), r.removed.front().t);
@@ -83,7 +84,7 @@ int run_command(const std::string& scene_path, const std::vector<std::string>& s
       std::printf("record at gauge %s, x = %.3f m, t in [%.2f, %.2f] s: correlation %.3f, RMS error / std %.3f, lag %+.3f s, "
                   "Hm0 %.4f m (record %.4f, %+.1f%%), Tp %.3f s (record %.3f s) (record.csv, run.json \"record\")\n",
                   a->gauge.c_str(), a->x, a->t0, a->t1, a->c.correlation, a->c.relative_rms, a->c.lag, a->c.Hm0_model,
-                  a->c.Hm0_reference, 100.0 * (a->c.Hm0_model / a->c.Hm0_reference - 1.0), a->c.Tp_model,
+                  a->c.Hm0_reference, 100.0 * a->c.Hm0_error(), a->c.Tp_model,
                   a->c.Tp_reference);
   if (plot && !r.gauges.empty()) {
     std::fflush(stdout);

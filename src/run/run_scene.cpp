@@ -242,14 +242,13 @@ bool SceneRun::step_once() {
   }
   if (integ_.has_paddle()) watch_.set_paddle_face(integ_.paddle_state().x);
   if (scene_.stability.leaked == LeakAction::remove) take_out_leaked();
-  if (auto bad = watch_.check(integ_.particles(), rep.dt, integ_.steps(), integ_.time())) {
+  if (auto bad = watch_.check(integ_.particles(), rep.dt, integ_.steps(), integ_.time(), &res_.density)) {
     res_.status = RunStatus::unstable;
     res_.cause = bad->cause;
     integ_.restore_step_start();  // the last good state goes to disk, never the broken one
     if (writer_) writer_->write(integ_.particles(), eos_, integ_.time());
     return false;
   }
-  watch_.track_density(integ_.particles(), integ_.time(), res_.density);
   last_dt_ = rep.dt;
   dt_sum_ += rep.dt;
   res_.dt_min = std::min(res_.dt_min, rep.dt);

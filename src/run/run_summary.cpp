@@ -27,7 +27,7 @@ nlohmann::ordered_json extreme_json(const DensityExtreme& e) {
 // The largest abs(rho - rho0) / rho0 of fluid and walls, and whether either passed stability.density_warning.
 nlohmann::ordered_json density_json(const DensityExtremes& d, double warning) {
   return {{"fluid", extreme_json(d.fluid)}, {"walls", extreme_json(d.walls)}, {"warning_band", warning},
-          {"past_warning", d.fluid.deviation > warning || d.walls.deviation > warning}};
+          {"past_warning", d.past(warning)}};
 }
 
 void add_gauges(nlohmann::ordered_json& j, const Scene& s, const std::vector<GaugeStatistics>& gauges) {

@@ -48,30 +48,19 @@ std::vector<Leak> StabilityWatch::leaked(const Particles& p) const {
   return out;
 }
 
-void StabilityWatch::track_density(const Particles& p, double t, DensityExtremes& seen) const {
-  const double rho0 = par_.fluid.rho0;
-  const std::size_t n = p.size();
-  double fluid = 0.0, walls = 0.0;
-#pragma omp parallel for reduction(max : fluid, walls) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double d = std::abs(p.rho[i] - rho0) / rho0;
-    if (p.kind[i] == Kind::fluid) fluid = std::max(fluid, d);
-    else walls = std::max(walls, d);
-  }
-  // Where: looked up only when a maximum is raised (after the first steps, rarely).
-  auto raise = [&](DensityExtreme& e, double value, bool want_fluid) {
-    if (value <= e.deviation) return;
-    for (std::size_t i = 0; i < n; ++i)
-      if ((p.kind[i] == Kind::fluid) == want_fluid && std::abs(p.rho[i] - rho0) / rho0 == value) {
-        e = {value, t, p.x[i], p.z[i], p.id[i]};
-        return;
-      }
-  };
-  raise(seen.fluid, fluid, true);
-  raise(seen.walls, walls, false);
+// Raises e to `value` and the first particle of the kind that has it (looked up only when a maximum is raised,
+// which after the first steps is rare).
+static void raise_extreme(DensityExtreme& e, double value, const Particles& p, bool fluid, double rho0, double t) {
+  if (value <= e.deviation) return;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if ((p.kind[i] == Kind::fluid) == fluid && std::abs(p.rho[i] - rho0) / rho0 == value) {
+      e = {value, t, p.x[i], p.z[i], p.id[i]};
+      return;
+    }
 }
 
-std::optional<Instability> StabilityWatch::check(const Particles& p, double dt, long step, double t) const {
+std::optional<Instability> StabilityWatch::check(const Particles& p, double dt, long step, double t,
+                                                 DensityExtremes* seen) const {
   char buf[512];
   if (!(dt >= par_.time.dt_min)) {
     std::snprintf(buf, sizeof buf, "time step %.3g s below the floor time.dt_min = %.3g s at step %ld, t = %.6f s", dt,
@@ -79,12 +68,24 @@ std::optional<Instability> StabilityWatch::check(const Particles& p, double dt, 
     return Instability{buf};
   }
   const std::size_t n = p.size();
+  const double rho0 = par_.fluid.rho0;
   std::size_t first = std::numeric_limits<std::size_t>::max();
+  double fluid = 0.0, walls = 0.0;  // the largest abs(rho - rho0) / rho0, in the same pass
   // First offending index in memory order: deterministic whatever the thread count.
-#pragma omp parallel for reduction(min : first) schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
+#pragma omp parallel for reduction(min : first) reduction(max : fluid, walls) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
     if (fault_of(p, i) != none && i < first) first = i;
-  if (first == std::numeric_limits<std::size_t>::max()) return std::nullopt;
+    const double d = std::abs(p.rho[i] - rho0) / rho0;
+    if (p.kind[i] == Kind::fluid) fluid = std::max(fluid, d);
+    else walls = std::max(walls, d);
+  }
+  if (first == std::numeric_limits<std::size_t>::max()) {
+    if (seen) {
+      raise_extreme(seen->fluid, fluid, p, true, rho0, t);
+      raise_extreme(seen->walls, walls, p, false, rho0, t);
+    }
+    return std::nullopt;
+  }
   const std::size_t i = first;
   const int fault = fault_of(p, i);
   std::snprintf(buf, sizeof buf,

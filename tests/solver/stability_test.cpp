@@ -59,7 +59,7 @@ TEST(StabilityWatch, WatchesTheWallsDensityAndKeepsTheLargestDeviations) {
   p.mass = 0.4;
   p.finalise();
   DensityExtremes seen;
-  w.track_density(p, 0.25, seen);
+  w.check(p, 1e-4, 1, 0.25, &seen);
   EXPECT_NEAR(seen.fluid.deviation, 0.010, 1e-12);
   EXPECT_DOUBLE_EQ(seen.fluid.x, 0.6);
   EXPECT_NEAR(seen.walls.deviation, 0.060, 1e-12);
@@ -67,7 +67,7 @@ TEST(StabilityWatch, WatchesTheWallsDensityAndKeepsTheLargestDeviations) {
   EXPECT_EQ(seen.walls.id, p.id[2]);
   EXPECT_FALSE(w.check(p, 1e-4, 1, 0.25).has_value());  // 6% is inside the 30% band
   p.rho[1] = 1000.0, p.rho[2] = 1000.0;
-  w.track_density(p, 0.5, seen);  // smaller later: the maxima stay
+  w.check(p, 1e-4, 2, 0.5, &seen);  // smaller later: the maxima stay
   EXPECT_NEAR(seen.walls.deviation, 0.060, 1e-12);
   EXPECT_DOUBLE_EQ(seen.walls.t, 0.25);
   p.rho[2] = 1400.0;

@@ -21,19 +21,28 @@ std::vector<double> series(double gain, double lag, double dt, int n) {
   }
   return x;
 }
+
+// A paddle moving as a sin(2 pi 0.6 t), n samples at dt.
+MeasuredMotion sine_motion(double a, int n, double dt) {
+  MeasuredMotion m;
+  for (int i = 0; i < n; ++i) m.t.push_back(i * dt), m.X.push_back(a * std::sin(2 * pi * 0.6 * i * dt));
+  return m;
+}
+
+// The correction over 0.4-1.2 Hz, the band the two series' components lie in.
+LoopCorrection band_correction() {
+  LoopCorrection spec;
+  spec.f_lo = 0.4;
+  spec.f_hi = 1.2;
+  return spec;
+}
 }  // namespace
 
 TEST(ClosedLoop, ATankThatMakesTooLittleTooLateGetsMoreStrokeEarlier) {
   const double dt = 0.02, lag = 20.0 * pi / 180.0;
   const int n = 3000;
-  MeasuredMotion motion;
-  for (int i = 0; i < 4000; ++i) {
-    motion.t.push_back(i * dt);
-    motion.X.push_back(0.03 * std::sin(2 * pi * 0.6 * i * dt));
-  }
-  LoopCorrection spec;
-  spec.f_lo = 0.4;
-  spec.f_hi = 1.2;
+  const MeasuredMotion motion = sine_motion(0.03, 4000, dt);
+  const LoopCorrection spec = band_correction();
   CorrectionReport report;
   const MeasuredMotion next = corrected_motion(motion, series(0.8, lag, dt, n), series(1.0, 0.0, dt, n), dt, spec, &report);
   ASSERT_FALSE(report.f.empty());
@@ -52,11 +61,8 @@ TEST(ClosedLoop, ATankThatMakesTooLittleTooLateGetsMoreStrokeEarlier) {
 
 TEST(ClosedLoop, TheGainIsHeldWithinItsLimit) {
   const double dt = 0.02;
-  MeasuredMotion motion;
-  for (int i = 0; i < 3000; ++i) motion.t.push_back(i * dt), motion.X.push_back(0.01 * std::sin(2 * pi * 0.6 * i * dt));
-  LoopCorrection spec;
-  spec.f_lo = 0.4;
-  spec.f_hi = 1.2;
+  const MeasuredMotion motion = sine_motion(0.01, 3000, dt);
+  LoopCorrection spec = band_correction();
   spec.gain_limit = 1.5;
   CorrectionReport report;
   corrected_motion(motion, series(0.2, 0.0, dt, 3000), series(1.0, 0.0, dt, 3000), dt, spec, &report);
@@ -68,11 +74,8 @@ TEST(ClosedLoop, TheGainIsHeldWithinItsLimit) {
 // correction's.
 TEST(ClosedLoop, AnUnderRelaxedCorrectionAppliesAFractionOfTheLogTransfer) {
   const double dt = 0.02, lag = 20.0 * pi / 180.0;
-  MeasuredMotion motion;
-  for (int i = 0; i < 4000; ++i) motion.t.push_back(i * dt), motion.X.push_back(0.03 * std::sin(2 * pi * 0.6 * i * dt));
-  LoopCorrection spec;
-  spec.f_lo = 0.4;
-  spec.f_hi = 1.2;
+  const MeasuredMotion motion = sine_motion(0.03, 4000, dt);
+  LoopCorrection spec = band_correction();
   spec.relaxation = 0.5;
   CorrectionReport report;
   const MeasuredMotion next =

@@ -39,7 +39,6 @@ PeriodicRecord periodic_record(const std::vector<double>& t_in, const std::vecto
   std::vector<double> t = t_in;
   p.samples_period = period;
   if (search > 0.0) {
-    if (static_cast<int>(t.size()) < 2 * harmonics + 1) throw std::invalid_argument("periodic_record: too few samples");
     p.samples_period = best_repeat_period(t, eta, period, harmonics, search);
     for (double& ti : t) ti = t.front() + (ti - t_in.front()) * period / p.samples_period;
   }

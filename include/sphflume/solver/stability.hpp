@@ -25,6 +25,7 @@ struct DensityExtreme {
 };
 struct DensityExtremes {
   DensityExtreme fluid, walls;
+  bool past(double band) const { return fluid.deviation > band || walls.deviation > band; }
 };
 
 struct Leak {
@@ -35,12 +36,13 @@ struct Leak {
 class StabilityWatch {
  public:
   explicit StabilityWatch(const FlumeParameters& s);
-  std::optional<Instability> check(const Particles& p, double dt, long step, double t) const;
+  // With `seen`, a state without fault also raises it to the state's largest density deviations of fluid and
+  // walls (at time t), in the same pass over the particles.
+  std::optional<Instability> check(const Particles& p, double dt, long step, double t,
+                                   DensityExtremes* seen = nullptr) const;
   // The fluid particles that have left the fluid region (outside the tank or inside the bed) but are finite
   // and within the density band: what `stability.leaked = "remove"` takes out before check().
   std::vector<Leak> leaked(const Particles& p) const;
-  // Raises `seen` to this state's largest density deviations of fluid and walls (at time t).
-  void track_density(const Particles& p, double t, DensityExtremes& seen) const;
   // The offshore end of the fluid region with a paddle: its face at displacement X, forward (X > 0) as well as
   // back; a fluid particle more than half a spacing behind it has passed through the paddle.
   void set_paddle_face(double x) { left_ = x; }

@@ -15,6 +15,8 @@ struct RecordComparison {
                                 // within +-max_lag, refined by the parabola through it and its neighbours
   double Hm0_model = 0.0, Hm0_reference = 0.0;  // 4 std (IAHR 1989) [m]
   double Tp_model = 0.0, Tp_reference = 0.0;    // smoothed periodogram peaks (+-0.05 Hz) [s]
+  double Hm0_error() const { return Hm0_model / Hm0_reference - 1.0; }  // relative
+  double Tp_error() const { return Tp_model / Tp_reference - 1.0; }
 };
 
 // model and reference: the same number of samples, uniformly spaced by dt, on one time base. Throws
