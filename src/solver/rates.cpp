@@ -20,22 +20,32 @@ namespace {
 // without a force-row normal): pressure extrapolated from their fluid neighbours,
 // P_b = sum_f (P_f + rho_f (g - a_b).(r_b - r_f)) W_bf / sum_f W_bf (Adami, Hu & Adams 2012, eq. 27), none
 // below zero, and the density of that pressure. a_b is the paddle's acceleration for paddle particles, zero
-// for fixed walls. A particle with no fluid neighbour rests at rho0.
-template <class K>
+// for fixed walls. A particle with no fluid neighbour rests at rho0. With BM::adami_wall_pairs the same sums
+// give the wall's mirrored velocity for the viscous term (eq. 23); a fluid particle's is its own.
+template <class K, class BM>
 void extrapolate_wall_pressure(Particles& P, const NeighbourGrid& g, const RateParams& prm) {
   const std::size_t n = P.size();
   const double h = prm.h, support2 = K::support * K::support * h * h;
   const TaitEos eos = prm.eos;
+  if constexpr (BM::adami_wall_pairs) {
+    P.uv.resize(n);
+    P.wv.resize(n);
+  }
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t b = 0; b < n; ++b) {
-    if (P.kind[b] == Kind::fluid || (prm.normal_x && (prm.normal_x[b] != 0.0 || prm.normal_z[b] != 0.0))) continue;
+    if (P.kind[b] == Kind::fluid) {
+      if constexpr (BM::adami_wall_pairs) { P.uv[b] = P.u[b]; P.wv[b] = P.w[b]; }
+      continue;
+    }
+    if (prm.normal_x && (prm.normal_x[b] != 0.0 || prm.normal_z[b] != 0.0)) continue;
     const bool paddle = P.kind[b] == Kind::paddle;
     const double gx = paddle ? -prm.paddle_ax : 0.0, gz = -prm.gravity - (paddle ? prm.paddle_az : 0.0);
-    double sw = 0.0, spw = 0.0;
+    double sw = 0.0, spw = 0.0, suw = 0.0, sww = 0.0, snx = 0.0, snz = 0.0;
     for_each_fluid_neighbour_of(P, g, b, support2, [&](std::uint32_t f, double dx, double dz, double r2) {
       const double W = K::W(std::sqrt(r2), h);
       sw += W;
       spw += adami_2012_wall_pressure_term(P.p[f], P.rho[f], gx, gz, dx, dz) * W;
+      if constexpr (BM::adami_wall_pairs) { suw += P.u[f] * W; sww += P.w[f] * W; snx -= dx * W; snz -= dz * W; }
     });
     const double p = sw > 0.0 ? std::max(spw / sw, 0.0) : 0.0;
     const double rho = tait_density(eos, p);
@@ -43,6 +53,13 @@ void extrapolate_wall_pressure(Particles& P, const NeighbourGrid& g, const RateP
     P.p[b] = p;
     P.pr[b] = p / (rho * rho);
     P.c[b] = tait_sound_speed(eos, rho);
+    if constexpr (BM::adami_wall_pairs) {
+      P.uv[b] = P.u[b];
+      P.wv[b] = P.w[b];
+      const double nl = std::hypot(snx, snz);
+      if (sw > 0.0 && nl > 0.0)
+        mirror_normal_velocity(P.u[b], P.w[b], suw / sw, sww / sw, snx / nl, snz / nl, P.uv[b], P.wv[b]);
+    }
   }
 }
 
@@ -86,7 +103,7 @@ void finish_evaluation(Particles& P, const RateParams& prm) {
 template <class K, class BM, DiffusionKind DD, bool SH, bool XS>
 void rates_impl(Particles& P, const NeighbourGrid& g, const RateParams& prm) {
   start_evaluation<SH>(P, prm);
-  if constexpr (BM::pressure_from_fluid) extrapolate_wall_pressure<K>(P, g, prm);
+  if constexpr (BM::pressure_from_fluid) extrapolate_wall_pressure<K, BM>(P, g, prm);
   PairLoop<K, BM, DD, SH, XS> loop(P, prm);
   sweep_pairs(P, g, K::support * K::support * prm.h * prm.h, loop, prm.pair_blocks);
   finish_evaluation<BM>(P, prm);

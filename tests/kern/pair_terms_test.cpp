@@ -25,9 +25,9 @@ struct HandPair {
   double mu() const { return h * udotr() / (r2() + 0.01 * h * h); }
   double pi(double a) const { return mu() < 0.0 ? -a * 0.5 * (i.c + j.c) * mu() / (0.5 * (i.rho + j.rho)) : 0.0; }
   PairConstants k() const { return pair_constants<WendlandC2>(h, m, alpha, alpha_wall, delta, c0); }
-  template <DiffusionKind DD, bool Volumes, bool Lanes>
+  template <DiffusionKind DD, bool Volumes, bool Lanes, bool AdamiWall = false>
   PairTerms terms(double fi, double fj, double hydro = 0.0) const {
-    return wcsph_pair_terms<WendlandC2, DD, Volumes, true, Lanes>(k(), i, j, fi, fj, dx, dz, r2(), hydro);
+    return wcsph_pair_terms<WendlandC2, DD, Volumes, true, Lanes, AdamiWall>(k(), i, j, fi, fj, dx, dz, r2(), hydro);
   }
 };
 
@@ -118,6 +118,52 @@ TEST(Adami2012WallPressure, HydrostaticCarry) {
   EXPECT_DOUBLE_EQ(adami_2012_wall_pressure_term(500.0, 1000.0, 0.0, -9.81, 0.0, -0.02), 500.0 + 1000.0 * 9.81 * 0.02);
   // a paddle accelerating at +2 m/s^2 towards the fluid raises the pressure on its face
   EXPECT_GT(adami_2012_wall_pressure_term(500.0, 1000.0, -2.0, -9.81, -0.02, 0.0), 500.0);
+}
+
+// Adami et al. (2012) eq. 23: the wall's velocity in the viscous term is the fluid's mirrored through it.
+TEST(Adami2012WallPressure, MirroredVelocityReversesTheFluidsRelativeToTheWall) {
+  EXPECT_DOUBLE_EQ(adami_2012_mirrored_wall_velocity(0.0, 0.4), -0.4);  // a fixed wall
+  EXPECT_DOUBLE_EQ(adami_2012_mirrored_wall_velocity(0.5, 0.4), 0.6);   // the paddle: 0.1 behind it, 0.1 ahead
+}
+
+// i fluid in tension next to j, a wall at zero pressure (an extrapolated wall clamps its pressure at zero). With
+// the plain terms the pair pulls i towards the wall; the Adami wall pairs only push.
+TEST(WcsphPairTerms, AnExtrapolatedWallDoesNotPullFluidInTension) {
+  HandPair p;
+  p.i.pr = -2000.0 / (p.i.rho * p.i.rho);
+  p.j.pr = 0.0;
+  p.i.u = p.j.u = 0.0;  // no relative motion: the pressure term alone
+  p.i.w = p.j.w = 0.0;
+  const PairTerms plain = p.terms<DiffusionKind::none, false, false>(1.0, 0.0);
+  const PairTerms adami = p.terms<DiffusionKind::none, false, false, true>(1.0, 0.0);
+  const double towards_j_plain = -(plain.axi * p.dx + plain.azi * p.dz);  // along r_ji
+  EXPECT_GT(towards_j_plain, 0.0);
+  EXPECT_EQ(adami.axi, 0.0);
+  EXPECT_EQ(adami.azi, 0.0);
+  // a fluid pair in tension keeps its attraction: the clamp is for walls only
+  const PairTerms fluid = p.terms<DiffusionKind::none, false, false, true>(1.0, 1.0);
+  EXPECT_EQ(fluid.axi, plain.axi);
+  // and the lanes form gives the same
+  EXPECT_EQ((p.terms<DiffusionKind::none, false, true, true>(1.0, 0.0).axi), 0.0);
+}
+
+// The viscous term of an Adami wall pair takes the operands' uv, wv: a fluid particle running into a wall
+// (the wall's mirrored velocity the opposite of its own) meets twice the approach speed of a plain pair.
+TEST(WcsphPairTerms, AdamiWallPairsTakeTheMirroredVelocityInTheViscousTerm) {
+  HandPair p;
+  p.i.pr = p.j.pr = 0.0;
+  p.i.u = -0.5;  // towards j (dx > 0)
+  p.i.w = 0.0;
+  p.j.u = p.j.w = 0.0;
+  p.i.uv = p.i.u;
+  p.i.wv = p.i.w;
+  p.j.uv = adami_2012_mirrored_wall_velocity(0.0, p.i.u);
+  p.j.wv = 0.0;
+  const PairTerms plain = p.terms<DiffusionKind::none, false, false>(1.0, 0.0);
+  const PairTerms adami = p.terms<DiffusionKind::none, false, false, true>(1.0, 0.0);
+  EXPECT_NEAR(adami.amu, 2.0 * plain.amu, 1e-12 * plain.amu);
+  EXPECT_NEAR(adami.axi, 2.0 * plain.axi, 1e-12 * std::abs(plain.axi));  // Pi is linear in mu
+  EXPECT_EQ(adami.cont, plain.cont);  // continuity keeps the wall's own velocity
 }
 
 }  // namespace

@@ -28,10 +28,19 @@ PairConstants pair_constants(double h, double m, double alpha, double alpha_wall
   return {h, 1.0 / h, 0.01 * h * h, K::norm(h), K::norm(h) / (h * h), m, alpha, alpha_wall, delta * h * c0};
 }
 
-// One particle's operands: velocity, density, P / rho^2 and sound speed.
+// One particle's operands: velocity, density, P / rho^2, sound speed, and with AdamiWall pairs the velocity
+// the viscous term takes (a fluid particle's own; a wall's the fluid's mirrored through it,
+// adami_2012_mirrored_wall_velocity).
 struct PairOperand {
   double u, w, rho, pr, c;
+  double uv = 0.0, wv = 0.0;
 };
+
+// A fluid particle's P / rho^2 in a pair with a wall when the wall may only push: max(P / rho^2, 0). A fluid
+// particle in tension (P < 0) next to an extrapolated wall, whose pressure is kept at or above zero, would
+// otherwise be pulled into it (Adami et al. 2012 take a background pressure against this; the flume's free
+// surface leaves no room for one).
+inline double wall_pair_pressure_term(double pr) { return pr > 0.0 ? pr : 0.0; }
 
 // The reciprocals of a pair from one sqrt and one division, 1 / (r e s) with e = r^2 + eta^2 and
 // s = rho_i + rho_j: the divider, not the adders, bounds the pair rate. With Volumes the same division also
@@ -82,8 +91,9 @@ struct PairTerms {
 // The pair terms. fi, fj: 1 for fluid, 0 for a wall particle (not both 0); they select what a wall takes
 // without a branch, so that a block of pairs vectorises (Lanes: the kernel's arithmetic form of max(x, 0)).
 // drho_hydrostatic: rho^H_j - rho^H_i of Fourtakas et al. (2019), taken off the density difference of the
-// diffusion (DD = fourtakas_2019 only).
-template <class K, DiffusionKind DD, bool Volumes, bool XS, bool Lanes>
+// diffusion (DD = fourtakas_2019 only). AdamiWall: a fluid-wall pair takes the fluid's pressure no lower than
+// zero (wall_pair_pressure_term) and the viscous term the operands' uv, wv.
+template <class K, DiffusionKind DD, bool Volumes, bool XS, bool Lanes, bool AdamiWall = false>
 [[gnu::always_inline]] inline PairTerms wcsph_pair_terms(const PairConstants& k, const PairOperand& i,
                                                          const PairOperand& j, double fi, double fj, double dx,
                                                          double dz, double r2, double drho_hydrostatic) {
@@ -101,13 +111,19 @@ template <class K, DiffusionKind DD, bool Volumes, bool XS, bool Lanes>
   t.dwij = dwij;
   const double udotr = duij * dx + dwij * dz;
   const double inv_rho_mean = 2.0 * q.d * q.r * q.e;
-  const double mu = monaghan_1992_mu(k.h, udotr, q.d * q.r * q.s);
+  const double vdotr = AdamiWall ? (i.uv - j.uv) * dx + (i.wv - j.wv) * dz : udotr;
+  const double mu = monaghan_1992_mu(k.h, vdotr, q.d * q.r * q.s);
   t.amu = std::abs(mu);
   const double dcont = sph_continuity_pair(k.m, F, udotr);
   const double both = fi * fj;
   const double pi_ij =
       monaghan_1992_pi_approaching(both * k.alpha + (1.0 - both) * k.alpha_wall, 0.5 * (i.c + j.c), mu, inv_rho_mean);
-  const double fpair = sph_momentum_pair(k.m, i.pr, j.pr, pi_ij, F);
+  double pri = i.pr, prj = j.pr;
+  if constexpr (AdamiWall) {
+    pri = both * pri + (1.0 - both) * wall_pair_pressure_term(pri);
+    prj = both * prj + (1.0 - both) * wall_pair_pressure_term(prj);
+  }
+  const double fpair = sph_momentum_pair(k.m, pri, prj, pi_ij, F);
   t.axi = fi * fpair * dx;
   t.azi = fi * fpair * dz;
   t.axj = -fj * fpair * dx;
@@ -141,6 +157,26 @@ template <class K, DiffusionKind DD, bool Volumes, bool XS, bool Lanes>
 // the caller). (gx, gz) = g - a_b, (dx, dz) = r_b - r_f.
 inline double adami_2012_wall_pressure_term(double p_f, double rho_f, double gx, double gz, double dx, double dz) {
   return p_f + rho_f * (gx * dx + gz * dz);
+}
+
+// The velocity a wall particle takes in the viscous term, 2 u_w - u~_f, with u_w the wall's own velocity and
+// u~_f = sum_f u_f W_bf / sum_f W_bf the fluid's velocity extrapolated to it (Adami, Hu & Adams 2012, eq. 23):
+// the fluid sees its velocity mirrored through the wall, the no-slip, no-penetration condition.
+inline double adami_2012_mirrored_wall_velocity(double u_wall, double u_fluid_extrapolated) {
+  return 2.0 * u_wall - u_fluid_extrapolated;
+}
+
+// The same mirror for the component along the wall's normal (nx, nz) only, the wall's own velocity along it:
+// the fluid running into the wall meets its approach reversed (no penetration) and slides along it freely.
+// The full mirror of eq. 23 is a no-slip wall, right for the physical viscosity of Adami et al.; with the
+// artificial viscosity's alpha h c0 / 8 (1e-3 m^2/s, a thousand times water's) it drags a dam-break tip 6%
+// late onto the far wall (docs/validation/dam_break.md).
+inline void mirror_normal_velocity(double u_wall, double w_wall, double u_fluid, double w_fluid, double nx, double nz,
+                                   double& uv, double& wv) {
+  const double un = (adami_2012_mirrored_wall_velocity(u_wall, u_fluid) - u_wall) * nx +
+                    (adami_2012_mirrored_wall_velocity(w_wall, w_fluid) - w_wall) * nz;
+  uv = u_wall + un * nx;
+  wv = w_wall + un * nz;
 }
 
 }  // namespace sphflume

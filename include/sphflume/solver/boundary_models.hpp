@@ -16,15 +16,21 @@ struct DynamicBoundary {
   static constexpr bool wall_density_evolves = true;
   static constexpr bool pressure_from_fluid = false;
   static constexpr bool force_row = false;
+  static constexpr bool adami_wall_pairs = false;
 };
 
 // Adami, Hu & Adams (2012), J. Comput. Phys. 231, 7057: the same wall particles, their pressure extrapolated
-// from the fluid next to them every evaluation (kern/pair_terms.hpp adami_2012_wall_pressure_term).
+// from the fluid next to them every evaluation (kern/pair_terms.hpp adami_2012_wall_pressure_term). In its
+// fluid-wall pairs (adami_wall_pairs) the fluid's pressure counts no lower than zero, so that the wall only
+// pushes, and the viscous term takes the fluid's velocity mirrored through the wall
+// (adami_2012_mirrored_wall_velocity): without them fluid in tension at a dam-break front is drawn into the
+// bed (docs/validation/dam_break.md).
 struct ExtrapolatedBoundary {
   static constexpr BoundaryModelKind kind = BoundaryModelKind::extrapolated;
   static constexpr bool wall_density_evolves = false;
   static constexpr bool pressure_from_fluid = true;
   static constexpr bool force_row = false;
+  static constexpr bool adami_wall_pairs = true;
 };
 
 // Monaghan & Kos (1999): a row of wall particles with inward normals that pushes the fluid with a
@@ -36,6 +42,7 @@ struct RepulsiveBoundary {
   static constexpr bool wall_density_evolves = false;
   static constexpr bool pressure_from_fluid = true;
   static constexpr bool force_row = true;
+  static constexpr bool adami_wall_pairs = false;
 
   // The wall row's data, fixed for an evaluation.
   struct Row {

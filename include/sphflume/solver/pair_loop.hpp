@@ -26,6 +26,7 @@ namespace sphflume {
 template <class K, class BM, DiffusionKind DD, bool SH, bool XS>
 struct PairLoop {
   const double *u, *w, *z, *rho, *pr, *c;
+  const double *uv, *wv;  // the viscous term's velocities, with BM::adami_wall_pairs only
   const Kind* kind;
   double *ax, *az, *drho, *xu, *xw;
   float* max_mu;
@@ -36,6 +37,7 @@ struct PairLoop {
 
   PairLoop(Particles& P, const RateParams& r)
       : u(P.u.data()), w(P.w.data()), z(P.z.data()), rho(P.rho.data()), pr(P.pr.data()), c(P.c.data()),
+        uv(P.uv.data()), wv(P.wv.data()),
         kind(P.kind.data()), ax(P.ax.data()), az(P.az.data()), drho(P.drho.data()), xu(P.xu.data()),
         xw(P.xw.data()), max_mu(P.max_mu.data()), shift(r.shift),
         k(pair_constants<K>(r.h, P.mass, r.alpha, r.alpha_wall, r.delta, r.eos.c0)),
@@ -53,7 +55,10 @@ struct PairLoop {
     float mu = 0.0f;
   };
 
-  [[gnu::always_inline]] PairOperand operand(std::size_t j) const { return {u[j], w[j], rho[j], pr[j], c[j]}; }
+  [[gnu::always_inline]] PairOperand operand(std::size_t j) const {
+    if constexpr (BM::adami_wall_pairs) return {u[j], w[j], rho[j], pr[j], c[j], uv[j], wv[j]};
+    else return {u[j], w[j], rho[j], pr[j], c[j]};
+  }
   [[gnu::always_inline]] Acc open(std::size_t i) const { return Acc{operand(i), z[i], kind[i] == Kind::fluid}; }
 
   [[gnu::always_inline]] void close(const Acc& a, std::size_t i) {
@@ -98,7 +103,9 @@ struct PairLoop {
     const double duij = a.op.u - u[j], dwij = a.op.w - w[j];
     const double udotr = duij * dx + dwij * dz;
     const double inv_rho_mean = 2.0 * q.d * q.r * q.e;
-    const double mu = monaghan_1992_mu(k.h, udotr, q.d * q.r * q.s);
+    double vdotr = udotr;
+    if constexpr (BM::adami_wall_pairs) vdotr = (a.op.uv - uv[j]) * dx + (a.op.wv - wv[j]) * dz;
+    const double mu = monaghan_1992_mu(k.h, vdotr, q.d * q.r * q.s);
     const float amu = static_cast<float>(std::abs(mu));
     a.mu = std::max(a.mu, amu);
     max_mu[j] = std::max(max_mu[j], amu);
@@ -108,7 +115,12 @@ struct PairLoop {
     const double pi_ij = monaghan_1992_pi(fi && fj ? k.alpha : k.alpha_wall, 0.5 * (a.op.c + c[j]),
                                           branchless_min(mu, 0.0), inv_rho_mean);
     if constexpr (SH) shifting_pair(a, j, fj, W, F, duij, dwij, dx, dz, r2);
-    const double fpair = sph_momentum_pair(k.m, a.op.pr, pr[j], pi_ij, F);
+    double pri = a.op.pr, prj = pr[j];
+    if constexpr (BM::adami_wall_pairs) {
+      if (!fi) prj = wall_pair_pressure_term(prj);
+      if (!fj) pri = wall_pair_pressure_term(pri);
+    }
+    const double fpair = sph_momentum_pair(k.m, pri, prj, pi_ij, F);
     if (fi) { a.ax += fpair * dx; a.az += fpair * dz; }
     if (fj) { ax[j] -= fpair * dx; az[j] -= fpair * dz; }
     if (fi && fj) {
@@ -193,8 +205,8 @@ struct PairLoop {
   [[gnu::always_inline]] PairTerms terms(const PairOperand& oi, double fi, std::uint32_t j, double fj, double dx,
                                          double dz, double r2) const {
     const double hydro = DD == DiffusionKind::fourtakas_2019 ? hydrostatic.series(dz) : 0.0;
-    return wcsph_pair_terms<K, DD, DD != DiffusionKind::none || SH, XS, true>(k, oi, operand(j), fi, fj, dx, dz, r2,
-                                                                             hydro);
+    return wcsph_pair_terms<K, DD, DD != DiffusionKind::none || SH, XS, true, BM::adami_wall_pairs>(
+        k, oi, operand(j), fi, fj, dx, dz, r2, hydro);
   }
 
   // The shifting sums of a block, from what its first loop kept: i's summed in vector lanes (taken only when i

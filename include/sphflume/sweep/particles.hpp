@@ -30,6 +30,9 @@ struct Particles {
   std::vector<double> pr;                     // p / rho^2 of the last evaluation (pair-loop operand)
   std::vector<double> c;                      // sound speed of the last evaluation (pair-loop operand)
   std::vector<float> max_mu;                  // max_j |mu_ij| for the viscous time-step limit
+  // the velocity the viscous term takes (the wall's mirrored fluid velocity): sized by the extrapolated wall
+  // model's rates only, empty otherwise
+  std::vector<double> uv, wv;
   std::vector<Kind> kind;
   std::vector<std::int32_t> id;
   double mass = 0.0;  // one particle mass for all (rho0 dx^2)
@@ -52,7 +55,7 @@ struct Particles {
   }
   // Drop the particles flagged in `drop` (one flag per particle) from every array, keeping the others' order.
   void erase(const std::vector<char>& drop) {
-    for (auto* v : {&x, &z, &u, &w, &rho, &x0, &z0, &u0, &w0, &rho0, &ax, &az, &drho, &xu, &xw, &p, &pr, &c})
+    for (auto* v : {&x, &z, &u, &w, &rho, &x0, &z0, &u0, &w0, &rho0, &ax, &az, &drho, &xu, &xw, &p, &pr, &c, &uv, &wv})
       erase_flagged(*v, drop);
     erase_flagged(max_mu, drop);
     erase_flagged(kind, drop);
