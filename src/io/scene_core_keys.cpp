@@ -46,6 +46,9 @@ std::vector<SceneKey> particle_and_kernel_keys() {
       {.path = "particles.jitter", .value = 0.0, .unit = "dx", .range = closed(0.0, 0.5),
        .meaning = "random displacement of each particle of the level fill, up to +-jitter/2 dx in x and z (fixed "
                   "seed): a disordered start"},
+      {.path = "particles.rows", .type = T::choice, .options = {"lattice", "hydrostatic"}, .value = "lattice",
+       .meaning = "rows of the level fill: dz apart at every depth, or each as thick as its particle's volume at the "
+                  "hydrostatic density (closer with depth, by p / (rho0 c0^2)): the pressure term's discrete balance"},
       {.path = "sph", .type = T::table, .absent = "every key at its default", .meaning = "the SPH interpolation"},
       {.path = "sph.kernel", .type = T::choice, .options = {"cubic_spline", "wendland_c2"}, .value = "cubic_spline",
        .rule = "wendland_c2 warned about under h/dx = 1.4", .meaning = "smoothing kernel",

@@ -55,6 +55,7 @@ void add_solver_parameters(ValueLines& o, const FlumeParameters& s) {
   o.add("fluid.gravity", s.fluid.gravity);
   const Numerics& n = s.numerics;
   o.add("particles.dx", n.dx); o.add("particles.jitter", n.jitter);
+  o.add("particles.rows", n.fill_rows);
   o.add("sph.kernel", n.kernel); o.add("sph.h", n.h); o.add("sph.xsph_epsilon", n.xsph_epsilon);
   o.add("eos.gamma", n.gamma); o.add("eos.c0", n.c0);
   o.add("viscosity.alpha", n.alpha); o.add("boundary.alpha", n.alpha_wall);

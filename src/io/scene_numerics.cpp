@@ -13,6 +13,7 @@ void read_particles(SceneReader& r, Scene& s) {
   const double min_extent = std::min(s.tank.length, s.tank.height);
   n.dx = r.number(part, "particles", "dx", {.hi = min_extent / 4.0});
   n.jitter = r.number(part, "particles", "jitter");
+  n.fill_rows = r.choice(part, "particles", "rows", {FillRows::lattice, FillRows::hydrostatic});
 }
 
 // The kernel and h (given, or h/dx), with the warnings of a kernel sum far from 1 or heavy smoothing.

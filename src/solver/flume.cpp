@@ -48,20 +48,70 @@ double hydrostatic_density(const FlumeParameters& s, const TaitEos& eos, double 
 
 }  // namespace
 
-// Rows of the fluid lattice below a still-water level: dx adjusted so that a whole number of rows fills the
-// deepest water column, so the flat part of the tank holds exactly its depth (a square lattice of dx leaves
-// it up to dx/2 low: 1.8 cm for d = 0.70 m, dx = 0.022). The change from dx is at most dx^2/(2 d).
+namespace {
+
+double deepest_bed(const FlumeParameters& s) {
+  double zlo = 1e300;
+  for (const auto& b : s.tank.bed) zlo = std::min(zlo, b.z);
+  return zlo;
+}
+
+// The thickness of the fill's row whose upper edge is `upper`: dz, or with particles.rows = "hydrostatic"
+// dz rho0 / rho (a fixed point: rho at the cell's centre).
+double compressed_row(const FlumeParameters& s, const TaitEos& eos, double level, double upper, double dz) {
+  double t = dz;
+  if (s.numerics.fill_rows == FillRows::lattice) return t;
+  for (int k = 0; k < 4; ++k) t = dz * s.fluid.rho0 / hydrostatic_density(s, eos, level, upper - 0.5 * t);
+  return t;
+}
+
+}  // namespace
+
+// The rows of the fill below a still-water level: round(depth / dx) rows fill the deepest water column
+// exactly (with particles.rows = "hydrostatic" each as thick as its particle's volume at the hydrostatic
+// density, hydrostatic_rows); the spacing dz of uncompressed water, which sets the particle mass rho0 dx dz,
+// is fitted to that. A square lattice of dx would leave the flat part up to dx/2 low (1.8 cm for d = 0.70 m,
+// dx = 0.022); the change from dx is at most dx^2 / (2 d), plus the compression, p / (rho0 c0^2) at most.
 double fill_row_spacing(const FlumeParameters& s) {
   const double dx = s.numerics.dx;
   if (!s.fluid.level) return dx;
-  double zlo = 1e300;
-  for (const auto& b : s.tank.bed) zlo = std::min(zlo, b.z);
-  const double depth = *s.fluid.level - zlo;
-  const double rows = std::max(1.0, std::round(depth / dx));
-  return depth / rows;
+  const double level = *s.fluid.level, depth = level - deepest_bed(s);
+  const int rows = static_cast<int>(std::max(1.0, std::round(depth / dx)));
+  double dz = depth / rows;
+  if (s.numerics.fill_rows == FillRows::lattice) return dz;
+  const TaitEos eos = scene_eos(s);
+  for (int k = 0; k < 6; ++k) {  // the filled depth is linear in dz to first order: rescale
+    double upper = level;
+    for (int j = 0; j < rows; ++j) upper -= compressed_row(s, eos, level, upper, dz);
+    dz *= depth / (level - upper);
+  }
+  return dz;
 }
 
 namespace {
+
+// The heights of a column's particles hanging from `top`, as many rows as fill the column to within half a
+// row. With particles.rows = "hydrostatic" each row is as thick as its particle's volume at the hydrostatic
+// density, m / (rho dx) = dz rho0 / rho (m = rho0 dx dz): the rows close up with depth as the water
+// compresses (by p / (rho0 c0^2), 1% at the bottom of a tank with c0 = 10 sqrt(g d)). The particles' number
+// density then agrees with their density, and the symmetric pressure term balances gravity to first order;
+// on a lattice carrying hydrostatic densities it misses about 2.6 P / (rho0 c0^2) of g (measured,
+// docs/validation/still_water.md), and the still tank starts by sinking.
+std::vector<double> hydrostatic_rows(const FlumeParameters& s, const TaitEos& eos, double top, double bed, double dz) {
+  std::vector<double> z;
+  if (s.numerics.fill_rows == FillRows::lattice) {
+    const int n = static_cast<int>(std::lround(std::max(top - bed, 0.0) / dz));
+    for (int j = 0; j < n; ++j) z.push_back(top - (j + 0.5) * dz);
+    return z;
+  }
+  for (double upper = top;;) {
+    const double t = compressed_row(s, eos, top, upper, dz);
+    if (upper - bed < 0.5 * t) break;
+    z.push_back(upper - 0.5 * t);
+    upper -= t;
+  }
+  return z;
+}
 
 // Below a still-water level each column of width dx holds round(depth / dz) particles in rows hanging from
 // the level, so that its volume matches the water column above the bed to within dz/2 with no bias (cells
@@ -78,9 +128,10 @@ void add_level_fill(const FlumeParameters& s, const TaitEos& eos, Particles& p) 
     const double x = (i + 0.5) * dx;
     const double bed = s.tank.bed_z(x);
     const double top = std::min(level, s.tank.height);
-    const int n = static_cast<int>(std::lround(std::max(top - bed, 0.0) / dz));
+    const std::vector<double> rows = hydrostatic_rows(s, eos, top, bed, dz);
+    const int n = static_cast<int>(rows.size());
     for (int j = 0; j < n; ++j) {
-      double z = top - (j + 0.5) * dz;
+      double z = rows[j];
       if (j == n - 1) z = std::max(z, bed + 0.25 * dz);
       double xj = x;
       if (s.numerics.jitter > 0.0) {

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "sphflume/io/scene_loader.hpp"
+#include "sphflume/solver/integrator.hpp"
 
 namespace sphflume {
 namespace {
@@ -44,6 +45,63 @@ TEST(Flume, FluidFillsBelowLevelAboveBedWithHydrostaticDensity) {
   // would be short by about 25 columns x dz/2 x dx = 0.005 m^2)
   EXPECT_NEAR(area, 0.275, 0.0012);
   EXPECT_DOUBLE_EQ(p.mass, 1000.0 * 0.02 * 0.02);
+}
+
+// particles.rows = "hydrostatic": each row as thick as its particle's volume at the hydrostatic density,
+// so the spacing closes up with depth and the column still fills the depth of water exactly.
+TEST(Flume, HydrostaticRowsAreAsThickAsTheirParticlesVolume) {
+  const Scene s = tank_scene("", {"particles.rows=hydrostatic", "eos.c0_coefficient=5"});
+  const Flume f = build_flume(s);
+  const Particles& p = f.particles;
+  std::vector<double> column;  // the deepest column, x = 0.01, top down
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::fluid && std::abs(p.x[i] - 0.01) < 1e-9) column.push_back(p.z[i]);
+  std::sort(column.rbegin(), column.rend());
+  ASSERT_EQ(column.size(), 15u);  // 0.3 m of water, dx = 0.02
+  double filled = 0.0;
+  for (std::size_t k = 0; k < column.size(); ++k) {
+    const double rho = 1000.0 * std::pow(1.0 + 1000.0 * 9.81 * (0.3 - column[k]) / tait_B(f.eos), 1.0 / 7.0);
+    const double thickness = p.mass / (rho * 0.02);
+    filled += thickness;
+    if (k + 1 < column.size()) {  // neighbouring rows stand the mean of their thicknesses apart
+      const double rho_next = 1000.0 * std::pow(1.0 + 1000.0 * 9.81 * (0.3 - column[k + 1]) / tait_B(f.eos), 1.0 / 7.0);
+      EXPECT_NEAR(column[k] - column[k + 1], 0.5 * (thickness + p.mass / (rho_next * 0.02)), 1e-6) << k;
+    }
+  }
+  EXPECT_NEAR(filled, 0.3, 1e-6);
+  EXPECT_LT(column[0] - column[1], column[13] - column[14] + 1e-3);
+  EXPECT_GT(column[0] - column[1], column[13] - column[14]);  // closer at depth
+}
+
+// The still tank's first evaluation (cases/still_water.toml, c0 = 10 sqrt(g d)): the net vertical
+// acceleration of the fluid away from the bed and the surface. On a lattice with hydrostatic densities the
+// symmetric pressure term misses about 2.6 P / (rho0 c0^2) of g, so the water sinks, the more the deeper
+// (0.026 g at the bottom); with hydrostatic rows the part that grows with depth is gone, what remains is
+// under 0.01 g (the kernel's gradient moment on the lattice, docs/validation/still_water.md).
+double interior_acceleration(const std::string& rows, double z_lo, double z_hi) {
+  const auto ls = load_scene_file(std::string(SPHFLUME_SOURCE_DIR) + "/cases/still_water.toml", {"particles.rows=" + rows});
+  Integrator it(ls.scene, build_flume(ls.scene));
+  it.step(1e-9);
+  const Particles& p = it.particles();
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::fluid && p.z[i] > z_lo && p.z[i] < z_hi && p.x[i] > 0.1 && p.x[i] < 0.9) {
+      sum += p.az[i];
+      ++n;
+    }
+  return sum / n / 9.81;
+}
+
+TEST(Flume, HydrostaticRowsStartTheStillTankInBalance) {
+  const double lattice_deep = interior_acceleration("lattice", 0.06, 0.14), lattice_high = interior_acceleration("lattice", 0.34, 0.42);
+  const double rows_deep = interior_acceleration("hydrostatic", 0.06, 0.14), rows_high = interior_acceleration("hydrostatic", 0.34, 0.42);
+  std::printf("az / g at z = 0.06-0.14 m and 0.34-0.42 m: lattice %.4f %.4f, hydrostatic rows %.4f %.4f\n", lattice_deep,
+              lattice_high, rows_deep, rows_high);
+  EXPECT_LT(lattice_deep, -0.015);  // the defect this fill removes
+  EXPECT_LT(std::abs(rows_deep), 0.01);
+  EXPECT_LT(std::abs(rows_high), 0.01);
+  EXPECT_LT(std::abs(rows_deep - rows_high), 0.25 * std::abs(lattice_deep - lattice_high));
 }
 
 TEST(Flume, JitterDisplacesTheFillWithinItsBoundsAndRepeats) {

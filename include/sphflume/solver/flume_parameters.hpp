@@ -25,6 +25,9 @@ constexpr bool extrapolates_wall_pressure(BoundaryModelKind b) { return b != Bou
 // `staggered` is the SPHysics arrangement (rows (k+1) dx/2 behind the wall, shifted dx/2 along it).
 enum class BoundaryArrangement { lattice, staggered };
 enum class IntegratorKind { predictor_corrector, symplectic };
+// Rows of the level fill: `lattice` dz apart at every depth; `hydrostatic` each as thick as its particle's
+// volume at the hydrostatic density (solver/flume.cpp hydrostatic_rows).
+enum class FillRows { lattice, hydrostatic };
 
 struct BedPoint { double x, z; };
 
@@ -47,6 +50,7 @@ struct Fluid {
 struct Numerics {
   double dx = 0.02;
   double jitter = 0.0;        // random displacement of the level fill, a fraction of dx (robustness tests)
+  FillRows fill_rows = FillRows::lattice;
   KernelKind kernel = KernelKind::cubic_spline;
   double h = 0.0;             // resolved smoothing length
   double gamma = 7.0;
