@@ -224,8 +224,11 @@ StepReport Integrator::step(double dt_max) {
     // corrector and extrapolation phi^{n+1} = 2 phi^{n+1/2} - phi^n, i.e. phi^n + dt * rate(n+1/2)
     advance_from_step_start(dt);
   } else {
-    // symplectic corrector: kick with the half-step forces, drift the second half with the new velocity
-    // (plus the XSPH correction of the half step); density by the exact solution of d rho/dt = -rho div u.
+    // symplectic corrector: kick with the half-step forces, drift the second half with the new velocity;
+    // density by the exact solution of d rho/dt = -rho div u. The XSPH correction c = xu - u enters the
+    // position over the whole step at the half step, x^n + dt (u^n + u^{n+1}) / 2 + dt c^{n+1/2}: the
+    // predictor's c^n and the half step's c^{n+1/2}, half a step each (the DualSPHysics form), would be first
+    // order in c (tests/solver/integrator_test.cpp measures the order).
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       if (P_.kind[i] == Kind::fluid || wall_density_evolves_) {
@@ -234,8 +237,8 @@ StepReport Integrator::step(double dt_max) {
       }
       if (P_.kind[i] == Kind::fluid) {
         const double un = P_.u0[i] + dt * P_.ax[i], wn = P_.w0[i] + dt * P_.az[i];
-        P_.x[i] += half * (un + P_.xu[i] - P_.u[i]);
-        P_.z[i] += half * (wn + P_.xw[i] - P_.w[i]);
+        P_.x[i] = P_.x0[i] + half * (P_.u0[i] + un) + dt * (P_.xu[i] - P_.u[i]);
+        P_.z[i] = P_.z0[i] + half * (P_.w0[i] + wn) + dt * (P_.xw[i] - P_.w[i]);
         P_.u[i] = un;
         P_.w[i] = wn;
       }

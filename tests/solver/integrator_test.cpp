@@ -94,5 +94,60 @@ dt = 0.001
   }
 }
 
+// Order of accuracy where the acceleration depends on the state: a 0.1 m square of water collapsing in a box
+// (pressure, artificial viscosity, XSPH, a dynamic wall), 0.02 s with fixed steps dt, dt/2, dt/4. For a
+// scheme of order p the differences between successive halvings fall by 2^p: both integrators must show
+// second order (a first-order update, such as the position advanced with the old velocity only, or the XSPH
+// correction taken half at the step start, gives 2).
+std::vector<double> collapse_positions(const char* integrator, double dt, std::vector<std::string> extra = {}) {
+  const Scene s = load_scene_text(R"(
+[tank]
+length = 0.3
+height = 0.3
+[[fluid.block]]
+x_min = 0.0
+x_max = 0.1
+z_max = 0.1
+[particles]
+dx = 0.01
+[time]
+end = 0.02
+)", "collapse.toml", [&] {
+    extra.push_back(std::string("time.integrator=\"") + integrator + "\"");
+    extra.push_back("time.dt=" + std::to_string(dt));
+    return extra;
+  }()).scene;
+  Integrator it(s, build_flume(s));
+  const int steps = static_cast<int>(std::lround(0.02 / dt));
+  for (int n = 0; n < steps; ++n) it.step(dt);
+  const Particles& P = it.particles();
+  std::vector<double> by_id(2 * P.size(), 0.0);
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    by_id[2 * P.id[i]] = P.x[i];
+    by_id[2 * P.id[i] + 1] = P.z[i];
+  }
+  return by_id;
+}
+
+double largest_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
+  return d;
+}
+
+TEST(Integrator, BothIntegratorsAreSecondOrderOnACollapsingColumn) {
+  for (const char* integrator : {"predictor_corrector", "symplectic"}) {
+    const double dt = 1e-4;
+    const auto x1 = collapse_positions(integrator, dt), x2 = collapse_positions(integrator, dt / 2),
+               x4 = collapse_positions(integrator, dt / 4);
+    const double e1 = largest_difference(x1, x2), e2 = largest_difference(x2, x4);
+    const double order = std::log2(e1 / e2);
+    std::printf("%s: position differences %.3g, %.3g m: observed order %.2f\n", integrator, e1, e2, order);
+    EXPECT_GT(e2, 0.0) << integrator;
+    EXPECT_GT(order, 1.7) << integrator;
+    EXPECT_LT(order, 2.5) << integrator;
+  }
+}
+
 }  // namespace
 }  // namespace sphflume
