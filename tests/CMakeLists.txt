@@ -42,7 +42,7 @@ if(SPHFLUME_BUILD_CORE)
   target_include_directories(coupling_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   gtest_discover_tests(coupling_unit_tests PROPERTIES LABELS unit)
 
-  sphflume_add_gtest(coupling_integration_tests SOURCES coupling/paddle_coupling_test.cpp LIBS sphflume_coupling sphflume_run)
+  sphflume_add_gtest(coupling_integration_tests SOURCES coupling/paddle_coupling_test.cpp coupling/closed_tank_level_test.cpp LIBS sphflume_coupling sphflume_run)
   gtest_discover_tests(coupling_integration_tests TEST_PREFIX app. PROPERTIES LABELS integration TIMEOUT 600)
 
   sphflume_add_gtest(core_validation_tests

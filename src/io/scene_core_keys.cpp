@@ -92,6 +92,13 @@ std::vector<SceneKey> diffusion_shifting_and_boundary_keys() {
       {.path = "shifting.correct_velocity", .type = T::boolean, .value = false,
        .meaning = "carry each particle's velocity to its shifted position by a Taylor step",
        .reference = "Lind et al. 2012; Bonet & Lok 1999"},
+      {.path = "shifting.update_density", .type = T::boolean, .value = false,
+       .meaning = "the shift changes each density as the continuity equation takes a motion, "
+                  "sum_j m (dr_i - dr_j) . grad W: a shift that spreads the particles lowers their density, so the "
+                  "pressure sees it and the water's volume stays its particles' volume"},
+      {.path = "shifting.along_walls", .type = T::boolean, .value = false,
+       .meaning = "a particle with wall neighbours shifts only along the wall (normal: its wall neighbours' part of "
+                  "grad C), so that the shift does not fill the gap before a wall"},
       {.path = "boundary", .type = T::table, .absent = "every key at its default", .meaning = "the walls and the bed"},
       {.path = "boundary.model", .type = T::choice, .options = {"dynamic", "extrapolated", "repulsive"},
        .value = "dynamic",

@@ -65,6 +65,8 @@ void add_solver_parameters(ValueLines& o, const FlumeParameters& s) {
   o.add("shifting", n.shifting); o.add("shifting.coefficient", n.shift_coefficient);
   o.add("shifting.surface_threshold", n.shift_surface_threshold); o.add("shifting.every", n.shift_every);
   o.add("shifting.correct_velocity", n.shift_correct_velocity);
+  o.add("shifting.update_density", n.shift_updates_density);
+  o.add("shifting.along_walls", n.shift_along_walls);
   o.add("time.end", s.time.end); o.add("time.integrator", s.time.integrator); o.add("time.cfl", s.time.cfl);
   o.add("time.dt", s.time.fixed_dt); o.add("time.dt_min", s.time.dt_min);
   o.add("stability.density_band", s.stability.density_band);

@@ -67,6 +67,8 @@ void read_diffusion_and_shifting(SceneReader& r, Scene& s) {
     n.shift_surface_threshold = r.number(sh, "shifting", "surface_threshold");
     n.shift_every = static_cast<int>(r.integer(sh, "shifting", "every"));
     n.shift_correct_velocity = r.boolean(sh, "shifting", "correct_velocity");
+    n.shift_updates_density = r.boolean(sh, "shifting", "update_density");
+    n.shift_along_walls = r.boolean(sh, "shifting", "along_walls");
   }
 }
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sphflume/kern/pair_terms.hpp"
 #include "sphflume/kern/shifting.hpp"
 #include "sphflume/sweep/gather.hpp"
 
@@ -40,6 +41,56 @@ ShiftSumArrays ParticleShifter::sums(std::size_t n) {
                         wdx_.data(), wdz_.data(), lxx_.data(), lxz_.data(), W_dx};
 }
 
+namespace {
+
+// What the shift's displacements (sx, sz; zero for walls) do to each density as the continuity equation takes
+// a motion: rho_i += sum_j m F (dr_i - dr_j) . r_ij (kern/pair_terms.hpp sph_continuity_pair with the
+// displacement for the velocity times dt), for the fluid, and for the walls when their density evolves.
+// A free-surface particle (div r under the threshold) keeps its density: its kernel is cut off, and the
+// one-sided sum would turn the shifts of its neighbours into a density change it does not have.
+template <class K>
+void carry_shift_into_density(Particles& P, const NeighbourGrid& g, const ShiftParams& prm, const std::vector<double>& sx,
+                              const std::vector<double>& sz, const std::vector<float>& div, std::vector<double>& drho) {
+  const std::size_t n = P.size();
+  const double h = prm.h, support2 = K::support * K::support * h * h, m = P.mass;
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::size_t i = 0; i < n; ++i) {
+    drho[i] = 0.0;
+    if (P.kind[i] == Kind::fluid ? div[i] < prm.surface_threshold : !prm.wall_density_evolves) continue;
+    double sum = 0.0;
+    for_each_neighbour_of(P, g, i, support2, [&](std::uint32_t j, double dx, double dz, double r2) {
+      if (r2 == 0.0 || (P.kind[i] != Kind::fluid && P.kind[j] != Kind::fluid)) return;
+      const double F = K::dWdr_over_r(std::sqrt(r2), h);
+      sum += sph_continuity_pair(m, F, (sx[i] - sx[j]) * dx + (sz[i] - sz[j]) * dz);
+    });
+    drho[i] = sum;
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) P.rho[i] += drho[i];
+}
+
+// The wall's normal at each fluid particle with wall neighbours: the wall neighbours' part of grad C,
+// sum_walls V_j F r_ij, which points towards the wall (zero where no wall is in reach).
+template <class K>
+void wall_normals(const Particles& P, const NeighbourGrid& g, const ShiftParams& prm, std::vector<double>& wx,
+                  std::vector<double>& wz) {
+  const std::size_t n = P.size();
+  const double h = prm.h, support2 = K::support * K::support * h * h, m = P.mass;
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::size_t i = 0; i < n; ++i) {
+    wx[i] = wz[i] = 0.0;
+    if (P.kind[i] != Kind::fluid) continue;
+    for_each_neighbour_of(P, g, i, support2, [&](std::uint32_t j, double dx, double dz, double r2) {
+      if (P.kind[j] == Kind::fluid) return;
+      const double vF = m / P.rho[j] * K::dWdr_over_r(std::sqrt(r2), h);
+      wx[i] += vF * dx;
+      wz[i] += vF * dz;
+    });
+  }
+}
+
+}  // namespace
+
 void ParticleShifter::apply(Particles& P, const NeighbourGrid& g, double dt) {
   const std::size_t n = P.size();
   std::fill(nx_.begin(), nx_.end(), 0.0f);
@@ -47,6 +98,13 @@ void ParticleShifter::apply(Particles& P, const NeighbourGrid& g, double dt) {
   with_kernel(prm_.kernel, [&](auto k) {
     spread_surface_normals<decltype(k)>(P, g, prm_, gx_, gz_, div_, nx_, nz_);
   });
+  sx_.assign(n, 0.0);
+  sz_.assign(n, 0.0);
+  if (prm_.along_walls) {
+    wx_.resize(n);
+    wz_.resize(n);
+    with_kernel(prm_.kernel, [&](auto k) { wall_normals<decltype(k)>(P, g, prm_, wx_, wz_); });
+  }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != Kind::fluid) continue;
@@ -57,6 +115,21 @@ void ParticleShifter::apply(Particles& P, const NeighbourGrid& g, double dt) {
     if (div_[i] < prm_.surface_threshold) { mx = -gx_[i]; mz = -gz_[i]; }
     const double ml = std::hypot(mx, mz);
     if (ml > 0.0) remove_normal_part(sx, sz, mx / ml, mz / ml);
+    if (prm_.along_walls) {
+      const double wl = std::hypot(wx_[i], wz_[i]);
+      if (wl > 0.0) remove_normal_part(sx, sz, wx_[i] / wl, wz_[i] / wl);
+    }
+    sx_[i] = sx;
+    sz_[i] = sz;
+  }
+  if (prm_.update_density) {
+    drho_.resize(n);
+    with_kernel(prm_.kernel, [&](auto k) { carry_shift_into_density<decltype(k)>(P, g, prm_, sx_, sz_, div_, drho_); });
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.kind[i] != Kind::fluid) continue;
+    const double sx = sx_[i], sz = sz_[i];
     P.x[i] += sx;
     P.z[i] += sz;
     // Lind et al. (2012): a Taylor step carries the velocity to the shifted position

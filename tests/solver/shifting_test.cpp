@@ -1,6 +1,7 @@
 #include "sphflume/solver/shifting.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -142,6 +143,73 @@ TEST(Shifting, CarriesTheVelocityOfTheFlowToTheShiftedPosition) {
   EXPECT_GT(moved, 1e-3 * 0.02);                 // the shift moved particles vertically
   EXPECT_GT(worst[0], 0.5 * shear * moved);      // uncorrected: off by the shift times the shear
   EXPECT_LT(worst[1], 0.01 * worst[0]);          // corrected: exact for a linear field but for float sums
+}
+
+// With update_density the shift changes each density as the continuity equation takes a motion, which to
+// first order in the shift is the change of the kernel-sum density sum_j m W_ij that the move makes: the
+// density follows the space the particles take. Without it the density does not move at all.
+double kernel_sum_density(const Particles& p, std::size_t i, double h) {
+  double s = 0.0;
+  for (std::size_t j = 0; j < p.size(); ++j) s += p.mass * WendlandC2::W(std::hypot(p.x[i] - p.x[j], p.z[i] - p.z[j]), h);
+  return s;
+}
+
+TEST(Shifting, UpdateDensityFollowsTheKernelSumOfTheMove) {
+  for (int update = 0; update < 2; ++update) {
+    Block b(0.4, 11);
+    for (std::size_t i = 0; i < b.p.size(); ++i) b.p.u[i] = 1.0;
+    ShiftParams prm = b.params();
+    prm.update_density = update == 1;
+    prm.wall_density_evolves = true;
+    ParticleShifter s(prm);
+    const double h = 1.5 * b.dx;
+    std::vector<double> sum_before(b.p.size()), rho_before = b.p.rho;
+    for (std::size_t i = 0; i < b.p.size(); ++i) sum_before[i] = kernel_sum_density(b.p, i, h);
+    const std::vector<std::int32_t> id = b.p.id;
+    b.shift(s, 2e-4);  // moves of up to 0.03 dx: the first-order regime
+    double worst = 0.0, largest = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < b.p.size(); ++i) {
+      ASSERT_EQ(b.p.id[i], id[i]);  // no sort in between: the same order
+      // interior particles, away from the cut-off kernels at the sides and the surface
+      if (b.p.kind[i] != Kind::fluid || b.p.x[i] < 6 * b.dx || b.p.x[i] > (b.nx - 6) * b.dx || b.p.z[i] > (b.nz - 4) * b.dx)
+        continue;
+      const double moved = kernel_sum_density(b.p, i, h) - sum_before[i], changed = b.p.rho[i] - rho_before[i];
+      largest = std::max(largest, std::abs(moved));
+      worst = std::max(worst, std::abs(changed - (update ? moved : 0.0)));
+      ++n;
+    }
+    ASSERT_GT(n, 300);
+    EXPECT_GT(largest, 0.5);  // the shift moved the kernel-sum density by at least 0.5 kg/m^3 somewhere
+    if (update) EXPECT_LT(worst, 0.05 * largest) << "first order: " << worst << " of " << largest;
+    else EXPECT_EQ(worst, 0.0);
+  }
+}
+
+// With along_walls a particle within reach of the bed keeps only the part of its shift along the wall (its
+// normal taken from the wall neighbours, tilted by the jitter of each particle over the wall's lattice): the
+// fluid next to the bed, taken together, is not moved towards or away from it.
+TEST(Shifting, AlongWallsKeepsTheShiftParallelToTheBed) {
+  double net[2] = {0.0, 0.0}, gross[2] = {0.0, 0.0};
+  for (int along = 0; along < 2; ++along) {
+    Block b(0.4, 13);
+    for (std::size_t i = 0; i < b.p.size(); ++i) b.p.u[i] = 1.0;
+    ShiftParams prm = b.params();
+    prm.along_walls = along == 1;
+    ParticleShifter s(prm);
+    const std::vector<double> z0 = b.p.z;
+    b.shift(s, 2e-4);
+    for (std::size_t i = 0; i < b.p.size(); ++i)
+      if (b.p.kind[i] == Kind::fluid && z0[i] < 1.5 * b.dx && b.p.x[i] > 6 * b.dx && b.p.x[i] < (b.nx - 6) * b.dx) {
+        net[along] += b.p.z[i] - z0[i];
+        gross[along] += std::abs(b.p.z[i] - z0[i]);
+      }
+  }
+  std::printf("first row's vertical shifts, summed and summed in size: %.3g / %.3g m, along the wall %.3g / %.3g m\n",
+              net[0], gross[0], net[1], gross[1]);
+  EXPECT_GT(std::abs(net[0]), 0.2 * gross[0]);  // without: the row as a whole moves towards or off the bed
+  EXPECT_LT(std::abs(net[1]), 0.1 * std::abs(net[0]));
+  EXPECT_LT(gross[1], 0.5 * gross[0]);
 }
 
 }  // namespace

@@ -71,6 +71,8 @@ struct Numerics {
   double shift_surface_threshold = 1.5;  // divergence of position below which a particle is on the surface
   int shift_every = 1;                   // steps between shifts (each shift uses the time since the last)
   bool shift_correct_velocity = false;   // carry the velocity to the shifted position (Taylor step)
+  bool shift_updates_density = false;    // the shift's displacement enters the density as a motion would
+  bool shift_along_walls = false;        // next to a wall only the part of the shift along it
 };
 
 struct TimeControl {

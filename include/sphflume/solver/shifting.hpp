@@ -23,6 +23,12 @@ struct ShiftParams {
   double surface_threshold = 1.5;  // div r below this: a free-surface particle (2 in the interior, 2D)
   KernelKind kernel = KernelKind::wendland_c2;
   bool correct_velocity = false;   // u <- u + (delta r . grad) u: the particle takes the flow's velocity where it lands
+  // rho_i <- rho_i + sum_j m (dr_i - dr_j) . grad_i W_ij (walls dr = 0), the continuity equation's change for the
+  // displacement; the dynamic wall's densities take it too (wall_density_evolves)
+  bool update_density = false;
+  bool wall_density_evolves = false;
+  // next to a wall only the part along it: the normal is the wall neighbours' part of grad C
+  bool along_walls = false;
 };
 
 // The shift itself, from the sums that the rates pass built with shifting on (solver/rates.hpp ShiftSumArrays).
@@ -36,7 +42,8 @@ class ParticleShifter {
   void apply(Particles& P, const NeighbourGrid& g, double dt);
   std::size_t bytes() const {
     return (gx_.capacity() + gz_.capacity() + div_.capacity() + nx_.capacity() + nz_.capacity() + udx_.capacity() +
-            udz_.capacity() + wdx_.capacity() + wdz_.capacity() + lxx_.capacity() + lxz_.capacity()) * sizeof(float);
+            udz_.capacity() + wdx_.capacity() + wdz_.capacity() + lxx_.capacity() + lxz_.capacity()) * sizeof(float) +
+           (sx_.capacity() + sz_.capacity() + drho_.capacity() + wx_.capacity() + wz_.capacity()) * sizeof(double);
   }
   // Per particle, from the last sums: the divergence of position (2 inside the fluid in 2D).
   const std::vector<float>& position_divergence() const { return div_; }
@@ -46,6 +53,8 @@ class ParticleShifter {
   std::vector<float> gx_, gz_, div_, nx_, nz_;  // grad C, div r, normal taken from the surface neighbours
   std::vector<float> udx_, udz_, wdx_, wdz_;    // velocity gradient
   std::vector<float> lxx_, lxz_;                // kernel-gradient matrix (with div_)
+  std::vector<double> sx_, sz_, drho_;          // this shift's displacement and, with update_density, its density change
+  std::vector<double> wx_, wz_;                 // the wall normal, with along_walls
 };
 
 }  // namespace sphflume

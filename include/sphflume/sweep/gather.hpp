@@ -10,14 +10,14 @@
 
 namespace sphflume {
 
-template <class F>
+template <bool FluidOnly = true, class F>
 void for_each_fluid_neighbour(const Particles& P, const NeighbourGrid& g, int cx, int cz, double x, double z,
                               double support2, F&& f) {
   NeighbourGrid::Range r[3];
   g.stencil(cx, cz, r);
   for (const auto& rg : r)
     for (std::uint32_t j = rg.begin; j < rg.end; ++j) {
-      if (P.kind[j] != Kind::fluid) continue;
+      if (FluidOnly && P.kind[j] != Kind::fluid) continue;
       const double dx = x - P.x[j], dz = z - P.z[j], r2 = dx * dx + dz * dz;
       if (r2 >= support2) continue;
       f(j, dx, dz, r2);
@@ -30,6 +30,13 @@ template <class F>
 void for_each_fluid_neighbour_of(const Particles& P, const NeighbourGrid& g, std::size_t i, double support2, F&& f) {
   const int c = static_cast<int>(g.cell_of[i]);
   for_each_fluid_neighbour(P, g, c / g.ncz, c % g.ncz, P.x[i], P.z[i], support2, f);
+}
+
+// Every particle, fluid or wall, within the support of particle i (i itself included, at r2 = 0).
+template <class F>
+void for_each_neighbour_of(const Particles& P, const NeighbourGrid& g, std::size_t i, double support2, F&& f) {
+  const int c = static_cast<int>(g.cell_of[i]);
+  for_each_fluid_neighbour<false>(P, g, c / g.ncz, c % g.ncz, P.x[i], P.z[i], support2, f);
 }
 
 }  // namespace sphflume

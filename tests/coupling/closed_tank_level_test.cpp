@@ -1,0 +1,46 @@
+// Integration: the gauges' mean level in a closed tank (tests/coupling/data/closed_flat_tank.toml). Its
+// water volume is fixed, so the mean levels along the whole tank must average out to the still-water level.
+// Particle shifting spread the particles (and filled the gap before the walls) without the density knowing:
+// the particles' volume m / rho stayed, the space they took grew, and the gauges read +2.6 mm over the tank
+// after 14 s, rising (docs/validation/shifting_volume.md). With the shift kept along the walls and its
+// displacement carried into the density the tank mean stays within 1 mm.
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "sphflume/coupling/flume_scene.hpp"
+#include "sphflume/coupling/wavegen_paddle.hpp"
+#include "sphflume/run/run_scene.hpp"
+
+namespace sphflume {
+namespace {
+
+TEST(ClosedTank, TheMeanLevelAveragesOutOverTheTankWithShifting) {
+  const auto ls = load_flume_scene(std::string(SPHFLUME_SOURCE_DIR) + "/tests/coupling/data/closed_flat_tank.toml",
+                                   {"shifting.along_walls=true", "shifting.update_density=true"});
+  RunOptions opt;
+  opt.progress = false;
+  opt.make_paddle = [](const Scene& sc) -> std::unique_ptr<BoundaryMotion> {
+    return std::make_unique<app::WavegenPaddle>(*sc.paddle);
+  };
+  const RunResult r = run_scene(ls.scene, opt);
+  ASSERT_EQ(r.status, RunStatus::ok) << r.stability();
+  ASSERT_EQ(r.gauges.size(), 16u);
+  double sum = 0.0, lo = 1e9, hi = -1e9;
+  for (const auto& g : r.gauges) {
+    sum += g.mean;
+    lo = std::min(lo, g.mean);
+    hi = std::max(hi, g.mean);
+    EXPECT_GT(g.std, 0.01) << g.name;  // the wave is there
+  }
+  const double tank_mean = sum / r.gauges.size();
+  std::printf("closed tank, 6-14 s: mean level over 16 gauges %+.2f mm (gauges %+.2f .. %+.2f mm), %ld steps, %.1f s wall\n",
+              1000.0 * tank_mean, 1000.0 * lo, 1000.0 * hi, r.steps, r.wall_seconds);
+  EXPECT_LT(std::abs(tank_mean), 1e-3);
+}
+
+}  // namespace
+}  // namespace sphflume
