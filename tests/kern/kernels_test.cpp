@@ -132,6 +132,30 @@ TEST(WendlandC2, LatticeSumWithinOnePercentFromHOverDx1_4) {
   EXPECT_GT(sW, 1.01);
 }
 
+// The gradient's first moment on the lattice, -sum_j V_j (x_j - x_i) dW/dx_i, 1 in the continuum: what a
+// linear pressure field's SPH gradient comes out as (docs/validation/still_water.md: the still tank's
+// constant start-up force). Computed here from the kernels' formulas.
+double lattice_gradient_moment(double (*F)(double, double), double h_over_dx) {
+  const double dx = 0.01, h = h_over_dx * dx, V = dx * dx;
+  double m = 0.0;
+  for (int i = -8; i <= 8; ++i)
+    for (int j = -8; j <= 8; ++j) {
+      const double rx = -i * dx, rz = -j * dx, r = std::hypot(rx, rz);
+      if (r > 0) m += V * rx * F(r, h) * rx;  // (x_i - x_j) dW/dx_i, x_i = 0
+    }
+  return -m;
+}
+
+TEST(CubicSpline, LatticeGradientMomentIsOnePercentHighAtHOverDx1_3) {
+  EXPECT_NEAR(lattice_gradient_moment(&CubicSpline::dWdr_over_r, 1.3), 1.0105, 5e-4);
+  EXPECT_NEAR(lattice_gradient_moment(&CubicSpline::dWdr_over_r, 2.0), 1.0, 0.003);
+}
+
+TEST(WendlandC2, LatticeGradientMomentApproachesOneWithH) {
+  EXPECT_NEAR(lattice_gradient_moment(&WendlandC2::dWdr_over_r, 1.75), 0.9944, 5e-4);
+  EXPECT_NEAR(lattice_gradient_moment(&WendlandC2::dWdr_over_r, 2.0), 0.9992, 5e-4);
+}
+
 TEST(CubicSpline, HandValues) {
   const double h = 0.1, a = 15.0 / (7.0 * std::numbers::pi * h * h);
   EXPECT_NEAR(CubicSpline::W(0.0, h), a * 2.0 / 3.0, 1e-12);
