@@ -12,8 +12,9 @@
 #include <gtest/gtest.h>
 
 #include "sphflume/coupling/flume_scene.hpp"
-#include "sphflume/coupling/wavegen_paddle.hpp"
 #include "sphflume/run/run_scene.hpp"
+
+#include "quiet_paddle_run.hpp"
 
 namespace sphflume {
 namespace {
@@ -21,12 +22,7 @@ namespace {
 TEST(ClosedTank, TheMeanLevelAveragesOutOverTheTankWithShifting) {
   const auto ls = load_flume_scene(std::string(SPHFLUME_SOURCE_DIR) + "/tests/coupling/data/closed_flat_tank.toml",
                                    {"shifting.along_walls=true", "shifting.update_density=true"});
-  RunOptions opt;
-  opt.progress = false;
-  opt.make_paddle = [](const Scene& sc) -> std::unique_ptr<BoundaryMotion> {
-    return std::make_unique<app::WavegenPaddle>(*sc.paddle);
-  };
-  const RunResult r = run_scene(ls.scene, opt);
+  const RunResult r = run_scene(ls.scene, testing::quiet_paddle_run());
   ASSERT_EQ(r.status, RunStatus::ok) << r.stability();
   ASSERT_EQ(r.gauges.size(), 16u);
   double sum = 0.0, lo = 1e9, hi = -1e9;

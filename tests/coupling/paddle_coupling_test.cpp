@@ -14,18 +14,12 @@
 #include "sphflume/run/run_scene.hpp"
 #include "sphflume/coupling/wavegen_paddle.hpp"
 
+#include "quiet_paddle_run.hpp"
+
 namespace sphflume {
 namespace {
 
-// A run with the wavegen paddle and no progress lines.
-RunOptions quiet_paddle_run() {
-  RunOptions opt;
-  opt.progress = false;
-  opt.make_paddle = [](const Scene& sc) -> std::unique_ptr<BoundaryMotion> {
-    return std::make_unique<app::WavegenPaddle>(*sc.paddle);
-  };
-  return opt;
-}
+using testing::quiet_paddle_run;
 
 // An on_step that keeps the integrator's state at t_end in `out`.
 std::function<void(const Integrator&)> state_at_end(double t_end, IntegratorState& out) {
@@ -203,12 +197,8 @@ TEST(Resume, ACheckpointOfAnotherSceneIsRefusedNamingTheFile) {
                                       "gauges.analysis_start=0", "gauges.analysis_end=0.2"};
   const auto dir = (std::filesystem::temp_directory_path() / "sphflume_resume_refused").string();
   std::filesystem::remove_all(dir);
-  RunOptions opt;
-  opt.progress = false;
+  RunOptions opt = quiet_paddle_run();
   opt.out_dir = dir;
-  opt.make_paddle = [](const Scene& sc) -> std::unique_ptr<BoundaryMotion> {
-    return std::make_unique<app::WavegenPaddle>(*sc.paddle);
-  };
   opt.resume = true;
   try {
     run_scene(load_flume_scene(file, sets).scene, opt);

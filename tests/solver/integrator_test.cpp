@@ -99,7 +99,7 @@ dt = 0.001
 // scheme of order p the differences between successive halvings fall by 2^p: both integrators must show
 // second order (a first-order update, such as the position advanced with the old velocity only, or the XSPH
 // correction taken half at the step start, gives 2).
-std::vector<double> collapse_positions(const char* integrator, double dt, std::vector<std::string> extra = {}) {
+std::vector<double> collapse_positions(const char* integrator, double dt) {
   const Scene s = load_scene_text(R"(
 [tank]
 length = 0.3
@@ -112,11 +112,7 @@ z_max = 0.1
 dx = 0.01
 [time]
 end = 0.02
-)", "collapse.toml", [&] {
-    extra.push_back(std::string("time.integrator=\"") + integrator + "\"");
-    extra.push_back("time.dt=" + std::to_string(dt));
-    return extra;
-  }()).scene;
+)", "collapse.toml", {std::string("time.integrator=\"") + integrator + "\"", "time.dt=" + std::to_string(dt)}).scene;
   Integrator it(s, build_flume(s));
   const int steps = static_cast<int>(std::lround(0.02 / dt));
   for (int n = 0; n < steps; ++n) it.step(dt);

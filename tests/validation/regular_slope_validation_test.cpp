@@ -13,7 +13,7 @@
 #include <gtest/gtest.h>
 #include <wavegen/dispersion.hpp>
 
-#include "sphflume/coupling/wavegen_paddle.hpp"
+#include "../coupling/quiet_paddle_run.hpp"
 #include "sphflume/io/break_point.hpp"
 #include "sphflume/coupling/flume_scene.hpp"
 #include "sphflume/run/run_scene.hpp"
@@ -27,12 +27,7 @@ double linear_shoaling_height(double h0, double period, double d0, double d) {
 
 TEST(RegularSlopePreset, HeightsWithin10PercentOfLinearShoalingAtSections76To49) {
   const auto ls = load_flume_scene(std::string(SPHFLUME_SOURCE_DIR) + "/cases/regular_slope.toml", {"output.particles=false"});
-  RunOptions opt;
-  opt.progress = false;
-  opt.make_paddle = [](const Scene& sc) -> std::unique_ptr<BoundaryMotion> {
-    return std::make_unique<app::WavegenPaddle>(*sc.paddle);
-  };
-  const RunResult r = run_scene(ls.scene, opt);
+  const RunResult r = run_scene(ls.scene, testing::quiet_paddle_run());
   ASSERT_EQ(r.status, RunStatus::ok) << r.stability();
   std::printf("regular_slope preset: %.0f s wall, %.3g particle-steps/s\n", r.wall_seconds, r.particle_steps_per_second);
   const std::map<std::string, double> depth{{"s76", 0.70}, {"s55", 0.31}, {"s49", 0.165}};
