@@ -2,7 +2,8 @@
 """Wave height and setup along the slope against Hansen & Svendsen (1979), from a sphflume run.
 
 usage: hansen_svendsen_report.py [--toe 2.0] [--data FILE] [--png OUT.png] [--height period|zero_crossing] RUN_DIR
-RUN_DIR holds the run.json of cases/hansen_svendsen_031041.toml (its gauges' statistics). The data's x is
+RUN_DIR holds the run.json of cases/hansen_svendsen_031041.toml or _061071.toml (its gauges' statistics;
+--data the matching ht_setup_*.txt). The data's x is
 measured from the toe of the slope (docs/cases.md); the tank's is from the
 paddle, so x_data = x_tank - toe. SPH values are interpolated linearly between gauges to the data's x. --height period (the default) uses the mean max - min
 over whole wave periods (run.json's period_height, or computed from gauges.csv over the analysis window for
@@ -45,6 +46,9 @@ def main():
     ap.add_argument("--png", default=None)
     ap.add_argument("--height", choices=["period", "zero_crossing"], default="period")
     ap.add_argument("--period", type=float, default=3.33, help="wave period [s] for --height period")
+    ap.add_argument("--bounds", action="store_true",
+                    help="exit 1 unless RMS(H) / H0 <= 0.10, RMS(setup) / H0 <= 0.05 and the largest H is within 5%% "
+                         "of the measured one and within 0.25 m of its position")
     ap.add_argument("run")
     a = ap.parse_args()
     data = np.loadtxt(a.data)
@@ -85,7 +89,8 @@ def main():
         import matplotlib.pyplot as plt
 
         fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
-        ax1.plot(xd, hd, "ro", ms=4, label="Hansen & Svendsen (1979) 031041")
+        case = os.path.splitext(os.path.basename(a.data))[0].replace("ht_setup_", "")
+        ax1.plot(xd, hd, "ro", ms=4, label=f"Hansen & Svendsen (1979) {case}")
         ax1.plot(xs, hs, "b.-", label=f"sphflume {j['scene']}")
         ax1.set_ylabel("H [m]")
         ax1.legend(fontsize=8)
@@ -97,6 +102,21 @@ def main():
         ax2.grid(alpha=0.3)
         fig.tight_layout()
         fig.savefig(a.png, dpi=120)
+    if a.bounds:
+        missed = []
+        if not rms_h <= 0.10:
+            missed.append(f"RMS(H) / H0 = {rms_h:.3f} > 0.10")
+        if not rms_s <= 0.05:
+            missed.append(f"RMS(setup) / H0 = {rms_s:.4f} > 0.05")
+        if not abs(hs[ks] - hd[kb]) <= 0.05 * hd[kb]:
+            missed.append(f"largest H {hs[ks]:.4f} m not within 5% of the measured {hd[kb]:.4f} m")
+        if not abs(xs[ks] - xd[kb]) <= 0.25:
+            missed.append(f"largest H at x = {xs[ks]:.2f} m, not within 0.25 m of the measured {xd[kb]:.2f} m")
+        for m in missed:
+            print("bound missed: " + m)
+        if missed:
+            raise SystemExit(1)
+        print("bounds: all met")
 
 
 if __name__ == "__main__":

@@ -11,7 +11,7 @@ set_tests_properties(app.check_dam_break_buchner PROPERTIES LABELS unit
                      PASS_REGULAR_EXPRESSION "fluid 7200.*pressure sensors 2: P1_020H \\(x = 3.22 m, z = 0.12 m\\)")
 # Every shipped flume case loads and resolves its paddle (a case that no longer parses is caught here).
 foreach(c flume regular_slope_test1 regular_slope_test2 regular_slope_test3 regular_slope_test1_coarse regular_slope
-          hansen_svendsen_031041 transfer_flat awas_check bed_pressure_flat luth_bar_case_c
+          hansen_svendsen_031041 hansen_svendsen_061071 transfer_flat awas_check bed_pressure_flat luth_bar_case_c
           flume_record irregular_test irregular_test_paper boers_1c)
   add_test(NAME app.check_case_${c} COMMAND sphflume check ${CMAKE_SOURCE_DIR}/cases/${c}.toml)
   set_tests_properties(app.check_case_${c} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "paddle +piston at x = 0")
@@ -109,6 +109,13 @@ add_test(NAME app.luth_bar_case_c_follows_the_measured_harmonics
           -DTOOL=${CMAKE_SOURCE_DIR}/tools/periodic_gauges.py -DDATA=${SPHFLUME_DATA_DIR}/luth_1994_beji_battjes_bar/CaseC
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_luth_c -P ${CMAKE_CURRENT_SOURCE_DIR}/luth_bar_run.cmake)
 set_tests_properties(app.luth_bar_case_c_follows_the_measured_harmonics PROPERTIES LABELS validation TIMEOUT 5400)
+foreach(c 031041 061071)
+  add_test(NAME app.hansen_svendsen_${c}_surf_zone_meets_the_data
+    COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/hansen_svendsen_${c}.toml
+            -DTOOL=${CMAKE_SOURCE_DIR}/tools/hansen_svendsen_report.py -DDATA=${SPHFLUME_DATA_DIR}/hansen_svendsen_1979/ht_setup_${c}.txt
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_hs_${c} -P ${CMAKE_CURRENT_SOURCE_DIR}/hansen_svendsen_run.cmake)
+  set_tests_properties(app.hansen_svendsen_${c}_surf_zone_meets_the_data PROPERTIES LABELS validation TIMEOUT 3600)
+endforeach()
 add_test(NAME app.boers_1c_follows_the_record_offshore_of_the_bar
   COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/boers_1c.toml
           -DCOARSE=OFF "-DGAUGE=x0, x = 2.250 m" -DMIN_CORRELATION=0.90 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_boers
