@@ -93,9 +93,9 @@ std::vector<SceneKey> diffusion_shifting_and_boundary_keys() {
        .meaning = "carry each particle's velocity to its shifted position by a Taylor step",
        .reference = "Lind et al. 2012; Bonet & Lok 1999"},
       {.path = "shifting.update_density", .type = T::boolean, .value = false,
-       .meaning = "the shift changes each density as the continuity equation takes a motion, "
-                  "sum_j m (dr_i - dr_j) . grad W: a shift that spreads the particles lowers their density, so the "
-                  "pressure sees it and the water's volume stays its particles' volume"},
+       .meaning = "the shift changes the density of each fluid particle inside the water (not at or next to the "
+                  "surface or a wall) as the continuity equation takes a motion, sum_j m (dr_i - dr_j) . grad W: a "
+                  "shift that spreads the particles lowers their density, so the pressure sees it"},
       {.path = "shifting.along_walls", .type = T::boolean, .value = false,
        .meaning = "a particle with wall neighbours shifts only along the wall (normal: its wall neighbours' part of "
                   "grad C), so that the shift does not fill the gap before a wall"},

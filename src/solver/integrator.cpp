@@ -42,8 +42,7 @@ Integrator::Integrator(const FlumeParameters& par, Flume flume, std::unique_ptr<
   prm_.still_water_depth = std::max(par.max_depth(), nm.dx);
   if (nm.shifting) {
     shifter_.emplace(ShiftParams{nm.h, nm.dx, nm.shift_coefficient, nm.shift_surface_threshold, nm.kernel,
-                                 nm.shift_correct_velocity, nm.shift_updates_density, wall_density_evolves_,
-                                 nm.shift_along_walls});
+                                 nm.shift_correct_velocity, nm.shift_updates_density, nm.shift_along_walls});
     rates_with_shift_sums_ = select_rates(nm.kernel, nm.boundary, nm.diffusion, true, nm.xsph());
     prm_.shift = shifter_->sums(P_.size());
   }

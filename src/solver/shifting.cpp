@@ -43,27 +43,34 @@ ShiftSumArrays ParticleShifter::sums(std::size_t n) {
 
 namespace {
 
-// What the shift's displacements (sx, sz; zero for walls) do to each density as the continuity equation takes
-// a motion: rho_i += sum_j m F (dr_i - dr_j) . r_ij (kern/pair_terms.hpp sph_continuity_pair with the
-// displacement for the velocity times dt), for the fluid, and for the walls when their density evolves.
-// A free-surface particle (div r under the threshold) keeps its density: its kernel is cut off, and the
-// one-sided sum would turn the shifts of its neighbours into a density change it does not have.
+// What the shift's displacements do to the density of each fluid particle inside the water, as the
+// continuity equation takes a motion: rho_i += sum_j m F (dr_i - dr_j) . r_ij (kern/pair_terms.hpp
+// sph_continuity_pair with the displacement for the velocity times dt). Left out, each for what it did when
+// it took the term (docs/validation/shifting_volume.md): the free-surface particles and their neighbours
+// (`band`: the surface normal reached them), whose cut-off kernels make the one-sided sum no divergence (a
+// particle under a shoaling crest ran down to 0.7 rho0); the fluid next to a wall, which a steady shift off
+// the sloping bed's particles thinned until it was drawn into the bed; and the walls themselves, whose
+// densities taking it cost the preset's wave 40% of its height.
 template <class K>
 void carry_shift_into_density(Particles& P, const NeighbourGrid& g, const ShiftParams& prm, const std::vector<double>& sx,
-                              const std::vector<double>& sz, const std::vector<float>& div, std::vector<double>& drho) {
+                              const std::vector<double>& sz, const std::vector<float>& div, const std::vector<float>& nx,
+                              const std::vector<float>& nz, std::vector<double>& drho) {
   const std::size_t n = P.size();
   const double h = prm.h, support2 = K::support * K::support * h * h, m = P.mass;
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
     drho[i] = 0.0;
-    if (P.kind[i] == Kind::fluid ? div[i] < prm.surface_threshold : !prm.wall_density_evolves) continue;
+    const bool band = nx[i] != 0.0f || nz[i] != 0.0f;
+    if (P.kind[i] != Kind::fluid || div[i] < prm.surface_threshold || band) continue;
     double sum = 0.0;
+    bool by_wall = false;
     for_each_neighbour_of(P, g, i, support2, [&](std::uint32_t j, double dx, double dz, double r2) {
-      if (r2 == 0.0 || (P.kind[i] != Kind::fluid && P.kind[j] != Kind::fluid)) return;
+      if (r2 == 0.0) return;
+      if (P.kind[j] != Kind::fluid) by_wall = true;
       const double F = K::dWdr_over_r(std::sqrt(r2), h);
       sum += sph_continuity_pair(m, F, (sx[i] - sx[j]) * dx + (sz[i] - sz[j]) * dz);
     });
-    drho[i] = sum;
+    drho[i] = by_wall ? 0.0 : sum;
   }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) P.rho[i] += drho[i];
@@ -124,7 +131,7 @@ void ParticleShifter::apply(Particles& P, const NeighbourGrid& g, double dt) {
   }
   if (prm_.update_density) {
     drho_.resize(n);
-    with_kernel(prm_.kernel, [&](auto k) { carry_shift_into_density<decltype(k)>(P, g, prm_, sx_, sz_, div_, drho_); });
+    with_kernel(prm_.kernel, [&](auto k) { carry_shift_into_density<decltype(k)>(P, g, prm_, sx_, sz_, div_, nx_, nz_, drho_); });
   }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {

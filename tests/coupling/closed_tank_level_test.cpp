@@ -2,8 +2,8 @@
 // water volume is fixed, so the mean levels along the whole tank must average out to the still-water level.
 // Particle shifting spread the particles (and filled the gap before the walls) without the density knowing:
 // the particles' volume m / rho stayed, the space they took grew, and the gauges read +2.6 mm over the tank
-// after 14 s, rising (docs/validation/shifting_volume.md). With the shift kept along the walls and its
-// displacement carried into the density the tank mean stays within 1 mm.
+// after 14 s, rising (docs/validation/shifting_volume.md). With the shift's displacement carried into the
+// densities inside the water (shifting.update_density) the tank mean stays within 1 mm.
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -21,7 +21,7 @@ namespace {
 
 TEST(ClosedTank, TheMeanLevelAveragesOutOverTheTankWithShifting) {
   const auto ls = load_flume_scene(std::string(SPHFLUME_SOURCE_DIR) + "/tests/coupling/data/closed_flat_tank.toml",
-                                   {"shifting.along_walls=true", "shifting.update_density=true"});
+                                   {"shifting.update_density=true"});
   const RunResult r = run_scene(ls.scene, testing::quiet_paddle_run());
   ASSERT_EQ(r.status, RunStatus::ok) << r.stability();
   ASSERT_EQ(r.gauges.size(), 16u);

@@ -145,9 +145,9 @@ TEST(Shifting, CarriesTheVelocityOfTheFlowToTheShiftedPosition) {
   EXPECT_LT(worst[1], 0.01 * worst[0]);          // corrected: exact for a linear field but for float sums
 }
 
-// With update_density the shift changes each density as the continuity equation takes a motion, which to
-// first order in the shift is the change of the kernel-sum density sum_j m W_ij that the move makes: the
-// density follows the space the particles take. Without it the density does not move at all.
+// With update_density the shift changes each density inside the water as the continuity equation takes a
+// motion, which to first order in the shift is the change of the kernel-sum density sum_j m W_ij that the
+// move makes: the density follows the space the particles take. Without it the density does not move at all.
 double kernel_sum_density(const Particles& p, std::size_t i, double h) {
   double s = 0.0;
   for (std::size_t j = 0; j < p.size(); ++j) s += p.mass * WendlandC2::W(std::hypot(p.x[i] - p.x[j], p.z[i] - p.z[j]), h);
@@ -160,7 +160,6 @@ TEST(Shifting, UpdateDensityFollowsTheKernelSumOfTheMove) {
     for (std::size_t i = 0; i < b.p.size(); ++i) b.p.u[i] = 1.0;
     ShiftParams prm = b.params();
     prm.update_density = update == 1;
-    prm.wall_density_evolves = true;
     ParticleShifter s(prm);
     const double h = 1.5 * b.dx;
     std::vector<double> sum_before(b.p.size()), rho_before = b.p.rho;
@@ -171,15 +170,16 @@ TEST(Shifting, UpdateDensityFollowsTheKernelSumOfTheMove) {
     int n = 0;
     for (std::size_t i = 0; i < b.p.size(); ++i) {
       ASSERT_EQ(b.p.id[i], id[i]);  // no sort in between: the same order
-      // interior particles, away from the cut-off kernels at the sides and the surface
-      if (b.p.kind[i] != Kind::fluid || b.p.x[i] < 6 * b.dx || b.p.x[i] > (b.nx - 6) * b.dx || b.p.z[i] > (b.nz - 4) * b.dx)
+      // inside the water: away from the cut-off kernels at the sides and the surface, and from the bed
+      if (b.p.kind[i] != Kind::fluid || b.p.x[i] < 6 * b.dx || b.p.x[i] > (b.nx - 6) * b.dx || b.p.z[i] > (b.nz - 4) * b.dx ||
+          b.p.z[i] < 3.5 * b.dx)
         continue;
       const double moved = kernel_sum_density(b.p, i, h) - sum_before[i], changed = b.p.rho[i] - rho_before[i];
       largest = std::max(largest, std::abs(moved));
       worst = std::max(worst, std::abs(changed - (update ? moved : 0.0)));
       ++n;
     }
-    ASSERT_GT(n, 300);
+    ASSERT_GT(n, 200);  // about 28 columns x 7 rows
     EXPECT_GT(largest, 0.5);  // the shift moved the kernel-sum density by at least 0.5 kg/m^3 somewhere
     if (update) EXPECT_LT(worst, 0.05 * largest) << "first order: " << worst << " of " << largest;
     else EXPECT_EQ(worst, 0.0);

@@ -24,9 +24,8 @@ struct ShiftParams {
   KernelKind kernel = KernelKind::wendland_c2;
   bool correct_velocity = false;   // u <- u + (delta r . grad) u: the particle takes the flow's velocity where it lands
   // rho_i <- rho_i + sum_j m (dr_i - dr_j) . grad_i W_ij (walls dr = 0), the continuity equation's change for the
-  // displacement; the dynamic wall's densities take it too (wall_density_evolves)
+  // displacement, for the fluid particles inside the water (not at or next to the surface or a wall)
   bool update_density = false;
-  bool wall_density_evolves = false;
   // next to a wall only the part along it: the normal is the wall neighbours' part of grad C
   bool along_walls = false;
 };
