@@ -69,7 +69,7 @@ double compressed_row(const FlumeParameters& s, const TaitEos& eos, double level
 
 // The rows of the fill below a still-water level: round(depth / dx) rows fill the deepest water column
 // exactly (with particles.rows = "hydrostatic" each as thick as its particle's volume at the hydrostatic
-// density, hydrostatic_rows); the spacing dz of uncompressed water, which sets the particle mass rho0 dx dz,
+// density, column_rows); the spacing dz of uncompressed water, which sets the particle mass rho0 dx dz,
 // is fitted to that. A square lattice of dx would leave the flat part up to dx/2 low (1.8 cm for d = 0.70 m,
 // dx = 0.022); the change from dx is at most dx^2 / (2 d), plus the compression, p / (rho0 c0^2) at most.
 double fill_row_spacing(const FlumeParameters& s) {
@@ -97,7 +97,7 @@ namespace {
 // density then agrees with their density, and the symmetric pressure term balances gravity to first order;
 // on a lattice carrying hydrostatic densities it misses about 2.6 P / (rho0 c0^2) of g (measured,
 // docs/validation/still_water.md), and the still tank starts by sinking.
-std::vector<double> hydrostatic_rows(const FlumeParameters& s, const TaitEos& eos, double top, double bed, double dz) {
+std::vector<double> column_rows(const FlumeParameters& s, const TaitEos& eos, double top, double bed, double dz) {
   std::vector<double> z;
   if (s.numerics.fill_rows == FillRows::lattice) {
     const int n = static_cast<int>(std::lround(std::max(top - bed, 0.0) / dz));
@@ -128,7 +128,7 @@ void add_level_fill(const FlumeParameters& s, const TaitEos& eos, Particles& p) 
     const double x = (i + 0.5) * dx;
     const double bed = s.tank.bed_z(x);
     const double top = std::min(level, s.tank.height);
-    const std::vector<double> rows = hydrostatic_rows(s, eos, top, bed, dz);
+    const std::vector<double> rows = column_rows(s, eos, top, bed, dz);
     const int n = static_cast<int>(rows.size());
     for (int j = 0; j < n; ++j) {
       double z = rows[j];
@@ -149,8 +149,7 @@ void add_level_fill(const FlumeParameters& s, const TaitEos& eos, Particles& p) 
 void add_block_fill(const FlumeParameters& s, const TaitEos& eos, Particles& p) {
   const double dx = s.numerics.dx, tol = 1e-9 * dx;
   const int ni = static_cast<int>(std::floor(s.tank.length / dx + 1e-9));
-  double zlo = 1e300;
-  for (const auto& b : s.tank.bed) zlo = std::min(zlo, b.z);
+  const double zlo = deepest_bed(s);
   const int nj = static_cast<int>(std::ceil((s.tank.height - zlo) / dx)) + 1;
   for (int i = 0; i < ni; ++i) {
     const double x = (i + 0.5) * dx;

@@ -51,15 +51,15 @@ namespace {
 // particle under a shoaling crest ran down to 0.7 rho0); the fluid next to a wall, which a steady shift off
 // the sloping bed's particles thinned until it was drawn into the bed; and the walls themselves, whose
 // densities taking it cost the preset's wave 40% of its height.
+// The loop reads positions and displacements only, so each particle's density is written in place.
 template <class K>
 void carry_shift_into_density(Particles& P, const NeighbourGrid& g, const ShiftParams& prm, const std::vector<double>& sx,
                               const std::vector<double>& sz, const std::vector<float>& div, const std::vector<float>& nx,
-                              const std::vector<float>& nz, std::vector<double>& drho) {
+                              const std::vector<float>& nz) {
   const std::size_t n = P.size();
   const double h = prm.h, support2 = K::support * K::support * h * h, m = P.mass;
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
-    drho[i] = 0.0;
     const bool band = nx[i] != 0.0f || nz[i] != 0.0f;
     if (P.kind[i] != Kind::fluid || div[i] < prm.surface_threshold || band) continue;
     double sum = 0.0;
@@ -70,10 +70,8 @@ void carry_shift_into_density(Particles& P, const NeighbourGrid& g, const ShiftP
       const double F = K::dWdr_over_r(std::sqrt(r2), h);
       sum += sph_continuity_pair(m, F, (sx[i] - sx[j]) * dx + (sz[i] - sz[j]) * dz);
     });
-    drho[i] = by_wall ? 0.0 : sum;
+    if (!by_wall) P.rho[i] += sum;
   }
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) P.rho[i] += drho[i];
 }
 
 // The wall's normal at each fluid particle with wall neighbours: the wall neighbours' part of grad C,
@@ -129,10 +127,8 @@ void ParticleShifter::apply(Particles& P, const NeighbourGrid& g, double dt) {
     sx_[i] = sx;
     sz_[i] = sz;
   }
-  if (prm_.update_density) {
-    drho_.resize(n);
-    with_kernel(prm_.kernel, [&](auto k) { carry_shift_into_density<decltype(k)>(P, g, prm_, sx_, sz_, div_, nx_, nz_, drho_); });
-  }
+  if (prm_.update_density)
+    with_kernel(prm_.kernel, [&](auto k) { carry_shift_into_density<decltype(k)>(P, g, prm_, sx_, sz_, div_, nx_, nz_); });
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != Kind::fluid) continue;

@@ -1,5 +1,6 @@
 #include "sphflume/solver/integrator.hpp"
 
+#include <cstdio>
 #include <map>
 #include <set>
 #include <vector>
@@ -57,26 +58,25 @@ end = 0.1
   EXPECT_EQ(P.size(), n - 3);
 }
 
+// A square tank of side `tank` with one block of water [x0, x1] x [z0, z1], spacing dx, run to `end` with the
+// fixed step dt by `integrator`.
+Scene one_block_scene(const char* integrator, double tank, double x0, double x1, double z0, double z1, double dx,
+                      double end, double dt) {
+  char text[512];
+  std::snprintf(text, sizeof text,
+                "[tank]\nlength = %.17g\nheight = %.17g\n[[fluid.block]]\nx_min = %.17g\nx_max = %.17g\n"
+                "z_min = %.17g\nz_max = %.17g\n[particles]\ndx = %.17g\n[time]\nend = %.17g\ndt = %.17g\n"
+                "integrator = \"%s\"\n",
+                tank, tank, x0, x1, z0, z1, dx, end, dt, integrator);
+  return load_scene_text(text, "block.toml").scene;
+}
+
 // A lone fluid particle falling far from every wall: each integrator is second order, so under a constant
 // acceleration it must give z0 - g t^2 / 2 and w = -g t to round-off after 100 fixed steps (a first-order
 // update, such as the position advanced with the old velocity, is off by g t dt / 2 = 5e-4 m here).
 TEST(Integrator, ALoneParticleFallsFreelyAsTheExactSolution) {
   for (const char* integrator : {"predictor_corrector", "symplectic"}) {
-    const Scene s = load_scene_text(R"(
-[tank]
-length = 1.0
-height = 1.0
-[[fluid.block]]
-x_min = 0.48
-x_max = 0.50
-z_min = 0.58
-z_max = 0.60
-[particles]
-dx = 0.02
-[time]
-end = 0.1
-dt = 0.001
-)", "fall.toml", {std::string("time.integrator=\"") + integrator + "\""}).scene;
+    const Scene s = one_block_scene(integrator, 1.0, 0.48, 0.50, 0.58, 0.60, 0.02, 0.1, 0.001);
     Integrator it(s, build_flume(s));
     std::size_t k = 0;
     while (it.particles().kind[k] != Kind::fluid) ++k;
@@ -100,19 +100,7 @@ dt = 0.001
 // second order (a first-order update, such as the position advanced with the old velocity only, or the XSPH
 // correction taken half at the step start, gives 2).
 std::vector<double> collapse_positions(const char* integrator, double dt) {
-  const Scene s = load_scene_text(R"(
-[tank]
-length = 0.3
-height = 0.3
-[[fluid.block]]
-x_min = 0.0
-x_max = 0.1
-z_max = 0.1
-[particles]
-dx = 0.01
-[time]
-end = 0.02
-)", "collapse.toml", {std::string("time.integrator=\"") + integrator + "\"", "time.dt=" + std::to_string(dt)}).scene;
+  const Scene s = one_block_scene(integrator, 0.3, 0.0, 0.1, 0.0, 0.1, 0.01, 0.02, dt);
   Integrator it(s, build_flume(s));
   const int steps = static_cast<int>(std::lround(0.02 / dt));
   for (int n = 0; n < steps; ++n) it.step(dt);

@@ -1,5 +1,6 @@
 #include "sphflume/solver/shifting.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -40,6 +41,8 @@ struct Block {
     g.sort(p);
   }
   ShiftParams params() const { return ShiftParams{1.5 * dx, dx, 2.0, 1.5, KernelKind::wendland_c2}; }
+  // Every particle at horizontal speed u: the shift's diffusivity grows with the speed.
+  void move_at(double u) { std::fill(p.u.begin(), p.u.end(), u); }
   // One shift as the integrator does it: the sums from the rates pass, then the shift.
   void shift(ParticleShifter& s, double dt) {
     RateParams prm;
@@ -67,7 +70,7 @@ struct Block {
 
 TEST(Shifting, RegularisesAJitteredBlock) {
   Block b(0.4, 3);
-  for (std::size_t i = 0; i < b.p.size(); ++i) b.p.u[i] = 1.0;  // D grows with the speed
+  b.move_at(1.0);  // D grows with the speed
   const double before = b.kernel_sum_spread();
   ParticleShifter s(b.params());
   for (int it = 0; it < 40; ++it) {
@@ -85,7 +88,7 @@ TEST(Shifting, LeavesALatticeAndResting) {
   ParticleShifter s(b.params());
   b.shift(s, 1e-3);  // no velocity: no shift anywhere
   for (std::size_t i = 0; i < b.p.size(); ++i) EXPECT_EQ(b.p.z[i], before.z[i]);
-  for (std::size_t i = 0; i < b.p.size(); ++i) b.p.u[i] = 1.0;
+  b.move_at(1.0);
   b.shift(s, 1e-3);
   double interior = 0.0;
   for (std::size_t i = 0; i < b.p.size(); ++i)
@@ -97,7 +100,7 @@ TEST(Shifting, LeavesALatticeAndResting) {
 
 TEST(Shifting, SurfaceParticlesMoveOnlyAlongTheSurface) {
   Block b(0.4, 5);
-  for (std::size_t i = 0; i < b.p.size(); ++i) b.p.u[i] = 1.0;
+  b.move_at(1.0);
   std::vector<double> z0 = b.p.z;
   std::vector<std::int32_t> id0 = b.p.id;
   ParticleShifter s(b.params());
@@ -157,7 +160,7 @@ double kernel_sum_density(const Particles& p, std::size_t i, double h) {
 TEST(Shifting, UpdateDensityFollowsTheKernelSumOfTheMove) {
   for (int update = 0; update < 2; ++update) {
     Block b(0.4, 11);
-    for (std::size_t i = 0; i < b.p.size(); ++i) b.p.u[i] = 1.0;
+    b.move_at(1.0);
     ShiftParams prm = b.params();
     prm.update_density = update == 1;
     ParticleShifter s(prm);
@@ -193,7 +196,7 @@ TEST(Shifting, AlongWallsKeepsTheShiftParallelToTheBed) {
   double net[2] = {0.0, 0.0}, gross[2] = {0.0, 0.0};
   for (int along = 0; along < 2; ++along) {
     Block b(0.4, 13);
-    for (std::size_t i = 0; i < b.p.size(); ++i) b.p.u[i] = 1.0;
+    b.move_at(1.0);
     ShiftParams prm = b.params();
     prm.along_walls = along == 1;
     ParticleShifter s(prm);

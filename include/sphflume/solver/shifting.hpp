@@ -42,7 +42,7 @@ class ParticleShifter {
   std::size_t bytes() const {
     return (gx_.capacity() + gz_.capacity() + div_.capacity() + nx_.capacity() + nz_.capacity() + udx_.capacity() +
             udz_.capacity() + wdx_.capacity() + wdz_.capacity() + lxx_.capacity() + lxz_.capacity()) * sizeof(float) +
-           (sx_.capacity() + sz_.capacity() + drho_.capacity() + wx_.capacity() + wz_.capacity()) * sizeof(double);
+           (sx_.capacity() + sz_.capacity() + wx_.capacity() + wz_.capacity()) * sizeof(double);
   }
   // Per particle, from the last sums: the divergence of position (2 inside the fluid in 2D).
   const std::vector<float>& position_divergence() const { return div_; }
@@ -52,7 +52,7 @@ class ParticleShifter {
   std::vector<float> gx_, gz_, div_, nx_, nz_;  // grad C, div r, normal taken from the surface neighbours
   std::vector<float> udx_, udz_, wdx_, wdz_;    // velocity gradient
   std::vector<float> lxx_, lxz_;                // kernel-gradient matrix (with div_)
-  std::vector<double> sx_, sz_, drho_;          // this shift's displacement and, with update_density, its density change
+  std::vector<double> sx_, sz_;                 // this shift's displacement
   std::vector<double> wx_, wz_;                 // the wall normal, with along_walls
 };
 

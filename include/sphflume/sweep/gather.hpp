@@ -1,8 +1,9 @@
 #pragma once
-// The one neighbour gather: every fluid particle j within sqrt(support2) of a point (x, z), visited in storage
-// order over the 3x3 cells around a given cell of the grid, as f(j, dx, dz, r2) with (dx, dz) = (x, z) - r_j.
-// The rates pass (wall pressure from the fluid), the shifting (surface normals) and the probes use it; the
-// pair sweep (pair_sweep.hpp) is the symmetric loop over all pairs.
+// The one neighbour gather: every fluid particle j (or every particle, walls included) within sqrt(support2)
+// of a point (x, z), visited in storage order over the 3x3 cells around a given cell of the grid, as
+// f(j, dx, dz, r2) with (dx, dz) = (x, z) - r_j. The rates pass (wall pressure from the fluid), the shifting
+// (surface and wall normals, the shift's density change) and the probes use it; the pair sweep
+// (pair_sweep.hpp) is the symmetric loop over all pairs.
 #include <cstdint>
 
 #include "sphflume/sweep/neighbour_grid.hpp"
@@ -10,9 +11,11 @@
 
 namespace sphflume {
 
-template <bool FluidOnly = true, class F>
-void for_each_fluid_neighbour(const Particles& P, const NeighbourGrid& g, int cx, int cz, double x, double z,
-                              double support2, F&& f) {
+// Every particle (FluidOnly: every fluid particle) within sqrt(support2) of (x, z), over the 3x3 cells around
+// cell (cx, cz).
+template <bool FluidOnly, class F>
+void for_each_particle_near(const Particles& P, const NeighbourGrid& g, int cx, int cz, double x, double z,
+                            double support2, F&& f) {
   NeighbourGrid::Range r[3];
   g.stencil(cx, cz, r);
   for (const auto& rg : r)
@@ -22,6 +25,12 @@ void for_each_fluid_neighbour(const Particles& P, const NeighbourGrid& g, int cx
       if (r2 >= support2) continue;
       f(j, dx, dz, r2);
     }
+}
+
+template <class F>
+void for_each_fluid_neighbour(const Particles& P, const NeighbourGrid& g, int cx, int cz, double x, double z,
+                              double support2, F&& f) {
+  for_each_particle_near<true>(P, g, cx, cz, x, z, support2, f);
 }
 
 // Around particle i, in the cell the last sort gave it (particles move between sorts: the grid's cells are
@@ -36,7 +45,7 @@ void for_each_fluid_neighbour_of(const Particles& P, const NeighbourGrid& g, std
 template <class F>
 void for_each_neighbour_of(const Particles& P, const NeighbourGrid& g, std::size_t i, double support2, F&& f) {
   const int c = static_cast<int>(g.cell_of[i]);
-  for_each_fluid_neighbour<false>(P, g, c / g.ncz, c % g.ncz, P.x[i], P.z[i], support2, f);
+  for_each_particle_near<false>(P, g, c / g.ncz, c % g.ncz, P.x[i], P.z[i], support2, f);
 }
 
 }  // namespace sphflume
