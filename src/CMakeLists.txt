@@ -20,6 +20,7 @@ add_library(sphflume_solver STATIC
   solver/rates.cpp
   solver/integrator.cpp
   solver/shifting.cpp
+  solver/viscous_stress.cpp
   solver/stability.cpp
 )
 target_link_libraries(sphflume_solver PUBLIC sphflume_sweep)

@@ -66,9 +66,19 @@ std::vector<SceneKey> particle_and_kernel_keys() {
        .rule = "not with eos.c0_coefficient; under 10 sqrt(g d_max) warned about", .meaning = "reference sound speed"},
       {.path = "eos.c0_coefficient", .value = 10.0, .range = positive(), .rule = "not with eos.c0",
        .meaning = "or c0 = coefficient sqrt(g d_max), d_max the deepest still water"},
-      {.path = "viscosity", .type = T::table, .absent = "every key at its default", .meaning = "artificial viscosity"},
+      {.path = "viscosity", .type = T::table, .absent = "every key at its default", .meaning = "artificial viscosity and the physical viscous stresses"},
       {.path = "viscosity.alpha", .value = 0.01, .range = closed(0.0, 1.0), .meaning = "artificial viscosity coefficient",
        .reference = "Monaghan 1992"},
+      {.path = "viscosity.laminar", .value = 0.0, .unit = "m^2/s", .range = closed(0.0, 1.0),
+       .meaning = "laminar kinematic viscosity between fluid particles (water: 1e-6; 0: none)",
+       .reference = "Lo & Shao 2002"},
+      {.path = "viscosity.smagorinsky", .value = 0.0, .range = closed(0.0, 0.5),
+       .meaning = "Smagorinsky constant C_s of the sub-particle-scale turbulence stress between fluid particles, "
+                  "eddy viscosity (C_s dx)^2 |S| (0.12 in the reference; 0: no SPS stress)",
+       .reference = "Dalrymple & Rogers 2006"},
+      {.path = "viscosity.yoshizawa", .value = 0.0066, .range = closed(0.0, 0.1),
+       .meaning = "C_I of the SPS stress's isotropic part, (2/3) C_I dx^2 |S|^2",
+       .reference = "Dalrymple & Rogers 2006"},
   };
 }
 

@@ -59,6 +59,10 @@ void add_solver_parameters(ValueLines& o, const FlumeParameters& s) {
   o.add("sph.kernel", n.kernel); o.add("sph.h", n.h); o.add("sph.xsph_epsilon", n.xsph_epsilon);
   o.add("eos.gamma", n.gamma); o.add("eos.c0", n.c0);
   o.add("viscosity.alpha", n.alpha); o.add("boundary.alpha", n.alpha_wall);
+  if (n.viscous_stress()) {  // only when on: the fingerprints of scenes without them stay as they were
+    o.add("viscosity.laminar", n.laminar_viscosity); o.add("viscosity.smagorinsky", n.smagorinsky);
+    o.add("viscosity.yoshizawa", n.yoshizawa);
+  }
   o.add("density_diffusion.model", n.diffusion); o.add("density_diffusion.delta", n.delta);
   o.add("boundary.model", n.boundary); o.add("boundary.layers", n.boundary_layers);
   o.add("boundary.arrangement", n.arrangement); o.add("boundary.wall_viscosity", n.wall_viscosity);

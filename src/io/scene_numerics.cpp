@@ -100,6 +100,9 @@ void read_numerics(SceneReader& r, Scene& s, std::vector<std::string>& warnings)
   read_eos(r, s, warnings);
   const toml::table& visc = r.table(r.root(), "", "viscosity");
   s.numerics.alpha = r.number(visc, "viscosity", "alpha");
+  s.numerics.laminar_viscosity = r.number(visc, "viscosity", "laminar");
+  s.numerics.smagorinsky = r.number(visc, "viscosity", "smagorinsky");
+  s.numerics.yoshizawa = r.number(visc, "viscosity", "yoshizawa");
   read_diffusion_and_shifting(r, s);
   read_boundary(r, s);
 }

@@ -50,7 +50,11 @@ std::string scene_report(const Scene& s, const Flume& f, std::span<const SceneSe
     << s.numerics.h / s.numerics.dx << ")\n"
     << "eos              Tait, gamma = " << s.numerics.gamma << ", c0 = " << s.numerics.c0 << " m/s (c0 / sqrt(g d_max) = "
     << s.numerics.c0 / std::sqrt(s.fluid.gravity * s.max_depth()) << ")\n"
-    << "viscosity        Monaghan (1992) artificial, alpha = " << s.numerics.alpha << "\n"
+    << "viscosity        Monaghan (1992) artificial, alpha = " << s.numerics.alpha;
+  if (s.numerics.laminar_viscosity > 0.0) o << "; laminar (Lo & Shao 2002), nu = " << s.numerics.laminar_viscosity << " m^2/s";
+  if (s.numerics.smagorinsky > 0.0)
+    o << "; SPS stress (Dalrymple & Rogers 2006), C_s = " << s.numerics.smagorinsky << ", C_I = " << s.numerics.yoshizawa;
+  o << "\n"
     << "xsph             epsilon = " << s.numerics.xsph_epsilon << "\n"
     << "density diff.    " << name(s.numerics.diffusion);
   if (s.numerics.diffusion != DiffusionKind::none) o << ", delta = " << s.numerics.delta;
@@ -95,6 +99,7 @@ std::string scene_report(const Scene& s, const Flume& f, std::span<const SceneSe
   o << "modules          kernel, eos, artificial viscosity, " << (s.numerics.xsph() ? "xsph, " : "")
     << (s.numerics.diffusion != DiffusionKind::none ? "density diffusion, " : "")
     << (s.numerics.shifting ? "particle shifting, " : "")
+    << (s.numerics.viscous_stress() ? "viscous stress, " : "")
     << "boundary, integrator, stability watch"
     << (s.stability.leaked == LeakAction::remove ? " (removes leaked particles)" : "")
     << (s.paddle ? ", paddle" : "") << (s.damping ? ", damping zone" : "") << (s.gauges.empty() ? "" : ", gauges")

@@ -46,6 +46,8 @@ Integrator::Integrator(const FlumeParameters& par, Flume flume, std::unique_ptr<
     rates_with_shift_sums_ = select_rates(nm.kernel, nm.boundary, nm.diffusion, true, nm.xsph());
     prm_.shift = shifter_->sums(P_.size());
   }
+  if (nm.viscous_stress())
+    stress_.emplace(ViscousStressParams{nm.kernel, nm.h, nm.dx, nm.laminar_viscosity, nm.smagorinsky, nm.yoshizawa});
   if (paddle_) {
     rest_x_ = P_.x;
     rest_z_ = P_.z;
@@ -82,6 +84,7 @@ void Integrator::evaluate(bool with_shift_sums) {
   prm_.paddle_ax = paddle_state_.ax;
   prm_.paddle_az = paddle_state_.az;
   (with_shift_sums ? rates_with_shift_sums_ : rates_)(P_, grid_, prm_);
+  if (stress_) stress_->add_to_rates(P_, grid_);
 }
 
 double Integrator::time_step_limit() const {
@@ -96,11 +99,12 @@ double Integrator::time_step_limit() const {
     if (P_.kind[i] == Kind::fluid || has_wall_rows(par_.numerics.boundary))
       dtcv = std::min(dtcv, dt_courant_viscous(h, P_.c[i], P_.max_mu[i]));
   }
-  return monaghan_kos_1999_dt(par_.time.cfl, dtf, dtcv);
+  const double dt = monaghan_kos_1999_dt(par_.time.cfl, dtf, dtcv);
+  return stress_ ? std::min(dt, dt_viscous_diffusion(h, stress_->largest_viscosity())) : dt;
 }
 
 std::size_t Integrator::bytes() const {
-  std::size_t b = grid_.bytes() + (shifter_ ? shifter_->bytes() : 0);
+  std::size_t b = grid_.bytes() + (shifter_ ? shifter_->bytes() : 0) + (stress_ ? stress_->bytes() : 0);
   for (const auto* v : {&P_.x, &P_.z, &P_.u, &P_.w, &P_.rho, &P_.x0, &P_.z0, &P_.u0, &P_.w0, &P_.rho0, &P_.ax, &P_.az,
                         &P_.drho, &P_.xu, &P_.xw, &P_.p, &P_.pr, &P_.c, &normal_x_, &normal_z_, &rest_x_, &rest_z_})
     b += v->capacity() * sizeof(double);

@@ -18,6 +18,7 @@ namespace sphflume::testing {
 
 struct StillWaterResult {
   double worst_pressure_error = 0.0;  // max over 2 dx bins of |mean p / (rho0 g (d - mean z)) - 1|
+  std::vector<std::pair<double, double>> bins;  // each bin's (mean z, mean p / (rho0 g (d - mean z)))
   double max_speed = 0.0;
   double surface_spread = 0.0;        // max - min of the top particle per column
   bool leaked = false;
@@ -59,6 +60,7 @@ inline StillWaterResult run_still_water(const std::vector<std::string>& sets) {
   for (const auto& [bin, sums] : psum) {
     const double n = pcount[bin];
     const double ratio = (sums.first / n) / (rho0 * g * (d - sums.second / n));
+    out.bins.emplace_back(sums.second / n, ratio);
     out.worst_pressure_error = std::max(out.worst_pressure_error, std::abs(ratio - 1.0));
   }
   double lo = 1e9, hi = -1e9;

@@ -28,5 +28,26 @@ TEST(StillWater, RepulsiveBoundaryIsHydrostatic) {
   EXPECT_TRUE(testing::meets_still_water_bar(r));
 }
 
+// The start in discrete balance: rows as thick as their hydrostatic volume (particles.rows = "hydrostatic")
+// and a kernel whose gradient's first moment on the square lattice is one (Wendland C2 at h = 2 dx: 0.9992)
+// hold the pressure within 0.5% of rho0 g (d - z) after one second in every bin deeper than the kernel's
+// support (2h = 0.08 m; nearer the surface the truncated kernel reads the small pressure there a few per cent
+// low), and within 0.5% of rho0 g d in every bin. The lattice fill at the same kernel is 1.2% over at the
+// bed; at h = 1.75 dx (moment 0.9944) the hydrostatic rows read 0.6-0.9% over (docs/validation/still_water.md).
+TEST(StillWater, HydrostaticRowsWithAUnitMomentKernelHoldThePressureWithinHalfAPercent) {
+  const auto r = testing::run_still_water({"time.end=1", "sph.kernel=\"wendland_c2\"", "sph.h_over_dx=2",
+                                           "boundary.layers=4", "particles.rows=\"hydrostatic\""});
+  const double d = 0.5, support = 4.0 * 0.02;
+  ASSERT_EQ(r.stability, "ok");
+  ASSERT_GE(r.bins.size(), 10u);
+  for (const auto& [z, ratio] : r.bins) {
+    std::printf("z = %.3f m: p / rho0 g (d - z) = %.4f\n", z, ratio);
+    if (d - z >= support) {
+      EXPECT_NEAR(ratio, 1.0, 0.005) << "z = " << z;
+    }
+    EXPECT_LT(std::abs(ratio - 1.0) * (d - z), 0.005 * d) << "z = " << z;
+  }
+}
+
 }  // namespace
 }  // namespace sphflume

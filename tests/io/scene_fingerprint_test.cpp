@@ -25,6 +25,10 @@ TEST(SceneFingerprint, FollowsEveryResolvedValueAndNoComment) {
   EXPECT_EQ(scene_fingerprint(load_scene_text(std::string("# a comment\n\n") + kMinimal, "other.toml").scene), base);
   EXPECT_NE(fingerprint_of(kMinimal, {"particles.dx=0.0200000001"}), base);
   EXPECT_NE(fingerprint_of(kMinimal, {"viscosity.alpha=0.02"}), base);
+  const std::string sps = fingerprint_of(kMinimal, {"viscosity.smagorinsky=0.12"});
+  EXPECT_NE(sps, base);
+  EXPECT_NE(fingerprint_of(kMinimal, {"viscosity.smagorinsky=0.12", "viscosity.yoshizawa=0.007"}), sps);
+  EXPECT_NE(fingerprint_of(kMinimal, {"viscosity.laminar=1e-6"}), base);
   EXPECT_NE(fingerprint_of(kMinimal, {"time.end=2.0"}), base);
   EXPECT_EQ(fingerprint_of(kMinimal, {"name=\"other\""}), base);
 }

@@ -2,9 +2,10 @@
 // interior lattice the SPH continuity term gives -rho div u of a linear velocity field, the pressure term the
 // gradient of a linear pressure field, and the pair forces cancel in total (momentum conserved to round-off).
 #include <cmath>
-#include <random>
 
 #include <gtest/gtest.h>
+
+#include "solver/lattice_block.hpp"
 
 #include "sphflume/kern/eos.hpp"
 #include "sphflume/solver/rates.hpp"
@@ -12,28 +13,10 @@
 namespace sphflume {
 namespace {
 
-constexpr double kDx = 0.02, kRho0 = 1000.0;
-constexpr int kN = 30;  // a 30 x 30 block of fluid, no walls
-
-struct Block {
-  Particles p;
-  NeighbourGrid g;
-  explicit Block(double jitter = 0.0, unsigned seed = 1) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> u(-0.5 * jitter * kDx, 0.5 * jitter * kDx);
-    for (int i = 0; i < kN; ++i)
-      for (int k = 0; k < kN; ++k) p.add((i + 0.5) * kDx + u(rng), (k + 0.5) * kDx + u(rng), kRho0, Kind::fluid);
-    p.mass = kRho0 * kDx * kDx;
-    p.finalise();
-    g = NeighbourGrid(-0.1, kN * kDx + 0.1, -0.1, kN * kDx + 0.1, 2.0 * 1.75 * kDx);
-    g.sort(p);
-  }
-  // Particles whose kernel support lies inside the block.
-  bool interior(std::size_t i) const {
-    const double m = 2.0 * 1.75 * kDx + kDx, L = kN * kDx;
-    return p.x[i] > m && p.x[i] < L - m && p.z[i] > m && p.z[i] < L - m;
-  }
-};
+using testing::kLatticeDx;
+constexpr double kDx = kLatticeDx, kRho0 = testing::kLatticeRho0;
+constexpr int kN = testing::kLatticeN;
+using Block = testing::LatticeBlock;
 
 RateParams params(double alpha = 0.0) {
   RateParams prm;
@@ -90,9 +73,7 @@ TEST(RatesAgainstAnalyticFields, PressureTermGivesTheGradientOfALinearPressureFi
 // opposite, so the total rate of momentum of a free block is zero to round-off.
 TEST(RatesAgainstAnalyticFields, PairForcesConserveMomentumToRoundOff) {
   Block b(0.4, 7);
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> v(-0.5, 0.5), r(-5.0, 5.0);
-  for (std::size_t i = 0; i < b.p.size(); ++i) b.p.u[i] = v(rng), b.p.w[i] = v(rng), b.p.rho[i] = kRho0 + r(rng);
+  b.randomise(3);
   rates(b, params(0.1));
   double fx = 0.0, fz = 0.0, scale = 0.0;
   for (std::size_t i = 0; i < b.p.size(); ++i) {

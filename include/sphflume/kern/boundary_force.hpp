@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "sphflume/kern/laminar_sps.hpp"
+
 namespace sphflume {
 
 // R(psi) = A (1 - q)/sqrt(q), q = psi/(2h), A = 0.01 c_i^2 / h, for 0 < q < 1.
@@ -36,7 +38,7 @@ inline double monaghan_kos_1999_eps(double z, double d0, double u_perp, double c
 // Res. 24, 275, with the wall's kinematic viscosity nu; F = dW/dr / r, eta^2 = 0.01 h^2).
 inline double lo_shao_2002_wall_friction(double m, double nu, double rho_f, double rho0, double F, double r2,
                                          double eta2) {
-  return m * 4.0 * nu / (rho_f + rho0) * F * r2 / (r2 + eta2);
+  return lo_shao_2002_laminar_pair(m, nu, rho_f, rho0, F, r2, eta2);
 }
 
 }  // namespace sphflume

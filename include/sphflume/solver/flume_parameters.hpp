@@ -57,6 +57,11 @@ struct Numerics {
   double c0 = 0.0;            // resolved sound speed
   double alpha = 0.01;
   double alpha_wall = 0.01;     // artificial viscosity of fluid-wall pairs (the dynamic boundary's bed friction)
+  // the physical viscous stresses (solver/viscous_stress.hpp), beside or instead of the artificial viscosity
+  double laminar_viscosity = 0.0;  // nu_0 [m^2/s] (Lo & Shao 2002)
+  double smagorinsky = 0.0;        // C_s of the SPS eddy viscosity (Dalrymple & Rogers 2006); 0: none
+  double yoshizawa = 0.0066;       // C_I of the SPS stress's isotropic part
+  bool viscous_stress() const { return laminar_viscosity > 0.0 || smagorinsky > 0.0; }
   double xsph_epsilon = 0.5;
   bool xsph() const { return xsph_epsilon > 0.0; }  // at 0 the pair loop is built without the XSPH sums
   DiffusionKind diffusion = DiffusionKind::none;

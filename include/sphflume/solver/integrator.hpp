@@ -14,6 +14,7 @@
 #include "sphflume/solver/rates.hpp"
 #include "sphflume/solver/flume_parameters.hpp"
 #include "sphflume/solver/shifting.hpp"
+#include "sphflume/solver/viscous_stress.hpp"
 
 namespace sphflume {
 
@@ -88,6 +89,7 @@ class Integrator {
   std::unique_ptr<BoundaryMotion> paddle_;
   MotionState paddle_state_;
   std::optional<ParticleShifter> shifter_;
+  std::optional<ViscousStress> stress_;  // with viscosity.laminar or viscosity.smagorinsky
   double unshifted_time_ = 0.0;  // simulated time since the last shift: its amount
   double t_ = 0.0, t_start_ = 0.0;
   long steps_ = 0;
