@@ -123,7 +123,6 @@ void ViscousStress::compute_sps_stress(const Particles& P, const NeighbourGrid& 
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) volume_[i] = P.mass / P.rho[i];
   with_kernel(p_.kernel, [&](auto kernel) { sweep_velocity_gradient<decltype(kernel)>(P, g, p_.h, volume_, grad_); });
-  tau_.assign(n, SpsStress{});
   tau_over_rho2_.assign(n, SpsStress{});
   double largest = 0.0;
 #pragma omp parallel for reduction(max : largest) schedule(static)
@@ -132,7 +131,6 @@ void ViscousStress::compute_sps_stress(const Particles& P, const NeighbourGrid& 
     const VelocityGradient& q = grad_[i];
     const StrainRate s = strain_rate(q.udx, q.udz, q.wdx, q.wdz);
     const SpsStress t = dalrymple_rogers_2006_sps_stress(p_.smagorinsky, p_.yoshizawa, p_.dx, s);
-    tau_[i] = t;
     const double inv_rho = 1.0 / P.rho[i];  // tau / rho^2 = (tau / rho) / rho
     tau_over_rho2_[i] = {t.xx * inv_rho, t.xz * inv_rho, t.zz * inv_rho};
     largest = std::max(largest, smagorinsky_eddy_viscosity(p_.smagorinsky, p_.dx, strain_rate_magnitude(s)));

@@ -50,8 +50,8 @@ TEST(ViscousStress, SpsStressOfALinearShearIsSmagorinskys) {
   int n = 0;
   for (std::size_t i = 0; i < b.p.size(); ++i) {
     if (!b.interior(i)) continue;
-    EXPECT_NEAR(vs.stress(i).xz, l2 * gamma * gamma, 0.02 * l2 * gamma * gamma) << i;
-    EXPECT_NEAR(vs.stress(i).xx, -(2.0 / 3.0) * ci * kDx * kDx * gamma * gamma, 0.04 * ci * kDx * kDx * gamma * gamma);
+    EXPECT_NEAR(vs.stress(i, b.p.rho[i]).xz, l2 * gamma * gamma, 0.02 * l2 * gamma * gamma) << i;
+    EXPECT_NEAR(vs.stress(i, b.p.rho[i]).xx, -(2.0 / 3.0) * ci * kDx * kDx * gamma * gamma, 0.04 * ci * kDx * kDx * gamma * gamma);
     if (b.interior(i, 2)) {
       EXPECT_NEAR(b.p.ax[i], 0.0, 0.01 * l2 * gamma * gamma / kDx) << i;
     }

@@ -34,11 +34,14 @@ class ViscousStress {
   void add_to_rates(Particles& P, const NeighbourGrid& g);
   // nu_0 + the largest eddy viscosity of the last call, for the time step's viscous limit.
   double largest_viscosity() const { return p_.laminar + largest_eddy_viscosity_; }
-  // The SPS stress over density (tau / rho) of particle i at the last call (zero for walls).
-  const SpsStress& stress(std::size_t i) const { return tau_[i]; }
+  // The SPS stress over density (tau / rho) of particle i, of density rho, at the last call (zero for walls).
+  SpsStress stress(std::size_t i, double rho) const {
+    const SpsStress& t = tau_over_rho2_[i];
+    return {t.xx * rho, t.xz * rho, t.zz * rho};
+  }
   std::size_t bytes() const {
     return volume_.capacity() * sizeof(double) + grad_.capacity() * sizeof(VelocityGradient) +
-           (tau_.capacity() + tau_over_rho2_.capacity()) * sizeof(SpsStress);
+           tau_over_rho2_.capacity() * sizeof(SpsStress);
   }
 
  private:
@@ -46,7 +49,7 @@ class ViscousStress {
   ViscousStressParams p_;
   std::vector<double> volume_;             // m / rho
   std::vector<VelocityGradient> grad_;
-  std::vector<SpsStress> tau_, tau_over_rho2_;  // tau / rho, tau / rho^2
+  std::vector<SpsStress> tau_over_rho2_;   // tau / rho^2, the pair term's operand
   double largest_eddy_viscosity_ = 0.0;
 };
 
