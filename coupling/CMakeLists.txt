@@ -10,6 +10,7 @@ add_library(sphflume_coupling STATIC
   src/file_wave.cpp
   src/paddle_checks.cpp
   src/paddle_report.cpp
+  src/reference_section.cpp
   src/flume_scene.cpp
 )
 target_include_directories(sphflume_coupling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -39,6 +39,7 @@ if(SPHFLUME_BUILD_CORE)
   # The coupling layer's unit tier: the paddle section of the loader and the key table with every section.
   sphflume_add_gtest(coupling_unit_tests
     SOURCES coupling/scene_paddle_test.cpp coupling/scene_key_table_test.cpp coupling/file_wave_test.cpp
+            coupling/reference_section_test.cpp
     LIBS sphflume_coupling sphflume_core)
   target_include_directories(coupling_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   gtest_discover_tests(coupling_unit_tests PROPERTIES LABELS unit)

@@ -3,7 +3,7 @@
 
 usage: hansen_svendsen_report.py [--toe 2.0] [--data FILE] [--png OUT.png] [--height period|zero_crossing] RUN_DIR
 RUN_DIR holds the run.json of cases/hansen_svendsen_031041.toml or _061071.toml (its gauges' statistics;
---data the matching ht_setup_*.txt). The data's x is
+--data the matching cases/data/hansen_svendsen_*.txt). The data's x is
 measured from the toe of the slope (docs/cases.md); the tank's is from the
 paddle, so x_data = x_tank - toe. SPH values are interpolated linearly between gauges to the data's x. --height period (the default) uses the mean max - min
 over whole wave periods (run.json's period_height, or computed from gauges.csv over the analysis window for
@@ -21,7 +21,7 @@ import numpy as np
 from gauges_csv import read_gauges
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-DEFAULT_DATA = os.path.join(HERE, "..", "..", "shared", "data", "hansen_svendsen_1979", "ht_setup_031041.txt")
+DEFAULT_DATA = os.path.join(HERE, "..", "cases", "data", "hansen_svendsen_031041.txt")
 
 
 def period_heights_from_csv(run, names, window, period):
@@ -89,7 +89,7 @@ def main():
         import matplotlib.pyplot as plt
 
         fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
-        case = os.path.splitext(os.path.basename(a.data))[0].replace("ht_setup_", "")
+        case = os.path.splitext(os.path.basename(a.data))[0].replace("ht_setup_", "").replace("hansen_svendsen_", "")
         ax1.plot(xd, hd, "ro", ms=4, label=f"Hansen & Svendsen (1979) {case}")
         ax1.plot(xs, hs, "b.-", label=f"sphflume {j['scene']}")
         ax1.set_ylabel("H [m]")

@@ -1,11 +1,12 @@
 #include "sphflume/coupling/flume_scene.hpp"
 
 #include "sphflume/coupling/paddle_section.hpp"
+#include "sphflume/coupling/reference_section.hpp"
 
 namespace sphflume {
 
 std::span<const SceneSection> flume_sections() {
-  static const SceneSection sections[] = {paddle_section()};
+  static const SceneSection sections[] = {paddle_section(), reference_section()};
   return sections;
 }
 

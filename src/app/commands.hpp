@@ -27,6 +27,8 @@ RunOptions run_options(const std::string& out_dir, const RunFlags& f);
 void stop_on_sigint();
 
 int check_command(const std::string& scene_path, const std::vector<std::string>& sets);
+// `sphflume errors SCENE OUT`: the scene's references against the run in OUT (its run.json "errors" rewritten).
+int errors_command(const std::string& scene_path, const std::vector<std::string>& sets, const std::string& out_dir);
 int keys_command(const std::string& prefix, bool markdown);
 int paddle_command(const std::string& scene_path, const std::vector<std::string>& sets, std::string out_dir);
 int spectrum_command(const std::string& file, const std::string& column, std::string out_dir, double segment,

@@ -1,7 +1,7 @@
 // sphflume: the command-line program. `check` validates and prints a scene; `run` runs it; `paddle` computes
 // the scene's paddle motion without SPH; `spectrum` analyses a record; `transfer` measures the paddle's
 // transfer function in SPH; `invert` turns a gauge record into the paddle motion; `keys` prints the scene key
-// table. The commands are app/commands.hpp.
+// table; `errors` judges a finished run against the scene's references. The commands are app/commands.hpp.
 // Exit codes: 0 ok, 1 unexpected failure, 2 bad input (scene, option, record file), 3 a run that went
 // unstable or a paddle that left its limits, 130 stopped by the user.
 #include <iostream>
@@ -155,6 +155,9 @@ int main(int argc, char** argv) {
   add_transfer(transfer, o);
   auto* invert = app.add_subcommand("invert", "the piston motion that makes a recorded elevation at a gauge: paddle.csv, predicted.csv");
   add_invert(invert, o.invert, o.loop);
+  auto* errors = app.add_subcommand("errors", "the scene's [[reference]] comparisons against a finished run: run.json \"errors\"");
+  add_scene(errors, o, "the scene file (.toml) the run was made from, with its [[reference]] tables");
+  errors->add_option("out", o.out_dir, "the run's output directory (its run.json and gauges.csv)")->required();
   auto* keys = app.add_subcommand("keys", "print the scene key table: path, type, default, unit, range, meaning");
   keys->add_option("prefix", o.key_prefix, "only the keys at and under this dotted path (e.g. paddle.wave, gauge)");
   keys->add_flag("--markdown", o.markdown, "as a markdown table (the key tables of docs/scene*.md)");
@@ -163,6 +166,7 @@ int main(int argc, char** argv) {
   namespace cmd = sphflume::app;
   return exit_of([&] {
     if (*check) return cmd::check_command(o.scene_path, o.sets);
+    if (*errors) return cmd::errors_command(o.scene_path, o.sets, o.out_dir);
     if (*keys) return cmd::keys_command(o.key_prefix, o.markdown);
     if (*paddle) return cmd::paddle_command(o.scene_path, o.sets, o.out_dir);
     if (*spectrum) return cmd::spectrum_command(o.record_path, o.column, o.out_dir, o.segment, o.start);

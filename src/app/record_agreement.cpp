@@ -4,8 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include <nlohmann/json.hpp>
-
+#include "app/run_json.hpp"
 #include "sphflume/coupling/file_wave.hpp"
 #include "sphflume/io/number_table.hpp"
 
@@ -22,37 +21,10 @@ double record_at(const PaddleFileWave& fw, double t) {
   return (1.0 - w) * fw.target[j] + w * fw.target[j + 1];
 }
 
-void add_to_run_json(const std::string& out_dir, const RecordAgreement& a, const PaddleFileWave& fw) {
-  const auto path = std::filesystem::path(out_dir) / "run.json";
-  nlohmann::ordered_json j;
-  {
-    std::ifstream in(path);
-    if (!in) return;
-    j = nlohmann::ordered_json::parse(in);
-  }
-  const wavegen::RecordComparison& c = a.c;
-  j["record"] = {{"file", fw.file},
-                 {"gauge", a.gauge},
-                 {"x", a.x},
-                 {"window", {a.t0, a.t1}},
-                 {"samples", c.samples},
-                 {"correlation", c.correlation},
-                 {"rms_error", c.rms_error},
-                 {"rms_error_over_std", c.relative_rms},
-                 {"willmott_skill", c.willmott_skill},
-                 {"lag", c.lag},
-                 {"Hm0_sph", c.Hm0_model},
-                 {"Hm0_record", c.Hm0_reference},
-                 {"Hm0_error", c.Hm0_error()},
-                 {"Tp_sph", c.Tp_model},
-                 {"Tp_record", c.Tp_reference},
-                 {"Tp_error", c.Tp_error()}};
-  const auto tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << j.dump(2) << "\n";
-  }
-  std::filesystem::rename(tmp, path);
+nlohmann::ordered_json agreement_json(const RecordAgreement& a, const PaddleFileWave& fw) {
+  nlohmann::ordered_json j = {{"file", fw.file}, {"gauge", a.gauge}, {"x", a.x}, {"window", {a.t0, a.t1}}};
+  j.update(comparison_json(a.c, "record"));
+  return j;
 }
 
 }  // namespace
@@ -80,7 +52,7 @@ std::optional<RecordAgreement> compare_with_record(const Scene& s, const std::st
     out.precision(9);
     for (std::size_t i = 0; i < a.t.size(); ++i) out << a.t[i] << "," << a.record[i] << "," << a.sph[i] << "\n";
   }
-  add_to_run_json(out_dir, a, fw);
+  amend_run_json(out_dir, "record", agreement_json(a, fw));
   return a;
 }
 

@@ -9,6 +9,7 @@
 #include "app/commands.hpp"
 #include "app/python_tool.hpp"
 #include "app/record_agreement.hpp"
+#include "app/reference_errors.hpp"
 #include "sphflume/coupling/flume_scene.hpp"
 #include "sphflume/coupling/wavegen_paddle.hpp"
 
@@ -86,6 +87,8 @@ int run_command(const std::string& scene_path, const std::vector<std::string>& s
                   a->gauge.c_str(), a->x, a->t0, a->t1, a->c.correlation, a->c.relative_rms, a->c.lag, a->c.Hm0_model,
                   a->c.Hm0_reference, 100.0 * a->c.Hm0_error(), a->c.Tp_model,
                   a->c.Tp_reference);
+  if (r.status == RunStatus::ok)
+    for (const auto& e : evaluate_references(ls.scene, out_dir)) std::printf("%s\n", e.line.c_str());
   if (plot && !r.gauges.empty()) {
     std::fflush(stdout);
     run_python_tool("gauge_plot.py", {out_dir}, "gauges.csv and run.json are complete");

@@ -1,4 +1,4 @@
-// The commands that read a scene or a record and run no SPH: check, keys, paddle, spectrum.
+// The commands that read a scene or a record and run no SPH: check, errors, keys, paddle, spectrum.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -6,6 +6,7 @@
 #include "app/commands.hpp"
 #include "app/csv_table.hpp"
 #include "app/record_analysis.hpp"
+#include "app/reference_errors.hpp"
 #include "sphflume/coupling/flume_scene.hpp"
 #include "sphflume/coupling/paddle_run.hpp"
 #include "sphflume/io/scene_key_text.hpp"
@@ -17,6 +18,16 @@ namespace sphflume::app {
 int check_command(const std::string& scene_path, const std::vector<std::string>& sets) {
   const auto ls = load_or_exit(scene_path, sets);
   std::cout << scene_report(ls.scene, build_flume(ls.scene), flume_sections());
+  return 0;
+}
+
+int errors_command(const std::string& scene_path, const std::vector<std::string>& sets, const std::string& out_dir) {
+  const auto ls = load_or_exit(scene_path, sets);
+  if (!std::filesystem::exists(std::filesystem::path(out_dir) / "run.json"))
+    throw SceneError(out_dir + ": no run.json: allowed the output directory of a finished run (sphflume run --out)");
+  if (ls.scene.references.empty())
+    throw SceneError(scene_path + ": no [[reference]] table: nothing to compare the run with (docs/references.md)");
+  for (const auto& e : evaluate_references(ls.scene, out_dir)) std::cout << e.line << "\n";
   return 0;
 }
 

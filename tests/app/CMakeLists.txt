@@ -38,8 +38,16 @@ add_test(NAME app.ctrl_c_stops_cleanly
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/sigint_run -P ${CMAKE_CURRENT_SOURCE_DIR}/sigint_run.cmake)
 set_tests_properties(app.ctrl_c_stops_cleanly PROPERTIES LABELS integration)
 
+add_test(NAME app.run_judges_itself_against_its_references
+  COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/bed_pressure_flat.toml
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/reference_run -P ${CMAKE_CURRENT_SOURCE_DIR}/reference_run.cmake)
+set_tests_properties(app.run_judges_itself_against_its_references PROPERTIES LABELS integration)
+# `sphflume errors` refuses a folder without a run and a scene without references, naming them.
+add_test(NAME app.errors_needs_a_run COMMAND sphflume errors ${CMAKE_SOURCE_DIR}/cases/regular_slope.toml ${CMAKE_CURRENT_BINARY_DIR}/no_such_run)
+set_tests_properties(app.errors_needs_a_run PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "no_such_run: no run.json")
+
 # ---- the paddle and spectrum commands ------------------------------------------------------------------
-sphflume_add_gtest(app_unit_tests SOURCES app_commands_test.cpp transfer_study_test.cpp LIBS sphflume_app nlohmann_json::nlohmann_json)
+sphflume_add_gtest(app_unit_tests SOURCES app_commands_test.cpp transfer_study_test.cpp reference_errors_test.cpp LIBS sphflume_app nlohmann_json::nlohmann_json)
 gtest_discover_tests(app_unit_tests TEST_PREFIX app. PROPERTIES LABELS unit)
 
 set(EXAMPLES ${CMAKE_SOURCE_DIR}/cases/examples)

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sphflume/io/paddle_scene.hpp"
+#include "sphflume/io/reference_scene.hpp"
 #include "sphflume/solver/flume_parameters.hpp"
 
 namespace sphflume {
@@ -45,6 +46,7 @@ struct Scene : FlumeParameters {
   std::vector<GaugeScene> gauges;     // [[gauge]]
   std::vector<PressureSensorScene> pressure_sensors;  // [[pressure_sensor]]
   GaugeSettings gauge_settings;       // [gauges]: the sensors' sampling interval too
+  std::vector<ReferenceScene> references;  // [[reference]]
   // Upper bound on the particles the tank can hold at its dx (walls included): the allocation guard.
   double particle_bound() const;
   static constexpr double max_particles = 5e7;

@@ -1,0 +1,240 @@
+// [[reference]]: the keys of each kind, read into Scene::references with their files; the checks that need
+// the paddle's wave after the unknown-key pass. Each kind reads only its own keys, so that another kind's key
+// is an unknown key listing what this kind takes.
+#include "sphflume/coupling/reference_section.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numeric>
+#include <variant>
+
+#include "sphflume/io/number_table.hpp"
+#include "sphflume/io/scene_loader.hpp"
+#include "sphflume/io/scene_reader.hpp"
+
+namespace sphflume {
+namespace {
+
+using T = KeyType;
+
+std::vector<SceneKey> all_reference_keys() {
+  return {
+      {.path = "reference", .type = T::tables, .absent = "none",
+       .meaning = "what a gauge or pressure sensor is compared with after the run; the error metrics go to run.json "
+                  "\"errors\" beside the wall time (docs/references.md)"},
+      {.path = "reference[].kind", .type = T::choice,
+       .options = {"record", "linear_elevation", "linear_shoaling", "hydrostatic", "points"},
+       .meaning = "record: a time series from a file at a gauge or sensor; linear_elevation: the paddle's wave by "
+                  "linear theory over a flat bed at a gauge; linear_shoaling: the paddle's regular wave height "
+                  "shoaled to a gauge's depth; hydrostatic: rho0 g (level - z) at a sensor; points: measured heights "
+                  "or mean levels along the flume against the gauges'"},
+      {.path = "reference[].name", .type = T::string, .derived = "<gauge or sensor>_<kind>; points: <quantity>_points",
+       .rule = "unique among the references", .meaning = "its key under run.json \"errors\""},
+      {.path = "reference[].gauge", .type = T::string,
+       .rule = "a [[gauge]]'s name; a record takes gauge or sensor", .meaning = "record, linear_elevation, linear_shoaling: the gauge judged"},
+      {.path = "reference[].sensor", .type = T::string,
+       .rule = "a [[pressure_sensor]]'s name; a record takes gauge or sensor", .meaning = "record, hydrostatic: the pressure sensor judged"},
+      {.path = "reference[].file", .type = T::string,
+       .rule = "a table (CSV with a header, or whitespace columns with or without one; # comments); finite, "
+               "strictly increasing times (record) or x (points), each fault named by its line",
+       .meaning = "record, points: the file, relative to the scene's folder"},
+      {.path = "reference[].time_column", .type = T::string, .value = std::string_view("t"),
+       .meaning = "record: the time column [s], by header name or 1-based number"},
+      {.path = "reference[].x_column", .type = T::string, .value = std::string_view("1"),
+       .meaning = "points: the x column [m], by header name or 1-based number"},
+      {.path = "reference[].column", .type = T::string,
+       .derived = "\"eta\" for a gauge's record, \"p\" for a sensor's, \"2\" for points",
+       .meaning = "record: the elevation [m] or pressure [Pa] column; points: the value column [m]; a cell that is "
+                  "NaN or empty is left out"},
+      {.path = "reference[].quantity", .type = T::choice, .options = {"height", "mean_level"},
+       .meaning = "points: wave heights (against each gauge's period height for a regular wave, else its mean "
+                  "zero-crossing height) or mean levels, over the gauges' analysis window"},
+      {.path = "reference[].scale", .value = 1.0, .range = positive(),
+       .meaning = "record, points: multiplies the file's values into metres or pascals (0.01 for cm)"},
+      {.path = "reference[].time_offset", .value = 0.0, .unit = "s",
+       .meaning = "record: the run's time at the file's t = 0 (run t = file t + offset)"},
+      {.path = "reference[].x_offset", .value = 0.0, .unit = "m",
+       .meaning = "points: the tank's x at the file's x = 0 (x from a slope's toe: the toe's x)"},
+      {.path = "reference[].normalise", .absent = "height: the offshore-most point's value; mean_level: none",
+       .unit = "m", .range = positive(), .meaning = "points: the RMS error is also given over this (a reference height H0)"},
+      {.path = "reference[].start", .derived = "gauges.analysis_start", .unit = "s", .range = closed(0.0, "time.end"),
+       .meaning = "record, linear_elevation, hydrostatic: start of the window compared"},
+      {.path = "reference[].end", .derived = "gauges.analysis_end", .unit = "s", .range = closed(0.0, "time.end"),
+       .rule = "> start", .meaning = "end of that window"},
+  };
+}
+
+struct Entry {
+  const toml::table& t;
+  std::string at;  // "reference[i]"
+};
+
+// A named gauge or sensor: its name, or an error listing the names there are.
+template <class Named>
+std::string existing_name(SceneReader& r, const Entry& e, const std::string& key, const std::vector<Named>& named,
+                          const std::string& table) {
+  const std::string name = r.string(e.t, e.at, key);
+  std::string names;
+  for (const auto& n : named) {
+    if (n.name == name) return name;
+    names += (names.empty() ? "" : ", ") + n.name;
+  }
+  r.fail(e.t.get(key), e.at + "." + key,
+         "= \"" + name + "\": allowed the name of a [[" + table + "]]" + (names.empty() ? " (the scene has none)" : ": " + names));
+}
+
+// The file's two columns, its rows in file order with their lines; times or x finite and strictly increasing.
+void read_columns(SceneReader& r, const Entry& e, const std::string& first_key, const std::string& column,
+                  double scale, double offset, ReferenceScene& ref) {
+  const std::string name = r.string(e.t, e.at, "file");
+  const auto dir = std::filesystem::path(r.file()).parent_path();
+  ref.file = (std::filesystem::path(name).is_absolute() ? std::filesystem::path(name) : dir / name).string();
+  const std::string first = r.string(e.t, e.at, first_key);
+  try {
+    const NumberTable tab = read_number_table(ref.file, ref.file);
+    const auto& a = tab.columns[column_index(tab, first, e.at + "." + first_key)];
+    const auto& v = tab.columns[column_index(tab, column, e.at + ".column")];
+    for (std::size_t i = 0; i < tab.rows(); ++i) {
+      const std::string line = ref.file + ":" + std::to_string(tab.lines[i]) + ": ";
+      if (!std::isfinite(a[i])) throw TableError(line + "the " + first_key + " cell is not a number");
+      if (!ref.at.empty() && !(a[i] + offset > ref.at.back()))
+        throw TableError(line + fmt_num(a[i]) + " is not after the previous row's: allowed strictly increasing values");
+      if (!std::isfinite(v[i])) continue;
+      ref.at.push_back(a[i] + offset);
+      ref.value.push_back(v[i] * scale);
+    }
+  } catch (const TableError& err) {
+    r.fail(e.t.get("file"), e.at + ".file", "= \"" + name + "\": " + err.what());
+  }
+  if (ref.at.size() < 2)
+    r.fail(e.t.get("file"), e.at + ".file", "= \"" + name + "\": " + std::to_string(ref.at.size()) +
+                                                " rows with a value: allowed 2 or more");
+}
+
+// The window of a time-series comparison: [start, end] inside the run.
+void read_window(SceneReader& r, const Entry& e, const Scene& s, ReferenceScene& ref) {
+  const double end = s.time.end;
+  ref.start = r.number(e.t, e.at, "start", {.hi = end, .def = s.gauge_settings.analysis_start});
+  ref.end = r.number(e.t, e.at, "end", {.hi = end, .def = s.gauge_settings.analysis_end});
+  if (!(ref.end > ref.start))
+    r.fail(e.t.get("end") ? e.t.get("end") : &e.t, e.at + ".end",
+           "= " + fmt_num(ref.end) + ": must exceed " + e.at + ".start = " + fmt_num(ref.start));
+}
+
+ReferenceScene read_reference(SceneReader& r, const Entry& e, const Scene& s) {
+  ReferenceScene ref;
+  ref.kind = r.choice(e.t, e.at, "kind",
+                      {ReferenceKind::record, ReferenceKind::linear_elevation, ReferenceKind::linear_shoaling,
+                       ReferenceKind::hydrostatic, ReferenceKind::points});
+  const bool by_gauge = ref.kind == ReferenceKind::linear_elevation || ref.kind == ReferenceKind::linear_shoaling ||
+                        (ref.kind == ReferenceKind::record && r.has(e.t, "gauge"));
+  const bool by_sensor = ref.kind == ReferenceKind::hydrostatic || (ref.kind == ReferenceKind::record && !by_gauge);
+  if (ref.kind == ReferenceKind::record && r.has(e.t, "gauge") && r.has(e.t, "sensor"))
+    r.fail(e.t.get("sensor"), e.at + ".sensor", "conflicts with " + e.at + ".gauge: a record judges one of them");
+  if (by_gauge) ref.gauge = existing_name(r, e, "gauge", s.gauges, "gauge");
+  if (by_sensor) ref.sensor = existing_name(r, e, "sensor", s.pressure_sensors, "pressure_sensor");
+  std::string kind_word;
+  switch (ref.kind) {
+    case ReferenceKind::record: {
+      kind_word = "record";
+      const std::string column = r.string(e.t, e.at, "column", by_gauge ? "eta" : "p");
+      const double scale = r.number(e.t, e.at, "scale"), offset = r.number(e.t, e.at, "time_offset");
+      read_columns(r, e, "time_column", column, scale, offset, ref);
+      read_window(r, e, s, ref);
+      break;
+    }
+    case ReferenceKind::linear_elevation: kind_word = "linear_elevation"; read_window(r, e, s, ref); break;
+    case ReferenceKind::linear_shoaling: kind_word = "linear_shoaling"; break;
+    case ReferenceKind::hydrostatic: kind_word = "hydrostatic"; read_window(r, e, s, ref); break;
+    case ReferenceKind::points: {
+      ref.quantity = r.choice(e.t, e.at, "quantity", {PointsQuantity::height, PointsQuantity::mean_level});
+      kind_word = ref.quantity == PointsQuantity::height ? "height" : "mean_level";
+      const std::string column = r.string(e.t, e.at, "column", "2");
+      const double scale = r.number(e.t, e.at, "scale"), offset = r.number(e.t, e.at, "x_offset");
+      read_columns(r, e, "x_column", column, scale, offset, ref);
+      const auto normal = r.optional_number(e.t, e.at, "normalise");
+      ref.normal = normal ? *normal : ref.quantity == PointsQuantity::height ? ref.value.front() : 0.0;
+      break;
+    }
+  }
+  const std::string target = !ref.gauge.empty() ? ref.gauge : ref.sensor;
+  ref.name = r.string(e.t, e.at, "name", ref.kind == ReferenceKind::points ? kind_word + "_points" : target + "_" + kind_word);
+  return ref;
+}
+
+void read_references(SceneReader& r, Scene& s) {
+  const toml::array* arr = r.tables(r.root(), "", "reference");
+  if (!arr) return;
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    const Entry e{*arr->get(i)->as_table(), "reference[" + std::to_string(i) + "]"};
+    ReferenceScene ref = read_reference(r, e, s);
+    for (std::size_t k = 0; k < s.references.size(); ++k)
+      if (s.references[k].name == ref.name)
+        r.fail(e.t.get("name") ? e.t.get("name") : &e.t, e.at + ".name",
+               "= \"" + ref.name + "\": already the name of reference[" + std::to_string(k) +
+                   "]: allowed a name unique among the references (give reference[].name)");
+    s.references.push_back(std::move(ref));
+  }
+}
+
+// The linear references are the paddle's wave: a regular one for the shoaled height, any generated wave
+// (not one from a file) for the elevation, over a bed flat from the paddle to the gauge.
+void check_references(const SceneReader& r, Scene& s, std::vector<std::string>& warnings) {
+  for (std::size_t i = 0; i < s.references.size(); ++i) {
+    const ReferenceScene& ref = s.references[i];
+    const std::string at = "reference[" + std::to_string(i) + "]";
+    const toml::node* kind = node_at(r.root(), at + ".kind");
+    const bool linear = ref.kind == ReferenceKind::linear_elevation || ref.kind == ReferenceKind::linear_shoaling;
+    if (linear && (!s.paddle || s.paddle->from_file))
+      r.fail(kind, at + ".kind", "= " + node_text(*kind) + ": needs a paddle whose [paddle.wave] is generated "
+                                                          "(regular, jonswap or pierson_moskowitz), not read from a file");
+    if (ref.kind == ReferenceKind::linear_shoaling && !std::holds_alternative<wavegen::RegularWave>(s.paddle->wave.wave))
+      r.fail(kind, at + ".kind", "= \"linear_shoaling\": needs [paddle.wave] kind = \"regular\"");
+    if (ref.kind == ReferenceKind::linear_elevation) {
+      const auto g = std::find_if(s.gauges.begin(), s.gauges.end(), [&](const GaugeScene& gs) { return gs.name == ref.gauge; });
+      const double z0 = s.tank.bed_z(0.0);
+      std::vector<double> xs{g->x};
+      for (const auto& b : s.tank.bed)
+        if (b.x > 0.0 && b.x < g->x) xs.push_back(b.x);
+      for (double x : xs)
+        if (std::abs(s.tank.bed_z(x) - z0) > 1e-9)
+          r.fail(kind, at + ".kind", "= \"linear_elevation\": the bed between the paddle and gauge " + ref.gauge +
+                                         " (x = " + fmt_num(g->x) + " m) is not flat (z = " + fmt_num(s.tank.bed_z(x)) +
+                                         " at x = " + fmt_num(x) + " m): allowed a flat bed there (linear_shoaling takes a slope)");
+    }
+    if (ref.kind == ReferenceKind::points) {
+      double lo = INFINITY, hi = -INFINITY;
+      for (const auto& g : s.gauges) lo = std::min(lo, g.x), hi = std::max(hi, g.x);
+      const auto inside = std::count_if(ref.at.begin(), ref.at.end(), [&](double x) { return x >= lo && x <= hi; });
+      if (s.gauges.size() < 2 || inside == 0)
+        warnings.push_back(r.where(node_at(r.root(), at + ".file")) + ": " + at + " (" + ref.name + "): none of its " +
+                           std::to_string(ref.at.size()) + " points lies between two gauges (they span x = " +
+                           fmt_num(ref.at.front()) + " to " + fmt_num(ref.at.back()) + " m): nothing to compare");
+    }
+  }
+}
+
+std::string reference_report(const Scene& s) {
+  std::string out;
+  for (const auto& ref : s.references) {
+    const std::string target = !ref.gauge.empty() ? "gauge " + ref.gauge : !ref.sensor.empty() ? "sensor " + ref.sensor : "the gauges";
+    out += "reference        " + ref.name + ": " + target +
+           (ref.file.empty() ? "" : " against " + ref.file + " (" + std::to_string(ref.at.size()) + " rows)") + "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+std::span<const SceneKey> reference_keys() {
+  static const std::vector<SceneKey> keys = all_reference_keys();
+  return keys;
+}
+
+const SceneSection& reference_section() {
+  static const SceneSection section{reference_keys(), read_references, check_references, reference_report};
+  return section;
+}
+
+}  // namespace sphflume
