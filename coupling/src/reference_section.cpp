@@ -58,10 +58,11 @@ std::vector<SceneKey> all_reference_keys() {
        .meaning = "points: the tank's x at the file's x = 0 (x from a slope's toe: the toe's x)"},
       {.path = "reference[].normalise", .absent = "height: the offshore-most point's value; mean_level: none",
        .unit = "m", .range = positive(), .meaning = "points: the RMS error is also given over this (a reference height H0)"},
-      {.path = "reference[].start", .derived = "gauges.analysis_start", .unit = "s", .range = closed(0.0, "time.end"),
+      {.path = "reference[].start", .derived = "gauges.analysis_start", .unit = "s", .range = non_negative(),
+       .rule = "leaving nothing of the run: the gauges' window, with a warning",
        .meaning = "record, linear_elevation, hydrostatic: start of the window compared"},
-      {.path = "reference[].end", .derived = "gauges.analysis_end", .unit = "s", .range = closed(0.0, "time.end"),
-       .rule = "> start", .meaning = "end of that window"},
+      {.path = "reference[].end", .derived = "gauges.analysis_end", .unit = "s", .range = non_negative(),
+       .rule = "> start; past time.end: time.end, with a warning", .meaning = "end of that window"},
   };
 }
 
@@ -112,11 +113,11 @@ void read_columns(SceneReader& r, const Entry& e, const std::string& first_key, 
                                                 " rows with a value: allowed 2 or more");
 }
 
-// The window of a time-series comparison: [start, end] inside the run.
+// The window of a time-series comparison: [start, end]; one past a shorter run is clipped to it by the
+// checks (check_references), as the gauges' analysis window is.
 void read_window(SceneReader& r, const Entry& e, const Scene& s, ReferenceScene& ref) {
-  const double end = s.time.end;
-  ref.start = r.number(e.t, e.at, "start", {.hi = end, .def = s.gauge_settings.analysis_start});
-  ref.end = r.number(e.t, e.at, "end", {.hi = end, .def = s.gauge_settings.analysis_end});
+  ref.start = r.number(e.t, e.at, "start", {.def = s.gauge_settings.analysis_start});
+  ref.end = r.number(e.t, e.at, "end", {.def = s.gauge_settings.analysis_end});
   if (!(ref.end > ref.start))
     r.fail(e.t.get("end") ? e.t.get("end") : &e.t, e.at + ".end",
            "= " + fmt_num(ref.end) + ": must exceed " + e.at + ".start = " + fmt_num(ref.start));
@@ -180,11 +181,37 @@ void read_references(SceneReader& r, Scene& s) {
 
 // The linear references are the paddle's wave: a regular one for the shoaled height, any generated wave
 // (not one from a file) for the elevation, over a bed flat from the paddle to the gauge.
+// Key `key` of the i-th [[reference]] in the file, or the table itself when the key is absent.
+const toml::node* entry_node(const SceneReader& r, std::size_t i, const std::string& key) {
+  const toml::table& entry = *r.root()["reference"][i].as_table();
+  return entry.get(key) ? entry.get(key) : &entry;
+}
+
+// A window past the run's end: clipped to it, or the gauges' window when nothing of it is left.
+void clip_window(const SceneReader& r, const Scene& s, std::size_t i, ReferenceScene& ref,
+                 std::vector<std::string>& warnings) {
+  const std::string at = "reference[" + std::to_string(i) + "]";
+  const double end = s.time.end;
+  if (ref.end > end) {
+    warnings.push_back(r.where(entry_node(r, i, "end")) + ": key '" + at + ".end' = " + fmt_num(ref.end) +
+                       " lies past time.end = " + fmt_num(end) + ": the comparison ends at " + fmt_num(end));
+    ref.end = end;
+  }
+  if (ref.start >= ref.end) {
+    warnings.push_back(r.where(entry_node(r, i, "start")) + ": key '" + at + ".start' = " + fmt_num(ref.start) +
+                       " leaves nothing of the run: the comparison takes the gauges' window [" +
+                       fmt_num(s.gauge_settings.analysis_start) + ", " + fmt_num(s.gauge_settings.analysis_end) + "]");
+    ref.start = s.gauge_settings.analysis_start;
+    ref.end = s.gauge_settings.analysis_end;
+  }
+}
+
 void check_references(const SceneReader& r, Scene& s, std::vector<std::string>& warnings) {
   for (std::size_t i = 0; i < s.references.size(); ++i) {
-    const ReferenceScene& ref = s.references[i];
+    ReferenceScene& ref = s.references[i];
     const std::string at = "reference[" + std::to_string(i) + "]";
-    const toml::node* kind = node_at(r.root(), at + ".kind");
+    if (ref.end > 0.0) clip_window(r, s, i, ref, warnings);
+    const toml::node* kind = entry_node(r, i, "kind");
     const bool linear = ref.kind == ReferenceKind::linear_elevation || ref.kind == ReferenceKind::linear_shoaling;
     if (linear && (!s.paddle || s.paddle->from_file))
       r.fail(kind, at + ".kind", "= " + node_text(*kind) + ": needs a paddle whose [paddle.wave] is generated "
@@ -208,7 +235,7 @@ void check_references(const SceneReader& r, Scene& s, std::vector<std::string>& 
       for (const auto& g : s.gauges) lo = std::min(lo, g.x), hi = std::max(hi, g.x);
       const auto inside = std::count_if(ref.at.begin(), ref.at.end(), [&](double x) { return x >= lo && x <= hi; });
       if (s.gauges.size() < 2 || inside == 0)
-        warnings.push_back(r.where(node_at(r.root(), at + ".file")) + ": " + at + " (" + ref.name + "): none of its " +
+        warnings.push_back(r.where(entry_node(r, i, "file")) + ": " + at + " (" + ref.name + "): none of its " +
                            std::to_string(ref.at.size()) + " points lies between two gauges (they span x = " +
                            fmt_num(ref.at.front()) + " to " + fmt_num(ref.at.back()) + " m): nothing to compare");
     }

@@ -20,7 +20,7 @@ void read_numerics(SceneReader& r, Scene& s, std::vector<std::string>& warnings)
 // [time], [output], [stability] (scene_time.cpp).
 void read_time(SceneReader& r, Scene& s);
 // [[gauge]], [[pressure_sensor]], [gauges], [damping] (scene_gauges.cpp).
-void read_gauges(SceneReader& r, Scene& s);
+void read_gauges(SceneReader& r, Scene& s, std::vector<std::string>& warnings);
 
 // After every section: still water that stops short of the right wall (scene_fluid.cpp).
 void warn_partial_last_column(const SceneReader& r, const Scene& s, std::vector<std::string>& warnings);

@@ -1,5 +1,6 @@
 // What a run measures and where the tank absorbs: [[gauge]], [[pressure_sensor]], [gauges], [damping].
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "scene_core_sections.hpp"
@@ -90,13 +91,27 @@ void read_pressure_sensors(SceneReader& r, Scene& s) {
 }
 
 // [gauges]: sampling interval and the analysis window of the statistics (default: the second half of the run).
-void read_gauge_settings(SceneReader& r, Scene& s) {
+// A window set for the full run and left past a shorter time.end (--set time.end=2 on a 25 s case) is clipped
+// to the run with a warning rather than refused: the window is derived from the run's length, the length is
+// what the user changed.
+void read_gauge_settings(SceneReader& r, Scene& s, std::vector<std::string>& warnings) {
   const toml::table& t = r.table(r.root(), "", "gauges");
   GaugeSettings& g = s.gauge_settings;
   const double end = s.time.end;
   g.interval = r.number(t, "gauges", "interval", {.hi = end, .def = std::min(0.02, end)});
-  g.analysis_start = r.number(t, "gauges", "analysis_start", {.hi = end, .def = 0.5 * end});
-  g.analysis_end = r.number(t, "gauges", "analysis_end", {.hi = end, .def = end});
+  g.analysis_start = r.number(t, "gauges", "analysis_start", {.def = 0.5 * end});
+  g.analysis_end = r.number(t, "gauges", "analysis_end", {.def = end});
+  if (g.analysis_end > end) {
+    warnings.push_back(r.where(t.get("analysis_end")) + ": key 'gauges.analysis_end' = " + fmt_num(g.analysis_end) +
+                       " lies past time.end = " + fmt_num(end) + ": the statistics' window ends at " + fmt_num(end));
+    g.analysis_end = end;
+  }
+  if (g.analysis_start >= end) {
+    warnings.push_back(r.where(t.get("analysis_start")) + ": key 'gauges.analysis_start' = " + fmt_num(g.analysis_start) +
+                       " lies at or past time.end = " + fmt_num(end) + ": the statistics' window is the run's second half, [" +
+                       fmt_num(0.5 * end) + ", " + fmt_num(g.analysis_end) + "]");
+    g.analysis_start = 0.5 * end;
+  }
   if (!(g.analysis_end > g.analysis_start))
     r.fail(t.get("analysis_end") ? t.get("analysis_end") : &t, "gauges.analysis_end",
            "= " + fmt_num(g.analysis_end) + ": must exceed gauges.analysis_start = " + fmt_num(g.analysis_start));
@@ -127,10 +142,10 @@ void read_damping(SceneReader& r, Scene& s) {
 
 }  // namespace
 
-void read_gauges(SceneReader& r, Scene& s) {
+void read_gauges(SceneReader& r, Scene& s, std::vector<std::string>& warnings) {
   read_gauge_tables(r, s);
   read_pressure_sensors(r, s);
-  read_gauge_settings(r, s);
+  read_gauge_settings(r, s, warnings);
   read_damping(r, s);
 }
 

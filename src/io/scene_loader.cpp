@@ -33,7 +33,7 @@ LoadedScene load(toml::table root, const std::string& shown, const std::filesyst
   read_fluid(r, s);
   read_numerics(r, s, out.warnings);
   read_time(r, s);
-  read_gauges(r, s);
+  read_gauges(r, s, out.warnings);
   for (const SceneSection& sec : sections)
     if (sec.read) sec.read(r, s);
   r.reject_unknown();

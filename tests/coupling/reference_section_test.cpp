@@ -110,9 +110,20 @@ TEST(SceneReference, TheLinearKindsNeedTheirWave) {
   EXPECT_TRUE(has(j, "needs [paddle.wave] kind = \"regular\"")) << j;
 }
 
-TEST(SceneReference, AWindowMustLieInTheRun) {
-  const std::string e = error_of(tank() + "[[reference]]\nkind = \"hydrostatic\"\nsensor = \"bed\"\nend = 12\n");
-  EXPECT_TRUE(has(e, "key 'reference[0].end' = 12: allowed [0, 10]")) << e;
+TEST(SceneReference, AWindowPastAShorterRunIsClippedToItWithAWarning) {
+  const auto ls = load_flume_scene_text(tank() + "[[reference]]\nkind = \"hydrostatic\"\nsensor = \"bed\"\nstart = 2\nend = 12\n"
+                                                 "[[reference]]\nkind = \"hydrostatic\"\nsensor = \"bed\"\nstart = 11\nend = 12\nname = \"late\"\n",
+                                        "scene.toml");
+  EXPECT_DOUBLE_EQ(ls.scene.references[0].start, 2.0);
+  EXPECT_DOUBLE_EQ(ls.scene.references[0].end, 10.0);
+  EXPECT_DOUBLE_EQ(ls.scene.references[1].start, 5.0);  // the gauges' window, the run's second half
+  EXPECT_DOUBLE_EQ(ls.scene.references[1].end, 10.0);
+  std::string all;
+  for (const auto& w : ls.warnings) all += w + "\n";
+  EXPECT_TRUE(has(all, "scene.toml:30:7: key 'reference[0].end' = 12 lies past time.end = 10: the comparison ends at 10")) << all;
+  EXPECT_TRUE(has(all, "key 'reference[1].start' = 11 leaves nothing of the run: the comparison takes the gauges' window [5, 10]")) << all;
+  EXPECT_TRUE(has(error_of(tank() + "[[reference]]\nkind = \"hydrostatic\"\nsensor = \"bed\"\nstart = 4\nend = 3\n"),
+                  "key 'reference[0].end' = 3: must exceed reference[0].start = 4"));
 }
 
 }  // namespace

@@ -275,6 +275,23 @@ TEST(SceneFlumeKeys, GaugeWindowDefaultsToTheSecondHalf) {
             std::string::npos);
 }
 
+// A window set for a longer run (the preset's 15-25 s under --set time.end=2) is clipped to the run with a
+// warning naming the key, so that varying the run's length does not make the scene invalid.
+TEST(SceneFlumeKeys, AGaugeWindowPastAShorterRunIsClippedWithAWarning) {
+  const auto ls = load_scene_text(std::string(kFlume) + "[gauges]\nanalysis_start = 15\nanalysis_end = 25\n", "flume.toml");
+  EXPECT_DOUBLE_EQ(ls.scene.gauge_settings.analysis_start, 5.0);
+  EXPECT_DOUBLE_EQ(ls.scene.gauge_settings.analysis_end, 10.0);
+  std::string all;
+  for (const auto& w : ls.warnings) all += w + "\n";
+  EXPECT_NE(all.find("flume.toml:14:16: key 'gauges.analysis_end' = 25 lies past time.end = 10: the statistics' window ends at 10"),
+            std::string::npos) << all;
+  EXPECT_NE(all.find("key 'gauges.analysis_start' = 15 lies at or past time.end = 10: the statistics' window is the run's second half, [5, 10]"),
+            std::string::npos) << all;
+  const auto kept = load_scene_text(std::string(kFlume) + "[gauges]\nanalysis_start = 2\nanalysis_end = 25\n", "flume.toml");
+  EXPECT_DOUBLE_EQ(kept.scene.gauge_settings.analysis_start, 2.0);
+  EXPECT_DOUBLE_EQ(kept.scene.gauge_settings.analysis_end, 10.0);
+}
+
 // The core loader reads the core's sections only: a [paddle] is the paddle section's (coupling/).
 TEST(SceneFlumeKeys, WithoutThePaddleSectionAPaddleTableIsAnUnknownKey) {
   const std::string e = flume_error("[paddle]\nstroke_limit = 0.2\n");
