@@ -13,6 +13,8 @@ add_library(sphflume_app STATIC
   record_agreement.cpp
   run_json.cpp
   reference_errors.cpp
+  study.cpp
+  study_command.cpp
 )
 target_include_directories(sphflume_app PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(sphflume_app PUBLIC sphflume_run sphflume_coupling wavegen PRIVATE nlohmann_json::nlohmann_json)

@@ -25,6 +25,8 @@ LoadedScene load_or_exit(const std::string& path, const std::vector<std::string>
 RunOptions run_options(const std::string& out_dir, const RunFlags& f);
 // Ctrl-C sets the stop flag run_options hands to every run.
 void stop_on_sigint();
+// Whether Ctrl-C has been pressed since stop_on_sigint.
+bool stop_requested();
 
 int check_command(const std::string& scene_path, const std::vector<std::string>& sets);
 // `sphflume errors SCENE OUT`: the scene's references against the run in OUT (its run.json "errors" rewritten).
@@ -69,5 +71,14 @@ struct TransferRequest {
 };
 int transfer_command(const std::string& scene_path, const std::vector<std::string>& sets, std::string out_dir,
                      TransferRequest request, const RunFlags& flags);
+
+// `sphflume study SCENE --vary key=v1,v2 [--vary ...]`: every combination, one `sphflume run` each.
+struct StudyRequest {
+  std::string scene, out_dir;  // out_dir empty: out/<scene name>_study
+  std::vector<std::string> sets, vary;
+  int jobs = 1;     // runs at a time
+  int threads = 0;  // per run; 0: the machine's cores / jobs
+};
+int study_command(const StudyRequest& request);
 
 }  // namespace sphflume::app

@@ -1,7 +1,8 @@
 // sphflume: the command-line program. `check` validates and prints a scene; `run` runs it; `paddle` computes
 // the scene's paddle motion without SPH; `spectrum` analyses a record; `transfer` measures the paddle's
 // transfer function in SPH; `invert` turns a gauge record into the paddle motion; `keys` prints the scene key
-// table; `errors` judges a finished run against the scene's references. The commands are app/commands.hpp.
+// table; `errors` judges a finished run against the scene's references; `study` runs every combination of
+// varied keys. The commands are app/commands.hpp.
 // Exit codes: 0 ok, 1 unexpected failure, 2 bad input (scene, option, record file), 3 a run that went
 // unstable or a paddle that left its limits, 130 stopped by the user.
 #include <iostream>
@@ -25,6 +26,7 @@ struct Options {
   sphflume::app::TransferRequest transfer;
   sphflume::app::InvertRequest invert;
   sphflume::app::LoopRequest loop;
+  sphflume::app::StudyRequest study;
 };
 
 void add_scene(CLI::App* cmd, Options& o, const char* what = "scene file (.toml)") {
@@ -158,6 +160,13 @@ int main(int argc, char** argv) {
   auto* errors = app.add_subcommand("errors", "the scene's [[reference]] comparisons against a finished run: run.json \"errors\"");
   add_scene(errors, o, "the scene file (.toml) the run was made from, with its [[reference]] tables");
   errors->add_option("out", o.out_dir, "the run's output directory (its run.json and gauges.csv)")->required();
+  auto* study = app.add_subcommand("study", "every combination of the varied keys, one run each: study.csv, study.json, plots");
+  study->add_option("scene", o.study.scene, "scene file (.toml), with the [[reference]] tables its errors come from")->required();
+  study->add_option("--vary", o.study.vary, "key.path=v1,v2,...: a key as --set takes it and its values (repeatable)")->required();
+  study->add_option("--set", o.study.sets, "override a scene key in every run: key.path=value (repeatable)");
+  study->add_option("--jobs", o.study.jobs, "runs at a time (default 1)")->check(CLI::PositiveNumber);
+  study->add_option("--threads", o.study.threads, "OpenMP threads per run (default: the cores / jobs)")->check(CLI::PositiveNumber);
+  study->add_option("--out", o.study.out_dir, "output directory (default out/<scene name>_study)");
   auto* keys = app.add_subcommand("keys", "print the scene key table: path, type, default, unit, range, meaning");
   keys->add_option("prefix", o.key_prefix, "only the keys at and under this dotted path (e.g. paddle.wave, gauge)");
   keys->add_flag("--markdown", o.markdown, "as a markdown table (the key tables of docs/scene*.md)");
@@ -166,6 +175,7 @@ int main(int argc, char** argv) {
   namespace cmd = sphflume::app;
   return exit_of([&] {
     if (*check) return cmd::check_command(o.scene_path, o.sets);
+    if (*study) return cmd::study_command(o.study);
     if (*errors) return cmd::errors_command(o.scene_path, o.sets, o.out_dir);
     if (*keys) return cmd::keys_command(o.key_prefix, o.markdown);
     if (*paddle) return cmd::paddle_command(o.scene_path, o.sets, o.out_dir);

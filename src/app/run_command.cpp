@@ -72,6 +72,7 @@ RunOptions run_options(const std::string& out_dir, const RunFlags& f) {
 }
 
 void stop_on_sigint() { std::signal(SIGINT, on_sigint); }
+bool stop_requested() { return g_stop.load(); }
 
 int run_command(const std::string& scene_path, const std::vector<std::string>& sets, std::string out_dir,
                 const RunFlags& flags, bool plot) {

@@ -46,8 +46,18 @@ set_tests_properties(app.run_judges_itself_against_its_references PROPERTIES LAB
 add_test(NAME app.errors_needs_a_run COMMAND sphflume errors ${CMAKE_SOURCE_DIR}/cases/regular_slope.toml ${CMAKE_CURRENT_BINARY_DIR}/no_such_run)
 set_tests_properties(app.errors_needs_a_run PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "no_such_run: no run.json")
 
+add_test(NAME app.study_runs_every_combination_and_keeps_them
+  COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/bed_pressure_flat.toml
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/study_run -P ${CMAKE_CURRENT_SOURCE_DIR}/study_run.cmake)
+set_tests_properties(app.study_runs_every_combination_and_keeps_them PROPERTIES LABELS integration)
+# A --vary key the schema lacks is refused before any run starts, naming the combination and the key.
+add_test(NAME app.study_refuses_an_unknown_key COMMAND sphflume study ${CMAKE_SOURCE_DIR}/cases/still_water.toml
+         --vary particles.dxx=0.02 --out ${CMAKE_CURRENT_BINARY_DIR}/study_refused)
+set_tests_properties(app.study_refuses_an_unknown_key PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "study run particles.dxx=0.02: .*unknown key 'particles.dxx'")
+
 # ---- the paddle and spectrum commands ------------------------------------------------------------------
-sphflume_add_gtest(app_unit_tests SOURCES app_commands_test.cpp transfer_study_test.cpp reference_errors_test.cpp LIBS sphflume_app nlohmann_json::nlohmann_json)
+sphflume_add_gtest(app_unit_tests SOURCES app_commands_test.cpp transfer_study_test.cpp reference_errors_test.cpp study_test.cpp LIBS sphflume_app nlohmann_json::nlohmann_json)
 gtest_discover_tests(app_unit_tests TEST_PREFIX app. PROPERTIES LABELS unit)
 
 set(EXAMPLES ${CMAKE_SOURCE_DIR}/cases/examples)
