@@ -21,7 +21,8 @@ add_library(wavegen STATIC
   src/record_comparison.cpp
   src/bound_waves.cpp
   src/closed_loop.cpp
-  src/periodic_record.cpp)
+  src/periodic_record.cpp
+  src/reflection_analysis.cpp)
 add_library(sphflume::wavegen ALIAS wavegen)
 target_include_directories(wavegen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(wavegen PUBLIC cxx_std_20)

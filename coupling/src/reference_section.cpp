@@ -7,6 +7,8 @@
 #include <cmath>
 #include <filesystem>
 #include <numeric>
+#include <optional>
+#include <type_traits>
 #include <variant>
 
 #include "sphflume/io/number_table.hpp"
@@ -24,12 +26,14 @@ std::vector<SceneKey> all_reference_keys() {
        .meaning = "what a gauge or pressure sensor is compared with after the run; the error metrics go to run.json "
                   "\"errors\" beside the wall time (docs/references.md)"},
       {.path = "reference[].kind", .type = T::choice,
-       .options = {"record", "linear_elevation", "linear_shoaling", "hydrostatic", "points"},
+       .options = {"record", "linear_elevation", "linear_shoaling", "hydrostatic", "points", "reflection"},
        .meaning = "record: a time series from a file at a gauge or sensor; linear_elevation: the paddle's wave by "
                   "linear theory over a flat bed at a gauge; linear_shoaling: the paddle's regular wave height "
                   "shoaled to a gauge's depth; hydrostatic: rho0 g (level - z) at a sensor; points: measured heights "
-                  "or mean levels along the flume against the gauges'"},
-      {.path = "reference[].name", .type = T::string, .derived = "<gauge or sensor>_<kind>; points: <quantity>_points",
+                  "or mean levels along the flume against the gauges'; reflection: a row of gauges split into "
+                  "incident and reflected waves (Mansard & Funke 1980)"},
+      {.path = "reference[].name", .type = T::string,
+       .derived = "<gauge or sensor>_<kind>; points: <quantity>_points; reflection: reflection_<first gauge>",
        .rule = "unique among the references", .meaning = "its key under run.json \"errors\""},
       {.path = "reference[].gauge", .type = T::string,
        .rule = "a [[gauge]]'s name; a record takes gauge or sensor", .meaning = "record, linear_elevation, linear_shoaling: the gauge judged"},
@@ -58,9 +62,18 @@ std::vector<SceneKey> all_reference_keys() {
        .meaning = "points: the tank's x at the file's x = 0 (x from a slope's toe: the toe's x)"},
       {.path = "reference[].normalise", .absent = "height: the offshore-most point's value; mean_level: none",
        .unit = "m", .range = positive(), .meaning = "points: the RMS error is also given over this (a reference height H0)"},
+      {.path = "reference[].gauges", .type = T::array,
+       .rule = "two or more [[gauge]] names, over a flat bed; spacings of 0.05-0.45 of a wavelength resolve a "
+               "frequency (Goda & Suzuki 1976)",
+       .meaning = "reflection: the row of gauges"},
+      {.path = "reference[].f_lo", .derived = "half the paddle wave's (peak) frequency", .unit = "Hz", .range = positive(),
+       .meaning = "reflection: the band's lower end"},
+      {.path = "reference[].f_hi", .derived = "1.5 times a regular wave's frequency, twice a spectrum's peak frequency",
+       .unit = "Hz", .range = positive(), .rule = "> f_lo", .meaning = "reflection: the band's upper end"},
       {.path = "reference[].start", .derived = "gauges.analysis_start", .unit = "s", .range = non_negative(),
        .rule = "leaving nothing of the run: the gauges' window, with a warning",
-       .meaning = "record, linear_elevation, hydrostatic: start of the window compared"},
+       .meaning = "record, linear_elevation, hydrostatic, reflection: start of the window compared (a regular "
+                  "wave's reflection: cut to whole periods)"},
       {.path = "reference[].end", .derived = "gauges.analysis_end", .unit = "s", .range = non_negative(),
        .rule = "> start; past time.end: time.end, with a warning", .meaning = "end of that window"},
   };
@@ -123,11 +136,65 @@ void read_window(SceneReader& r, const Entry& e, const Scene& s, ReferenceScene&
            "= " + fmt_num(ref.end) + ": must exceed " + e.at + ".start = " + fmt_num(ref.start));
 }
 
+// The paddle wave's (peak) period: the default band of a reflection analysis is set from it.
+double paddle_peak_period(const Scene& s) {
+  if (!s.paddle) return 0.0;
+  return std::visit([](const auto& w) -> double {
+    using W = std::decay_t<decltype(w)>;
+    if constexpr (std::is_same_v<W, wavegen::RegularWave>) return w.period;
+    else if constexpr (std::is_same_v<W, wavegen::MeasuredMotion>) return w.peak_period;
+    else return w.Tp;
+  }, s.paddle->wave.wave);
+}
+
+// reflection: two or more named gauges, sorted by x, over a flat bed; the band and the window.
+void read_reflection(SceneReader& r, const Entry& e, const Scene& s, ReferenceScene& ref) {
+  const toml::node* n = r.node(e.t, e.at, "gauges", KeyType::array);
+  const std::string key = e.at + ".gauges";
+  if (!n) r.fail(&e.t, key, "is missing: an array of two or more [[gauge]] names is required");
+  const auto* arr = n->as_array();
+  if (!arr || arr->size() < 2) r.fail(n, key, "= " + node_text(*n) + ": allowed an array of two or more [[gauge]] names");
+  std::vector<std::pair<double, std::string>> row;
+  for (std::size_t k = 0; k < arr->size(); ++k) {
+    const toml::node* g = arr->get(k);
+    const auto it = g->is_string() ? std::find_if(s.gauges.begin(), s.gauges.end(),
+                                                  [&](const GaugeScene& gs) { return gs.name == g->value<std::string>().value(); })
+                                   : s.gauges.end();
+    if (it == s.gauges.end())
+      r.fail(g, key + "[" + std::to_string(k) + "]", "= " + node_text(*g) + ": allowed the name of a [[gauge]]");
+    row.emplace_back(it->x, it->name);
+  }
+  std::sort(row.begin(), row.end());
+  for (std::size_t k = 1; k < row.size(); ++k)
+    if (row[k].first == row[k - 1].first) r.fail(n, key, "= " + node_text(*n) + ": gauges " + row[k - 1].second + " and " +
+                                                              row[k].second + " stand at the same x: allowed gauges at different x");
+  const double z0 = s.tank.bed_z(row.front().first);
+  for (const auto& [x, name] : row)
+    if (std::abs(s.tank.bed_z(x) - z0) > 1e-9)
+      r.fail(n, key, "= " + node_text(*n) + ": the bed under gauge " + name + " (z = " + fmt_num(s.tank.bed_z(x)) +
+                         ") differs from that under " + row.front().second + " (z = " + fmt_num(z0) +
+                         "): allowed a row over a flat bed (one depth for the dispersion relation)");
+  for (const auto& [x, name] : row) ref.gauges.push_back(name);
+  const double Tp = paddle_peak_period(s);
+  const bool regular = s.paddle && std::holds_alternative<wavegen::RegularWave>(s.paddle->wave.wave);
+  const std::optional<double> lo_def = Tp > 0.0 ? std::optional<double>(0.5 / Tp) : std::nullopt;
+  const std::optional<double> hi_def = Tp > 0.0 ? std::optional<double>((regular ? 1.5 : 2.0) / Tp) : std::nullopt;
+  if (!lo_def && (!r.has(e.t, "f_lo") || !r.has(e.t, "f_hi")))
+    r.fail(&e.t, key, "needs " + e.at + ".f_lo and .f_hi: the scene has no paddle wave to take the band from");
+  ref.f_lo = r.number(e.t, e.at, "f_lo", {.def = lo_def});
+  ref.f_hi = r.number(e.t, e.at, "f_hi", {.def = hi_def});
+  if (!(ref.f_hi > ref.f_lo))
+    r.fail(e.t.get("f_hi") ? e.t.get("f_hi") : &e.t, e.at + ".f_hi", "= " + fmt_num(ref.f_hi) + ": must exceed " + e.at +
+                                                                          ".f_lo = " + fmt_num(ref.f_lo));
+  ref.period = regular ? Tp : 0.0;
+  read_window(r, e, s, ref);
+}
+
 ReferenceScene read_reference(SceneReader& r, const Entry& e, const Scene& s) {
   ReferenceScene ref;
   ref.kind = r.choice(e.t, e.at, "kind",
                       {ReferenceKind::record, ReferenceKind::linear_elevation, ReferenceKind::linear_shoaling,
-                       ReferenceKind::hydrostatic, ReferenceKind::points});
+                       ReferenceKind::hydrostatic, ReferenceKind::points, ReferenceKind::reflection});
   const bool by_gauge = ref.kind == ReferenceKind::linear_elevation || ref.kind == ReferenceKind::linear_shoaling ||
                         (ref.kind == ReferenceKind::record && r.has(e.t, "gauge"));
   const bool by_sensor = ref.kind == ReferenceKind::hydrostatic || (ref.kind == ReferenceKind::record && !by_gauge);
@@ -148,6 +215,7 @@ ReferenceScene read_reference(SceneReader& r, const Entry& e, const Scene& s) {
     case ReferenceKind::linear_elevation: kind_word = "linear_elevation"; read_window(r, e, s, ref); break;
     case ReferenceKind::linear_shoaling: kind_word = "linear_shoaling"; break;
     case ReferenceKind::hydrostatic: kind_word = "hydrostatic"; read_window(r, e, s, ref); break;
+    case ReferenceKind::reflection: kind_word = "reflection"; read_reflection(r, e, s, ref); break;
     case ReferenceKind::points: {
       ref.quantity = r.choice(e.t, e.at, "quantity", {PointsQuantity::height, PointsQuantity::mean_level});
       kind_word = ref.quantity == PointsQuantity::height ? "height" : "mean_level";
@@ -159,8 +227,11 @@ ReferenceScene read_reference(SceneReader& r, const Entry& e, const Scene& s) {
       break;
     }
   }
-  const std::string target = !ref.gauge.empty() ? ref.gauge : ref.sensor;
-  ref.name = r.string(e.t, e.at, "name", ref.kind == ReferenceKind::points ? kind_word + "_points" : target + "_" + kind_word);
+  const std::string target = !ref.gauge.empty() ? ref.gauge : !ref.sensor.empty() ? ref.sensor : "";
+  const std::string derived = ref.kind == ReferenceKind::points       ? kind_word + "_points"
+                              : ref.kind == ReferenceKind::reflection ? "reflection_" + ref.gauges.front()
+                                                                      : target + "_" + kind_word;
+  ref.name = r.string(e.t, e.at, "name", derived);
   return ref;
 }
 
@@ -245,7 +316,11 @@ void check_references(const SceneReader& r, Scene& s, std::vector<std::string>& 
 std::string reference_report(const Scene& s) {
   std::string out;
   for (const auto& ref : s.references) {
-    const std::string target = !ref.gauge.empty() ? "gauge " + ref.gauge : !ref.sensor.empty() ? "sensor " + ref.sensor : "the gauges";
+    std::string target = !ref.gauge.empty() ? "gauge " + ref.gauge : !ref.sensor.empty() ? "sensor " + ref.sensor : "the gauges";
+    if (ref.kind == ReferenceKind::reflection) {
+      target = "incident and reflected waves at";
+      for (const auto& g : ref.gauges) target += " " + g;
+    }
     out += "reference        " + ref.name + ": " + target +
            (ref.file.empty() ? "" : " against " + ref.file + " (" + std::to_string(ref.at.size()) + " rows)") + "\n";
   }

@@ -15,6 +15,7 @@
 #include <wavegen/dispersion.hpp>
 #include <wavegen/record_comparison.hpp>
 #include <wavegen/record_statistics.hpp>
+#include <wavegen/reflection_analysis.hpp>
 #include <wavegen/target_elevation.hpp>
 
 #include "app/run_json.hpp"
@@ -199,6 +200,52 @@ ReferenceError points(const ReferenceScene& ref, const Json& run) {
   return {ref.name, line, j};
 }
 
+// A row of gauges split into incident and reflected waves over the window (a regular wave's cut to whole
+// periods, so that its harmonics fall on bins); reflection_<name>.csv holds the two spectra.
+ReferenceError reflection(const Scene& s, const ReferenceScene& ref, const NumberTable& csv, const std::string& out_dir) {
+  const auto& t = csv.columns[column_index(csv, "t", "gauges.csv")];
+  double t1 = ref.end;
+  if (ref.period > 0.0) t1 = ref.start + std::floor((ref.end - ref.start) / ref.period + 1e-9) * ref.period;
+  std::vector<std::size_t> rows;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= ref.start - 1e-9 && t[i] < t1 - 1e-9) rows.push_back(i);
+  if (rows.size() < 8) return not_compared(ref, std::to_string(rows.size()) + " samples in the window: needs 8");
+  std::vector<std::vector<double>> recs;
+  std::vector<double> xs;
+  for (const auto& name : ref.gauges) {
+    const auto& v = csv.columns[column_index(csv, "eta_" + name, "gauges.csv")];
+    std::vector<double> r;
+    for (std::size_t i : rows) {
+      if (!std::isfinite(v[i])) return not_compared(ref, "gauge " + name + " is dry at t = " + std::to_string(t[i]) + " s");
+      r.push_back(v[i]);
+    }
+    recs.push_back(std::move(r));
+    xs.push_back(std::find_if(s.gauges.begin(), s.gauges.end(), [&](const GaugeScene& g) { return g.name == name; })->x);
+  }
+  const double depth = s.surface_level() - s.tank.bed_z(xs.front());
+  const auto a = wavegen::mansard_funke_1980(recs, xs, depth, s.gauge_settings.interval, ref.f_lo, ref.f_hi, s.fluid.gravity);
+  if (a.bins_resolved == 0) return not_compared(ref, "no frequency in the band is resolved by the gauges' spacing");
+  {
+    std::FILE* f = std::fopen((std::filesystem::path(out_dir) / ("reflection_" + ref.name + ".csv")).c_str(), "w");
+    if (f) {
+      std::fprintf(f, "f,S_incident,S_reflected,resolved\n");
+      for (std::size_t k = 0; k < a.f.size(); ++k)
+        std::fprintf(f, "%.9g,%.9g,%.9g,%d\n", a.f[k], a.S_incident[k], a.S_reflected[k], a.resolved[k] ? 1 : 0);
+      std::fclose(f);
+    }
+  }
+  Json j{{"compared", true}, {"window", {t[rows.front()], t[rows.back()]}}, {"band", {ref.f_lo, ref.f_hi}},
+         {"depth", depth}, {"bins_resolved", a.bins_resolved}, {"reflection_coefficient", a.Kr},
+         {"Hm0_incident", a.Hm0_incident}, {"Hm0_reflected", a.Hm0_reflected}};
+  if (ref.period > 0.0) j["height_incident"] = std::sqrt(8.0 * a.m0_incident), j["height_reflected"] = std::sqrt(8.0 * a.m0_reflected);
+  char line[320];
+  std::snprintf(line, sizeof line,
+                "reference %s: reflection coefficient %.3f over %.3g-%.3g Hz (%d bins), Hm0 incident %.4f m, reflected %.4f m "
+                "(reflection_%s.csv)",
+                ref.name.c_str(), a.Kr, ref.f_lo, ref.f_hi, a.bins_resolved, a.Hm0_incident, a.Hm0_reflected, ref.name.c_str());
+  return {ref.name, line, j};
+}
+
 }  // namespace
 
 std::vector<ReferenceError> evaluate_references(const Scene& s, const std::string& out_dir) {
@@ -213,7 +260,7 @@ std::vector<ReferenceError> evaluate_references(const Scene& s, const std::strin
   if (s.paddle && !s.paddle->from_file) target = std::make_unique<wavegen::TargetElevation>(s.paddle->wave);
   for (const ReferenceScene& ref : s.references) {
     const bool series = ref.kind == ReferenceKind::record || ref.kind == ReferenceKind::linear_elevation ||
-                        ref.kind == ReferenceKind::hydrostatic;
+                        ref.kind == ReferenceKind::hydrostatic || ref.kind == ReferenceKind::reflection;
     if (series && csv.rows() == 0) {
       out.push_back(not_compared(ref, "the run left no gauges.csv"));
       continue;
@@ -235,6 +282,7 @@ std::vector<ReferenceError> evaluate_references(const Scene& s, const std::strin
       case ReferenceKind::linear_shoaling: out.push_back(shoaled_height(s, ref, run)); break;
       case ReferenceKind::hydrostatic: out.push_back(hydrostatic(s, ref, csv)); break;
       case ReferenceKind::points: out.push_back(points(ref, run)); break;
+      case ReferenceKind::reflection: out.push_back(reflection(s, ref, csv, out_dir)); break;
     }
   }
   Json refs = Json::object();

@@ -16,6 +16,7 @@
 #include "sphflume/io/probes.hpp"
 #include "sphflume/io/scene_fingerprint.hpp"
 #include "sphflume/io/scene_loader.hpp"
+#include "sphflume/run/output_room.hpp"
 #include "sphflume/run/progress.hpp"
 #include "sphflume/run/run_summary.hpp"
 #include "sphflume/solver/flume.hpp"
@@ -73,6 +74,7 @@ class SceneRun {
   void start_fresh();
   void resume_from_checkpoint();
   bool step_once();  // false: the run ends (res_ says why)
+  std::string time_step_setter_text() const;  // which particle and condition set the step, for the floor's cause
   void save_checkpoint();
   void take_out_leaked();
   void finish();
@@ -245,6 +247,7 @@ bool SceneRun::step_once() {
   if (auto bad = watch_.check(integ_.particles(), rep.dt, integ_.steps(), integ_.time(), &res_.density)) {
     res_.status = RunStatus::unstable;
     res_.cause = bad->cause;
+    if (!(rep.dt >= scene_.time.dt_min)) res_.cause += time_step_setter_text();
     integ_.restore_step_start();  // the last good state goes to disk, never the broken one
     if (writer_) writer_->write(integ_.particles(), eos_, integ_.time());
     return false;
@@ -259,6 +262,19 @@ bool SceneRun::step_once() {
     next_output_ += scene_.output.interval;
   }
   return true;
+}
+
+// The dt floor's cause names what set the step: a particle whose acceleration (force condition, Monaghan &
+// Kos 1999) or whose sound speed and approach speed (Courant-viscous) allow no more; it is where the run
+// failed.
+std::string SceneRun::time_step_setter_text() const {
+  const auto st = integ_.time_step_setter();
+  if (st.condition == "fixed") return " (the fixed time.dt)";
+  const Particles& P = integ_.particles();
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "; the step is set by the %s condition of particle id %d at (x, z) = (%.5g, %.5g) m (%.3g s before the CFL factor)",
+                st.condition.c_str(), P.id[st.index], P.x[st.index], P.z[st.index], st.limit);
+  return buf;
 }
 
 // The figures of the run, the gauges' last sample and statistics, the last snapshot of a stopped run, and
@@ -297,7 +313,7 @@ void SceneRun::finish() {
 }
 
 RunResult SceneRun::run() {
-  if (!opt_.out_dir.empty()) std::filesystem::create_directories(opt_.out_dir);
+  if (!opt_.out_dir.empty()) prepare_output_folder(opt_.out_dir, scene_, integ_.particles().size());
   if (opt_.resume) resume_from_checkpoint();
   else start_fresh();
   if (integ_.paddle())

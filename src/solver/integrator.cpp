@@ -103,6 +103,23 @@ double Integrator::time_step_limit() const {
   return stress_ ? std::min(dt, dt_viscous_diffusion(h, stress_->largest_viscosity())) : dt;
 }
 
+Integrator::TimeStepSetter Integrator::time_step_setter() const {
+  if (par_.time.fixed_dt) return {"fixed", 0, *par_.time.fixed_dt};
+  const double h = par_.numerics.h;
+  TimeStepSetter s{"", 0, std::numeric_limits<double>::infinity()};
+  for (std::size_t i = 0; i < P_.size(); ++i) {
+    if (P_.kind[i] == Kind::fluid)
+      if (const double f = dt_force(h, std::hypot(P_.ax[i], P_.az[i])); f < s.limit) s = {"force", i, f};
+    if (P_.kind[i] == Kind::fluid || has_wall_rows(par_.numerics.boundary))
+      if (const double c = dt_courant_viscous(h, P_.c[i], P_.max_mu[i]); c < s.limit) s = {"Courant-viscous", i, c};
+  }
+  if (stress_) {
+    const double v = dt_viscous_diffusion(h, stress_->largest_viscosity()) / par_.time.cfl;
+    if (v < s.limit) s = {"viscous diffusion", s.index, v};
+  }
+  return s;
+}
+
 std::size_t Integrator::bytes() const {
   std::size_t b = grid_.bytes() + (shifter_ ? shifter_->bytes() : 0) + (stress_ ? stress_->bytes() : 0);
   for (const auto* v : {&P_.x, &P_.z, &P_.u, &P_.w, &P_.rho, &P_.x0, &P_.z0, &P_.u0, &P_.w0, &P_.rho0, &P_.ax, &P_.az,

@@ -56,6 +56,11 @@ add_test(NAME app.study_refuses_an_unknown_key COMMAND sphflume study ${CMAKE_SO
 set_tests_properties(app.study_refuses_an_unknown_key PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "study run particles.dxx=0.02: .*unknown key 'particles.dxx'")
 
+add_test(NAME app.sigkill_leaves_whole_outputs_and_resumes
+  COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/bed_pressure_flat.toml
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/sigkill_run -P ${CMAKE_CURRENT_SOURCE_DIR}/sigkill_run.cmake)
+set_tests_properties(app.sigkill_leaves_whole_outputs_and_resumes PROPERTIES LABELS integration)
+
 # ---- the paddle and spectrum commands ------------------------------------------------------------------
 sphflume_add_gtest(app_unit_tests SOURCES app_commands_test.cpp transfer_study_test.cpp reference_errors_test.cpp study_test.cpp LIBS sphflume_app nlohmann_json::nlohmann_json)
 gtest_discover_tests(app_unit_tests TEST_PREFIX app. PROPERTIES LABELS unit)

@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <wavegen/dispersion.hpp>
+
 #include "app/reference_errors.hpp"
 #include "sphflume/coupling/flume_scene.hpp"
 
@@ -137,6 +139,30 @@ TEST_F(ReferenceErrors, PointsBetweenGaugesAreInterpolatedAndThoseOutsideLeftOut
   const double rms_m = std::sqrt((0.058 * 0.058 + 0.065 * 0.065 + 0.101 * 0.101) / 3.0);
   EXPECT_NEAR(m["rms_error"].get<double>(), rms_m, 1e-12);
   EXPECT_NEAR(m["rms_error_over_normal"].get<double>(), rms_m / 0.04, 1e-12);
+}
+
+// g1 and g2 (2 m apart; L = 2.83 m at T = 1.5 s, d = 0.5 m) hold an incident wave and one a quarter its
+// height travelling back, and the window holds whole periods of it: the row reads 0.25.
+TEST_F(ReferenceErrors, ARowOfGaugesReadsTheReflectedWave) {
+  const Scene s = scene("[[reference]]\nkind = \"reflection\"\ngauges = [\"g1\", \"g2\"]\nstart = 2.0\nend = 19.0\n");
+  std::ofstream csv(dir / "gauges.csv");
+  csv << "t,eta_g1,eta_g2,p_bed\n";
+  csv.precision(12);
+  const double w = 2.0 * kPi / 1.5, k = wavegen::wavenumber(w, 0.5);
+  for (int i = 0; i <= 2000; ++i) {
+    const double t = 0.01 * i;
+    auto eta = [&](double x) { return 0.02 * std::cos(w * t - k * x) + 0.005 * std::cos(w * t + k * x + 0.7); };
+    csv << t << "," << eta(2.0) << "," << eta(4.0) << ",0\n";
+  }
+  csv.close();
+  std::ofstream(dir / "run.json") << "{}";
+  const auto out = evaluate_references(s, dir.string());
+  const auto r = errors()["references"]["reflection_g1"];
+  ASSERT_TRUE(r["compared"].get<bool>()) << r.dump();
+  EXPECT_NEAR(r["window"][1].get<double>(), 2.0 + 11 * 1.5 - 0.01, 1e-9);  // 11 whole periods from 2 s
+  EXPECT_NEAR(r["reflection_coefficient"].get<double>(), 0.25, 2e-3);
+  EXPECT_NEAR(r["height_incident"].get<double>(), 0.04, 2e-4);
+  EXPECT_TRUE(std::filesystem::exists(dir / "reflection_reflection_g1.csv"));
 }
 
 TEST_F(ReferenceErrors, AShortWindowIsSaidNotToBeCompared) {

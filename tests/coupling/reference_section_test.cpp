@@ -110,6 +110,23 @@ TEST(SceneReference, TheLinearKindsNeedTheirWave) {
   EXPECT_TRUE(has(j, "needs [paddle.wave] kind = \"regular\"")) << j;
 }
 
+TEST(SceneReference, AReflectionRowIsSortedByXAndTakesItsBandFromTheWave) {
+  const auto ls = load_flume_scene_text(tank() + "[[reference]]\nkind = \"reflection\"\ngauges = [\"g2\", \"g1\"]\n", "scene.toml");
+  const auto& r = ls.scene.references.at(0);
+  EXPECT_EQ(r.name, "reflection_g1");
+  EXPECT_EQ(r.gauges, (std::vector<std::string>{"g1", "g2"}));
+  EXPECT_NEAR(r.f_lo, 0.5 / 1.5, 1e-12);  // half the regular wave's frequency
+  EXPECT_NEAR(r.f_hi, 1.5 / 1.5, 1e-12);
+  EXPECT_DOUBLE_EQ(r.period, 1.5);
+  const std::string one = error_of(tank() + "[[reference]]\nkind = \"reflection\"\ngauges = [\"g1\"]\n");
+  EXPECT_TRUE(has(one, "key 'reference[0].gauges' = (array): allowed an array of two or more [[gauge]] names")) << one;
+  const std::string unknown = error_of(tank() + "[[reference]]\nkind = \"reflection\"\ngauges = [\"g1\", \"g9\"]\n");
+  EXPECT_TRUE(has(unknown, "key 'reference[0].gauges[1]' = \"g9\": allowed the name of a [[gauge]]")) << unknown;
+  std::string sloped = tank() + "[[reference]]\nkind = \"reflection\"\ngauges = [\"g1\", \"g2\"]\n";
+  sloped.replace(sloped.find("height = 0.8"), 12, "height = 0.8\nbed = [[0.0, 0.0], [3.0, 0.0], [10.0, 0.2]]");
+  EXPECT_TRUE(has(error_of(sloped), "allowed a row over a flat bed")) << error_of(sloped);
+}
+
 TEST(SceneReference, AWindowPastAShorterRunIsClippedToItWithAWarning) {
   const auto ls = load_flume_scene_text(tank() + "[[reference]]\nkind = \"hydrostatic\"\nsensor = \"bed\"\nstart = 2\nend = 12\n"
                                                  "[[reference]]\nkind = \"hydrostatic\"\nsensor = \"bed\"\nstart = 11\nend = 12\nname = \"late\"\n",

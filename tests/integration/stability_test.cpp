@@ -58,6 +58,8 @@ TEST(StabilityWatch, TimeStepFloorIsACause) {
   const RunResult r = run_scene(ls.scene, opt);
   EXPECT_EQ(r.status, RunStatus::unstable);
   EXPECT_NE(r.cause.find("below the floor time.dt_min"), std::string::npos) << r.cause;
+  // still water: the sound speed sets the step, at some particle the report names
+  EXPECT_NE(r.cause.find("the step is set by the Courant-viscous condition of particle id "), std::string::npos) << r.cause;
   EXPECT_EQ(r.steps, 0);
 }
 

@@ -13,6 +13,7 @@ enum class ReferenceKind {
   linear_shoaling,   // the paddle's regular wave height shoaled by linear theory to a gauge's depth
   hydrostatic,       // rho0 g (still level - z) at a pressure sensor
   points,            // measured values along the flume (a wave height or a mean level) against the gauges'
+  reflection,        // a row of gauges split into incident and reflected waves (Mansard & Funke 1980)
 };
 enum class PointsQuantity { height, mean_level };
 
@@ -27,7 +28,10 @@ struct ReferenceScene {
   std::vector<double> at, value;
   PointsQuantity quantity = PointsQuantity::height;
   double normal = 0.0;        // points: the RMS error is also given over this [m]; 0 = not
-  double start = 0.0, end = 0.0;  // record, linear_elevation, hydrostatic: the window compared [s]
+  double start = 0.0, end = 0.0;  // record, linear_elevation, hydrostatic, reflection: the window compared [s]
+  std::vector<std::string> gauges;  // reflection: the row of [[gauge]]s, by x
+  double f_lo = 0.0, f_hi = 0.0;    // reflection: the band [Hz]
+  double period = 0.0;              // reflection: a regular paddle wave's period [s] (the window is cut to whole periods); 0: none
 };
 
 }  // namespace sphflume

@@ -4,6 +4,7 @@
 // Monaghan & Kos (1999) or a fixed one. Both evaluate the rates twice per step.
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <optional>
 #include <vector>
 
@@ -68,6 +69,14 @@ class Integrator {
   std::size_t bytes() const;
   // The time step the scene's rule gives for the current rates.
   double time_step_limit() const;
+  // What sets that step: the condition, the particle (an index into the current arrays) and the condition's
+  // own limit before the CFL factor. A serial pass, for reports (the dt floor's), not for every step.
+  struct TimeStepSetter {
+    std::string condition;  // "force", "Courant-viscous", "viscous diffusion" or "fixed"
+    std::size_t index = 0;
+    double limit = 0.0;     // [s]
+  };
+  TimeStepSetter time_step_setter() const;
 
  private:
   void evaluate(bool with_shift_sums = false);
