@@ -56,6 +56,7 @@ if(SPHFLUME_BUILD_CORE)
   gtest_discover_tests(app_validation_tests TEST_PREFIX app. PROPERTIES LABELS validation TIMEOUT 3600)
 
   add_subdirectory(app)
+  add_subdirectory(stability)
 endif()
 
 # The layer rule (docs/architecture.md): the source tree passes it, and a tree with an upward include fails it.

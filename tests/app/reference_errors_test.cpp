@@ -37,7 +37,9 @@ TEST(LinearShoaling, HasTheTablesLeastValueAndGreensLawInShallowWater) {
 
 class ReferenceErrors : public ::testing::Test {
  protected:
-  std::filesystem::path dir = std::filesystem::temp_directory_path() / "sphflume_reference_errors";
+  // one folder per test: ctest runs the tests of this fixture side by side
+  std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                              ("sphflume_reference_errors_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   void SetUp() override {
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
