@@ -12,7 +12,7 @@ set_tests_properties(app.check_dam_break_buchner PROPERTIES LABELS unit
 # Every shipped flume case loads and resolves its paddle (a case that no longer parses is caught here).
 foreach(c flume regular_slope_test1 regular_slope_test2 regular_slope_test3 regular_slope_test1_coarse regular_slope
           hansen_svendsen_031041 hansen_svendsen_061071 transfer_flat awas_check bed_pressure_flat luth_bar_case_c
-          flume_record irregular_test irregular_test_paper boers_1c)
+          flume_record irregular_test irregular_test_paper boers_1c flat_wave_retention)
   add_test(NAME app.check_case_${c} COMMAND sphflume check ${CMAKE_SOURCE_DIR}/cases/${c}.toml)
   set_tests_properties(app.check_case_${c} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "paddle +piston at x = 0")
 endforeach()
