@@ -47,10 +47,12 @@ double interpolate(const std::vector<double>& xs, const std::vector<double>& ys,
   return (1.0 - w) * ys[j - 1] + w * ys[j];
 }
 
-double mean_of(const std::vector<double>& v) {
-  double s = 0.0;
-  for (double x : v) s += x;
-  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+double mean_of(const std::vector<double>& v) { return v.empty() ? 0.0 : wavegen::moments(v).mean; }
+
+// The scene's gauge or sensor of that name (the loader checked that it is there).
+template <class Named>
+const Named& named(const std::vector<Named>& all, const std::string& name) {
+  return *std::find_if(all.begin(), all.end(), [&](const Named& n) { return n.name == name; });
 }
 
 ReferenceError not_compared(const ReferenceScene& ref, const std::string& why) {
@@ -140,8 +142,7 @@ ReferenceError shoaled_height(const Scene& s, const ReferenceScene& ref, const J
 }
 
 ReferenceError hydrostatic(const Scene& s, const ReferenceScene& ref, const NumberTable& csv) {
-  const auto& ps = *std::find_if(s.pressure_sensors.begin(), s.pressure_sensors.end(),
-                                 [&](const PressureSensorScene& p) { return p.name == ref.sensor; });
+  const auto& ps = named(s.pressure_sensors, ref.sensor);
   const double pref = s.fluid.rho0 * s.fluid.gravity * std::max(0.0, s.surface_level() - ps.z);
   const Paired p = pair_series(csv, "p_" + ref.sensor, ref.start, ref.end, [&](double) { return pref; });
   if (p.sph.size() < 2) return not_compared(ref, std::to_string(p.sph.size()) + " samples in the window: needs 2");
@@ -220,7 +221,7 @@ ReferenceError reflection(const Scene& s, const ReferenceScene& ref, const Numbe
       r.push_back(v[i]);
     }
     recs.push_back(std::move(r));
-    xs.push_back(std::find_if(s.gauges.begin(), s.gauges.end(), [&](const GaugeScene& g) { return g.name == name; })->x);
+    xs.push_back(named(s.gauges, name).x);
   }
   const double depth = s.surface_level() - s.tank.bed_z(xs.front());
   const auto a = wavegen::mansard_funke_1980(recs, xs, depth, s.gauge_settings.interval, ref.f_lo, ref.f_hi, s.fluid.gravity);
@@ -274,7 +275,7 @@ std::vector<ReferenceError> evaluate_references(const Scene& s, const std::strin
         break;
       }
       case ReferenceKind::linear_elevation: {
-        const double x = std::find_if(s.gauges.begin(), s.gauges.end(), [&](const GaugeScene& g) { return g.name == ref.gauge; })->x;
+        const double x = named(s.gauges, ref.gauge).x;
         const Paired p = pair_series(csv, "eta_" + ref.gauge, ref.start, ref.end, [&](double t) { return (*target)(x, t); });
         out.push_back(compare_series(ref, p, dt, true));
         break;

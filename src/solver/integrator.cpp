@@ -87,34 +87,38 @@ void Integrator::evaluate(bool with_shift_sums) {
   if (stress_) stress_->add_to_rates(P_, grid_);
 }
 
+// Particle i's force and Courant-viscous limits (Monaghan & Kos 1999) from the last evaluation's rates and
+// sound speeds; infinite where the condition does not apply to it.
+Integrator::ParticleStepLimits Integrator::step_limits(std::size_t i) const {
+  const double h = par_.numerics.h, inf = std::numeric_limits<double>::infinity();
+  const bool fluid = P_.kind[i] == Kind::fluid;
+  return {fluid ? dt_force(h, std::hypot(P_.ax[i], P_.az[i])) : inf,
+          fluid || has_wall_rows(par_.numerics.boundary) ? dt_courant_viscous(h, P_.c[i], P_.max_mu[i]) : inf};
+}
+
 double Integrator::time_step_limit() const {
   if (par_.time.fixed_dt) return *par_.time.fixed_dt;
-  const double h = par_.numerics.h;
   double dtf = std::numeric_limits<double>::infinity(), dtcv = dtf;
-  // the sound speeds of the last evaluation (P_.c), as the accelerations and max_mu
 #pragma omp parallel for reduction(min : dtf, dtcv) schedule(static)
   for (std::size_t i = 0; i < P_.size(); ++i) {
-    if (P_.kind[i] == Kind::fluid)
-      dtf = std::min(dtf, dt_force(h, std::hypot(P_.ax[i], P_.az[i])));
-    if (P_.kind[i] == Kind::fluid || has_wall_rows(par_.numerics.boundary))
-      dtcv = std::min(dtcv, dt_courant_viscous(h, P_.c[i], P_.max_mu[i]));
+    const ParticleStepLimits l = step_limits(i);
+    dtf = std::min(dtf, l.force);
+    dtcv = std::min(dtcv, l.courant_viscous);
   }
   const double dt = monaghan_kos_1999_dt(par_.time.cfl, dtf, dtcv);
-  return stress_ ? std::min(dt, dt_viscous_diffusion(h, stress_->largest_viscosity())) : dt;
+  return stress_ ? std::min(dt, dt_viscous_diffusion(par_.numerics.h, stress_->largest_viscosity())) : dt;
 }
 
 Integrator::TimeStepSetter Integrator::time_step_setter() const {
   if (par_.time.fixed_dt) return {"fixed", 0, *par_.time.fixed_dt};
-  const double h = par_.numerics.h;
   TimeStepSetter s{"", 0, std::numeric_limits<double>::infinity()};
   for (std::size_t i = 0; i < P_.size(); ++i) {
-    if (P_.kind[i] == Kind::fluid)
-      if (const double f = dt_force(h, std::hypot(P_.ax[i], P_.az[i])); f < s.limit) s = {"force", i, f};
-    if (P_.kind[i] == Kind::fluid || has_wall_rows(par_.numerics.boundary))
-      if (const double c = dt_courant_viscous(h, P_.c[i], P_.max_mu[i]); c < s.limit) s = {"Courant-viscous", i, c};
+    const ParticleStepLimits l = step_limits(i);
+    if (l.force < s.limit) s = {"force", i, l.force};
+    if (l.courant_viscous < s.limit) s = {"Courant-viscous", i, l.courant_viscous};
   }
   if (stress_) {
-    const double v = dt_viscous_diffusion(h, stress_->largest_viscosity()) / par_.time.cfl;
+    const double v = dt_viscous_diffusion(par_.numerics.h, stress_->largest_viscosity()) / par_.time.cfl;
     if (v < s.limit) s = {"viscous diffusion", s.index, v};
   }
   return s;

@@ -79,6 +79,10 @@ class Integrator {
   TimeStepSetter time_step_setter() const;
 
  private:
+  struct ParticleStepLimits {
+    double force, courant_viscous;  // [s], before the CFL factor
+  };
+  ParticleStepLimits step_limits(std::size_t i) const;
   void evaluate(bool with_shift_sums = false);
   void advance_from_step_start(double tau);
   // Cell-sort the particles and their per-particle wall data (and the step-start copies when asked).
