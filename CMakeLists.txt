@@ -49,6 +49,24 @@ if(SPHFLUME_NATIVE)
   add_compile_options(-march=native)
 endif()
 
+# AddressSanitizer and UndefinedBehaviorSanitizer over the whole tree (CI builds the unit tier and the quick
+# integration tests so, .ci/run): any report stops the test that made it. -O1 keeps the tests quick.
+option(SPHFLUME_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# libFuzzer targets (fuzz/, docs/fuzzing.md): clang only; the whole tree gets the fuzzer's coverage
+# instrumentation and both sanitizers.
+option(SPHFLUME_FUZZ "Build the libFuzzer targets under fuzz/ (needs clang)" OFF)
+if(SPHFLUME_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "SPHFLUME_FUZZ needs clang (apt-get install clang; cmake -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang)")
+endif()
+if(SPHFLUME_SANITIZE OR SPHFLUME_FUZZ)
+  set(sphflume_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(${sphflume_sanitizers} -O1 -g1)
+  add_link_options(${sphflume_sanitizers})
+endif()
+if(SPHFLUME_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 if(SPHFLUME_BUILD_WAVEGEN)
   add_subdirectory(wavegen)
 endif()
@@ -66,4 +84,5 @@ if(SPHFLUME_BUILD_TESTS)
 endif()
 if(SPHFLUME_BUILD_CORE)
   add_subdirectory(bench)
+  add_subdirectory(fuzz)
 endif()

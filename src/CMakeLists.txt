@@ -54,6 +54,7 @@ add_library(sphflume_io STATIC
   io/break_point.cpp
   io/particle_writer.cpp
   io/checkpoint.cpp
+  io/hdf5_messages.cpp
 )
 target_link_libraries(sphflume_io PUBLIC sphflume_solver wavegen tomlplusplus::tomlplusplus
   PRIVATE hdf5::hdf5)

@@ -11,14 +11,18 @@ Reads STUDY_DIR/study.json (one row per run: the varied values, the run's cost, 
                         of convergence: the slope of a least-squares line through log |error| against log dx
 Prints, per metric, the Pareto front and the observed orders (the fit's and each successive pair's) as
 markdown tables. The metrics by default: every column ending in rms_error_over_normal, rms_error_over_std,
-height_error, wave_height_error or mean_error (absolute values); --metric names columns instead.
+height_error, wave_height_error, mean_error or arrival_relative_error (absolute values); --metric names
+columns instead.
 """
 import argparse
 import json
 import math
 import os
 
-DEFAULT_ENDINGS = ("rms_error_over_normal", "rms_error_over_std", "height_error", "wave_height_error", "mean_error")
+DEFAULT_ENDINGS = (
+    "rms_error_over_normal", "rms_error_over_std", "height_error", "wave_height_error", "mean_error",
+    "arrival_relative_error",
+)
 
 
 def pareto(points):

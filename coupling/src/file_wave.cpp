@@ -124,9 +124,21 @@ wavegen::UniformRecord repeated_record(const FileWaveRequest& q, const Samples& 
                                                      std::to_string(q.harmonics));
   // 64 samples a period carry the 8th harmonic at 8 points a wavelength in time.
   const int per_period = std::max(64, 8 * q.harmonics);
-  const int periods = static_cast<int>(std::ceil(std::max(q.duration, span) / q.record_period));
-  const wavegen::PeriodicRecord p =
-      wavegen::periodic_record(s.t, s.v, q.record_period, q.harmonics, periods, per_period, q.period_search);
+  const double whole = std::ceil(std::max(q.duration, span) / q.record_period);
+  if (whole * per_period > 5e7)
+    throw FileWaveError("paddle.wave.record_period", q.file + ": " + fmt_num(whole * per_period) +
+                                                         " samples to play the record over time.end: allowed up to 5e7 "
+                                                         "(a shorter time.end or a longer record_period)");
+  const int periods = static_cast<int>(whole);
+  // The search stretches the samples' times: a record of barely one period can end under one (invalid_argument).
+  const wavegen::PeriodicRecord p = [&] {
+    try {
+      return wavegen::periodic_record(s.t, s.v, q.record_period, q.harmonics, periods, per_period, q.period_search);
+    } catch (const std::invalid_argument& e) {
+      throw FileWaveError("paddle.wave.record_period", q.file + ": " + e.what() +
+                                                           ": allowed a record of more than one period of samples");
+    }
+  }();
   fw.samples_period = p.samples_period;
   if (std::abs(p.samples_period / q.record_period - 1.0) > 0.002)
     warn(fw, "paddle.wave.period_search", p.samples_period,

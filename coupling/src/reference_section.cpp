@@ -26,19 +26,20 @@ std::vector<SceneKey> all_reference_keys() {
        .meaning = "what a gauge or pressure sensor is compared with after the run; the error metrics go to run.json "
                   "\"errors\" beside the wall time (docs/references.md)"},
       {.path = "reference[].kind", .type = T::choice,
-       .options = {"record", "linear_elevation", "linear_shoaling", "hydrostatic", "points", "reflection"},
+       .options = {"record", "linear_elevation", "linear_shoaling", "hydrostatic", "points", "reflection", "arrival"},
        .meaning = "record: a time series from a file at a gauge or sensor; linear_elevation: the paddle's wave by "
                   "linear theory over a flat bed at a gauge; linear_shoaling: the paddle's regular wave height "
                   "shoaled to a gauge's depth; hydrostatic: rho0 g (level - z) at a sensor; points: measured heights "
                   "or mean levels along the flume against the gauges'; reflection: a row of gauges split into "
-                  "incident and reflected waves (Mansard & Funke 1980)"},
+                  "incident and reflected waves (Mansard & Funke 1980); arrival: the first time a gauge's elevation "
+                  "or a sensor's pressure passes a threshold, against a measured time (a surge front, an impact)"},
       {.path = "reference[].name", .type = T::string,
        .derived = "<gauge or sensor>_<kind>; points: <quantity>_points; reflection: reflection_<first gauge>",
        .rule = "unique among the references", .meaning = "its key under run.json \"errors\""},
       {.path = "reference[].gauge", .type = T::string,
-       .rule = "a [[gauge]]'s name; a record takes gauge or sensor", .meaning = "record, linear_elevation, linear_shoaling: the gauge judged"},
+       .rule = "a [[gauge]]'s name; a record or an arrival takes gauge or sensor", .meaning = "record, linear_elevation, linear_shoaling, arrival: the gauge judged"},
       {.path = "reference[].sensor", .type = T::string,
-       .rule = "a [[pressure_sensor]]'s name; a record takes gauge or sensor", .meaning = "record, hydrostatic: the pressure sensor judged"},
+       .rule = "a [[pressure_sensor]]'s name; a record or an arrival takes gauge or sensor", .meaning = "record, hydrostatic, arrival: the pressure sensor judged"},
       {.path = "reference[].file", .type = T::string,
        .rule = "a table (CSV with a header, or whitespace columns with or without one; # comments); finite, "
                "strictly increasing times (record) or x (points), each fault named by its line",
@@ -70,6 +71,11 @@ std::vector<SceneKey> all_reference_keys() {
        .meaning = "reflection: the band's lower end"},
       {.path = "reference[].f_hi", .derived = "1.5 times a regular wave's frequency, twice a spectrum's peak frequency",
        .unit = "Hz", .range = positive(), .rule = "> f_lo", .meaning = "reflection: the band's upper end"},
+      {.path = "reference[].threshold", .unit = "m or Pa", .rule = "required for an arrival",
+       .meaning = "arrival: the elevation (gauge) or pressure (sensor) whose first crossing from below is the arrival; "
+                  "the run's time is interpolated between the two samples around it"},
+      {.path = "reference[].arrival_time", .unit = "s", .range = non_negative(), .rule = "required for an arrival",
+       .meaning = "arrival: the measured arrival (the laboratory record's first sample past the threshold)"},
       {.path = "reference[].start", .derived = "gauges.analysis_start", .unit = "s", .range = non_negative(),
        .rule = "leaving nothing of the run: the gauges' window, with a warning",
        .meaning = "record, linear_elevation, hydrostatic, reflection: start of the window compared (a regular "
@@ -181,8 +187,9 @@ void read_reflection(SceneReader& r, const Entry& e, const Scene& s, ReferenceSc
   const std::optional<double> hi_def = Tp > 0.0 ? std::optional<double>((regular ? 1.5 : 2.0) / Tp) : std::nullopt;
   if (!lo_def && (!r.has(e.t, "f_lo") || !r.has(e.t, "f_hi")))
     r.fail(&e.t, key, "needs " + e.at + ".f_lo and .f_hi: the scene has no paddle wave to take the band from");
-  ref.f_lo = r.number(e.t, e.at, "f_lo", {.def = lo_def});
-  ref.f_hi = r.number(e.t, e.at, "f_hi", {.def = hi_def});
+  // Without a paddle wave both are given (checked above): the defaults are then never taken.
+  ref.f_lo = r.number(e.t, e.at, "f_lo", {.def = lo_def.value_or(0.0)});
+  ref.f_hi = r.number(e.t, e.at, "f_hi", {.def = hi_def.value_or(0.0)});
   if (!(ref.f_hi > ref.f_lo))
     r.fail(e.t.get("f_hi") ? e.t.get("f_hi") : &e.t, e.at + ".f_hi", "= " + fmt_num(ref.f_hi) + ": must exceed " + e.at +
                                                                           ".f_lo = " + fmt_num(ref.f_lo));
@@ -194,12 +201,16 @@ ReferenceScene read_reference(SceneReader& r, const Entry& e, const Scene& s) {
   ReferenceScene ref;
   ref.kind = r.choice(e.t, e.at, "kind",
                       {ReferenceKind::record, ReferenceKind::linear_elevation, ReferenceKind::linear_shoaling,
-                       ReferenceKind::hydrostatic, ReferenceKind::points, ReferenceKind::reflection});
+                       ReferenceKind::hydrostatic, ReferenceKind::points, ReferenceKind::reflection,
+                       ReferenceKind::arrival});
+  const bool either = ref.kind == ReferenceKind::record || ref.kind == ReferenceKind::arrival;
   const bool by_gauge = ref.kind == ReferenceKind::linear_elevation || ref.kind == ReferenceKind::linear_shoaling ||
-                        (ref.kind == ReferenceKind::record && r.has(e.t, "gauge"));
-  const bool by_sensor = ref.kind == ReferenceKind::hydrostatic || (ref.kind == ReferenceKind::record && !by_gauge);
-  if (ref.kind == ReferenceKind::record && r.has(e.t, "gauge") && r.has(e.t, "sensor"))
-    r.fail(e.t.get("sensor"), e.at + ".sensor", "conflicts with " + e.at + ".gauge: a record judges one of them");
+                        (either && r.has(e.t, "gauge"));
+  const bool by_sensor = ref.kind == ReferenceKind::hydrostatic || (either && !by_gauge);
+  if (either && r.has(e.t, "gauge") && r.has(e.t, "sensor"))
+    r.fail(e.t.get("sensor"), e.at + ".sensor", "conflicts with " + e.at + ".gauge: " +
+                                                    std::string(ref.kind == ReferenceKind::record ? "a record" : "an arrival") +
+                                                    " judges one of them");
   if (by_gauge) ref.gauge = existing_name(r, e, "gauge", s.gauges, "gauge");
   if (by_sensor) ref.sensor = existing_name(r, e, "sensor", s.pressure_sensors, "pressure_sensor");
   std::string kind_word;
@@ -216,6 +227,11 @@ ReferenceScene read_reference(SceneReader& r, const Entry& e, const Scene& s) {
     case ReferenceKind::linear_shoaling: kind_word = "linear_shoaling"; break;
     case ReferenceKind::hydrostatic: kind_word = "hydrostatic"; read_window(r, e, s, ref); break;
     case ReferenceKind::reflection: kind_word = "reflection"; read_reflection(r, e, s, ref); break;
+    case ReferenceKind::arrival:
+      kind_word = "arrival";
+      ref.threshold = r.number(e.t, e.at, "threshold");
+      ref.arrival_time = r.number(e.t, e.at, "arrival_time");
+      break;
     case ReferenceKind::points: {
       ref.quantity = r.choice(e.t, e.at, "quantity", {PointsQuantity::height, PointsQuantity::mean_level});
       kind_word = ref.quantity == PointsQuantity::height ? "height" : "mean_level";
@@ -289,6 +305,17 @@ void check_references(const SceneReader& r, Scene& s, std::vector<std::string>& 
                                                           "(regular, jonswap or pierson_moskowitz), not read from a file");
     if (ref.kind == ReferenceKind::linear_shoaling && !std::holds_alternative<wavegen::RegularWave>(s.paddle->wave.wave))
       r.fail(kind, at + ".kind", "= \"linear_shoaling\": needs [paddle.wave] kind = \"regular\"");
+    // Linear theory and the reflection analysis need water under the gauge at rest (a wavenumber).
+    std::vector<std::string> need_water = ref.gauges;
+    if (ref.kind == ReferenceKind::linear_shoaling || ref.kind == ReferenceKind::linear_elevation) need_water = {ref.gauge};
+    for (const auto& name : need_water) {
+      const auto g = std::find_if(s.gauges.begin(), s.gauges.end(), [&](const GaugeScene& gs) { return gs.name == name; });
+      const double depth = s.surface_level() - s.tank.bed_z(g->x);
+      if (!(depth > 0.0))
+        r.fail(kind, at + ".kind", "= " + node_text(*kind) + ": gauge " + name + " (x = " + fmt_num(g->x) +
+                                       " m) stands where the bed is above the still water (depth " + fmt_num(depth) +
+                                       " m): allowed a gauge in water at rest");
+    }
     if (ref.kind == ReferenceKind::linear_elevation) {
       const auto g = std::find_if(s.gauges.begin(), s.gauges.end(), [&](const GaugeScene& gs) { return gs.name == ref.gauge; });
       const double z0 = s.tank.bed_z(0.0);

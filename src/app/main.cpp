@@ -5,12 +5,16 @@
 // varied keys. The commands are app/commands.hpp.
 // Exit codes: 0 ok, 1 unexpected failure, 2 bad input (scene, option, record file), 3 a run that went
 // unstable or a paddle that left its limits, 130 stopped by the user.
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
+#include <new>
 
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
 #include "app/csv_table.hpp"
+#include "sphflume/io/hdf5_messages.hpp"
 
 namespace {
 
@@ -118,6 +122,22 @@ void add_invert(CLI::App* cmd, sphflume::app::InvertRequest& q, sphflume::app::L
   cmd->add_option("--out", q.out_dir, "output directory (default out/invert)");
 }
 
+// CLI11's range checks compare, and every comparison with NaN is false: a number option must be finite
+// ("nan", "inf" are numbers to the parser). Applied to every option that takes numbers, of every command.
+void require_finite_numbers(CLI::App& app) {
+  const CLI::Validator finite(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (end != text.c_str() && *end == '\0' && !std::isfinite(v)) return "'" + text + "': allowed a finite number";
+        return std::string();
+      },
+      "FINITE");
+  for (CLI::Option* opt : app.get_options())
+    if (opt->get_type_name().find("FLOAT") != std::string::npos) opt->check(finite);
+  for (CLI::App* sub : app.get_subcommands({})) require_finite_numbers(*sub);
+}
+
 // Bad input is exit 2 with its message; anything else unexpected is 1.
 template <class F>
 int exit_of(F&& command) {
@@ -129,8 +149,15 @@ int exit_of(F&& command) {
   } catch (const sphflume::app::CsvError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "error: out of memory (fewer particles: a larger particles.dx or a shorter tank; or fewer "
+                 "--jobs)\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  } catch (...) {
+    std::cerr << "error: an unexpected failure that names no cause\n";
     return 1;
   }
 }
@@ -138,6 +165,7 @@ int exit_of(F&& command) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  sphflume::silence_hdf5_error_stack();
   CLI::App app{"sphflume: a 2D SPH numerical wave flume"};
   app.require_subcommand(1);
   Options o;
@@ -170,7 +198,13 @@ int main(int argc, char** argv) {
   auto* keys = app.add_subcommand("keys", "print the scene key table: path, type, default, unit, range, meaning");
   keys->add_option("prefix", o.key_prefix, "only the keys at and under this dotted path (e.g. paddle.wave, gauge)");
   keys->add_flag("--markdown", o.markdown, "as a markdown table (the key tables of docs/scene*.md)");
-  CLI11_PARSE(app, argc, argv);
+  require_finite_numbers(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version are exit 0; a bad option or value is bad input, exit 2, with CLI11's message
+    return app.exit(e) == 0 ? 0 : 2;
+  }
 
   namespace cmd = sphflume::app;
   return exit_of([&] {

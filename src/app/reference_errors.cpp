@@ -1,7 +1,7 @@
 // The [[reference]] comparisons of a finished run, kind by kind: a time series (a record from a file, or the
 // paddle's wave by linear theory) against a gauge or sensor's series over a window; a shoaled height or the
 // hydrostatic pressure against one number; measured points along the flume against the gauges' statistics
-// interpolated between gauges.
+// interpolated between gauges; the first time a gauge or sensor passes a threshold against a measured arrival.
 #include "app/reference_errors.hpp"
 
 #include <algorithm>
@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <variant>
 
@@ -35,6 +36,8 @@ double linear_shoaling_height(double H0, double period, double d0, double d, dou
 namespace {
 
 using Json = nlohmann::ordered_json;
+// A double NaN for json::value's default (NAN is a float: value() would return the number as a float).
+constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 
 // y(x) linear between the samples (xs increasing); outside them NaN.
 double interpolate(const std::vector<double>& xs, const std::vector<double>& ys, double x) {
@@ -128,10 +131,10 @@ ReferenceError shoaled_height(const Scene& s, const ReferenceScene& ref, const J
   const Json* g = gauge_stats(run, ref.gauge);
   if (!g) return not_compared(ref, "run.json has no statistics of gauge " + ref.gauge);
   const auto& w = std::get<wavegen::RegularWave>(s.paddle->wave.wave);
-  const double x = (*g)["x"].get<double>(), level = s.surface_level();
+  const double x = g->value("x", kNoValue), level = s.surface_level();
   const double d0 = level - s.tank.bed_z(0.0), d = level - s.tank.bed_z(x);
   const double H = gauge_height(*g), Href = linear_shoaling_height(w.height, w.period, d0, d, s.fluid.gravity);
-  const double mean = (*g)["mean"].get<double>();
+  const double mean = g->value("mean", kNoValue);
   Json j{{"compared", true}, {"x", x}, {"depth", d}, {"shoaling_coefficient", Href / w.height},
          {"height_sph", H}, {"height_reference", Href}, {"height_error", H / Href - 1.0}, {"mean_level", mean}};
   char line[240];
@@ -164,7 +167,7 @@ ReferenceError points(const ReferenceScene& ref, const Json& run) {
   std::vector<std::pair<double, double>> by_x;
   if (run.contains("gauges"))
     for (const auto& [name, g] : run["gauges"].items())
-      by_x.emplace_back(g["x"].get<double>(), ref.quantity == PointsQuantity::height ? gauge_height(g) : g["mean"].get<double>());
+      by_x.emplace_back(g.value("x", kNoValue), ref.quantity == PointsQuantity::height ? gauge_height(g) : g.value("mean", kNoValue));
   std::sort(by_x.begin(), by_x.end());
   std::vector<double> xs, vs;
   for (const auto& [x, v] : by_x) xs.push_back(x), vs.push_back(v);
@@ -198,6 +201,34 @@ ReferenceError points(const ReferenceScene& ref, const Json& run) {
                   vs[static_cast<std::size_t>(g)], xs[static_cast<std::size_t>(g)], ref.value[static_cast<std::size_t>(r)],
                   ref.at[static_cast<std::size_t>(r)]);
   }
+  return {ref.name, line, j};
+}
+
+// The first crossing of the threshold from below in a gauges.csv column, interpolated between the two samples
+// around it; the measured arrival is a laboratory's first sample past it, so the error carries up to one of its
+// sampling intervals (said in docs/references.md).
+ReferenceError arrival(const ReferenceScene& ref, const NumberTable& csv) {
+  const std::string column = ref.gauge.empty() ? "p_" + ref.sensor : "eta_" + ref.gauge;
+  const auto& t = csv.columns[column_index(csv, "t", "gauges.csv")];
+  const auto& v = csv.columns[column_index(csv, column, "gauges.csv")];
+  const char* unit = ref.gauge.empty() ? "Pa" : "m";
+  double at = NAN;
+  for (std::size_t i = 1; i < t.size() && std::isnan(at); ++i)
+    if (std::isfinite(v[i - 1]) && std::isfinite(v[i]) && v[i - 1] < ref.threshold && v[i] >= ref.threshold)
+      at = t[i - 1] + (ref.threshold - v[i - 1]) / (v[i] - v[i - 1]) * (t[i] - t[i - 1]);
+  if (std::isnan(at)) {
+    char why[160];
+    std::snprintf(why, sizeof why, "%s never passes %.4g %s from below (the run ends at %.4g s)", column.c_str(),
+                  ref.threshold, unit, t.empty() ? 0.0 : t.back());
+    return not_compared(ref, why);
+  }
+  const double err = at - ref.arrival_time;
+  const double rel = ref.arrival_time > 0.0 ? err / ref.arrival_time : NAN;
+  Json j{{"compared", true}, {"threshold", ref.threshold}, {"arrival_sph", at}, {"arrival_reference", ref.arrival_time},
+         {"arrival_error", err}, {"arrival_relative_error", rel}};
+  char line[240];
+  std::snprintf(line, sizeof line, "reference %s: %s passes %.4g %s at t = %.4f s against the measured %.4f s (%+.4f s, %+.1f%%)",
+                ref.name.c_str(), column.c_str(), ref.threshold, unit, at, ref.arrival_time, err, 100.0 * rel);
   return {ref.name, line, j};
 }
 
@@ -261,7 +292,8 @@ std::vector<ReferenceError> evaluate_references(const Scene& s, const std::strin
   if (s.paddle && !s.paddle->from_file) target = std::make_unique<wavegen::TargetElevation>(s.paddle->wave);
   for (const ReferenceScene& ref : s.references) {
     const bool series = ref.kind == ReferenceKind::record || ref.kind == ReferenceKind::linear_elevation ||
-                        ref.kind == ReferenceKind::hydrostatic || ref.kind == ReferenceKind::reflection;
+                        ref.kind == ReferenceKind::hydrostatic || ref.kind == ReferenceKind::reflection ||
+                        ref.kind == ReferenceKind::arrival;
     if (series && csv.rows() == 0) {
       out.push_back(not_compared(ref, "the run left no gauges.csv"));
       continue;
@@ -284,6 +316,7 @@ std::vector<ReferenceError> evaluate_references(const Scene& s, const std::strin
       case ReferenceKind::hydrostatic: out.push_back(hydrostatic(s, ref, csv)); break;
       case ReferenceKind::points: out.push_back(points(ref, run)); break;
       case ReferenceKind::reflection: out.push_back(reflection(s, ref, csv, out_dir)); break;
+      case ReferenceKind::arrival: out.push_back(arrival(ref, csv)); break;
     }
   }
   Json refs = Json::object();

@@ -6,9 +6,14 @@
 namespace sphflume::app {
 
 nlohmann::ordered_json read_run_json(const std::string& out_dir) {
-  std::ifstream in(std::filesystem::path(out_dir) / "run.json");
+  const auto path = std::filesystem::path(out_dir) / "run.json";
+  std::ifstream in(path);
   if (!in) return nlohmann::ordered_json::object();
-  return nlohmann::ordered_json::parse(in);
+  try {
+    return nlohmann::ordered_json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw RunJsonError(path.string() + ": not a whole run.json (" + e.what() + "): run the scene again");
+  }
 }
 
 void amend_run_json(const std::string& out_dir, const std::string& key, const nlohmann::ordered_json& value) {
@@ -20,6 +25,8 @@ void amend_run_json(const std::string& out_dir, const std::string& key, const nl
   {
     std::ofstream out(tmp);
     out << j.dump(2) << "\n";
+    out.close();
+    if (!out) throw std::runtime_error(tmp + ": cannot write (disk full?): run.json kept as it was");
   }
   std::filesystem::rename(tmp, path);
 }

@@ -1,6 +1,7 @@
 #pragma once
 // run.json after the run: what the app's analyses add to it (the record agreement, the reference errors),
 // each as one top-level key, the file rewritten whole (to a temporary name, then renamed).
+#include <stdexcept>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -8,7 +9,13 @@
 
 namespace sphflume::app {
 
-// out_dir/run.json as written by the run; an empty object when it is not there.
+// A run.json that does not parse (cut short by a kill or a full disk, or edited by hand).
+struct RunJsonError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// out_dir/run.json as written by the run; an empty object when it is not there; RunJsonError naming the file
+// when it does not parse.
 nlohmann::ordered_json read_run_json(const std::string& out_dir);
 // Sets `key` of out_dir/run.json to `value`; nothing when the file is not there.
 void amend_run_json(const std::string& out_dir, const std::string& key, const nlohmann::ordered_json& value);

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "app/reference_errors.hpp"
 #include "sphflume/io/scene_loader.hpp"
 
 namespace sphflume::app {
@@ -106,6 +107,15 @@ nlohmann::ordered_json study_row(const std::vector<StudyAxis>& axes, const Study
   row["particle_steps_per_second"] = j.value("particle_steps_per_second", 0.0);
   if (j.contains("errors") && j["errors"].contains("references"))
     for (const auto& [name, metrics] : j["errors"]["references"].items()) add_metrics(row, name, metrics);
+  // Each gauge's statistics, what a flume comparison tabulates per section (the paper's std and skewness of
+  // the elevation, the wave height, the mean level) whether or not a reference judges it.
+  if (j.contains("gauges"))
+    for (const auto& [name, g] : j["gauges"].items()) {
+      const std::string at = "gauge." + name + ".";
+      row[at + "height"] = gauge_height(g);
+      for (const char* k : {"mean", "std", "skewness"})
+        if (g.contains(k) && g[k].is_number()) row[at + k] = g[k];
+    }
   return row;
 }
 

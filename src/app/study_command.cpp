@@ -8,7 +8,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -54,8 +56,14 @@ std::vector<std::string> check_combinations(const StudyRequest& rq, const std::v
 }
 
 enum class OnDisk { none, checkpoint, finished };
+// A run.json cut short (the run killed while writing it, a full disk) is no finished run: it runs again.
 OnDisk on_disk(const std::string& dir, const std::string& fingerprint) {
-  const auto j = read_run_json(dir);
+  nlohmann::ordered_json j;
+  try {
+    j = read_run_json(dir);
+  } catch (const RunJsonError&) {
+    j = nlohmann::ordered_json::object();
+  }
   if (j.contains("status") && j["status"] != "stopped_by_user" && j.value("scene_fingerprint", "") == fingerprint)
     return OnDisk::finished;
   return std::filesystem::exists(dir + "/checkpoint.h5") ? OnDisk::checkpoint : OnDisk::none;
@@ -103,7 +111,8 @@ int study_command(const StudyRequest& rq) {
   auto wait_one = [&] {
     int status = 0;
     const pid_t pid = waitpid(-1, &status, 0);
-    if (pid <= 0) return;
+    if (pid < 0 && errno == EINTR) return;
+    if (pid <= 0) throw std::runtime_error(std::string("study: cannot wait for its runs: ") + std::strerror(errno));
     const std::size_t k = running.at(pid);
     running.erase(pid);
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

@@ -6,10 +6,13 @@
 #include <iostream>
 #include <optional>
 
+#include <wavegen/validate.hpp>
+
 #include "app/commands.hpp"
 #include "app/python_tool.hpp"
 #include "sphflume/coupling/flume_scene.hpp"
 #include "sphflume/io/scene_fingerprint.hpp"
+#include "sphflume/io/scene_keys.hpp"
 
 namespace sphflume::app {
 namespace {
@@ -37,9 +40,20 @@ std::vector<TransferCase> plan_cases(const Scene& scene, const std::vector<std::
   }
   if (opt.periods.empty()) throw SceneError("sphflume transfer: give --periods LIST or --kd FROM:TO:N");
   std::vector<TransferCase> cases;
-  for (double T : opt.periods)
+  for (double T : opt.periods) {
+    if (!(T > 0.0)) throw SceneError("sphflume transfer: option --periods: " + fmt_num(T) + " s: allowed periods > 0");
     for (int order = 1; order <= (opt.second_harmonic ? 2 : 1); ++order)
       cases.push_back(plan_transfer_case(scene, T, order, opt));
+  }
+  // Each planned wave against the paddle before any run starts: a period the paddle cannot make (too short, a
+  // stroke past its limit) is refused now, not after the periods before it have run.
+  for (const auto& c : cases) {
+    std::string errors;
+    for (const auto& i : wavegen::validate(c.scene.paddle->wave, c.scene.paddle->spec, c.scene.time.end))
+      if (i.is_error) errors += "; " + i.key + " = " + fmt_num(i.value) + ": allowed " + i.allowed;
+    if (!errors.empty())
+      throw SceneError("sphflume transfer: T = " + fmt_num(c.period) + " s (--periods or --kd): " + errors.substr(2));
+  }
   for (const auto& c : cases)
     if (const std::string w = few_particles_per_height_warning(c); !w.empty() && c.order == 1)
       std::cerr << "warning: " << w << "\n";

@@ -121,21 +121,26 @@ RunCheckpoint read_checkpoint(const std::string& path) {
   if (ps.size() != 6) throw std::runtime_error(path + ": paddle_state holds " + std::to_string(ps.size()) + " values, allowed 6");
   s.paddle = {ps[0], ps[1], ps[2], ps[3], ps[4], ps[5]};
   const auto removed = h5::read_array<double>(f.id, "removed", path);
+  // Numbers stored as doubles that are integers in the run (-1: none yet): checked before the conversion.
+  auto as_int = [&](double v, const char* what) {
+    if (!(v >= -1.0 && v <= 2147483647.0)) throw std::runtime_error(path + ": " + what + " " + std::to_string(v) + " is not a particle id");
+    return static_cast<int>(v);
+  };
   for (std::size_t k = 0; k + 4 < removed.size(); k += 5)
-    c.removed.push_back({static_cast<int>(removed[k]), removed[k + 1], removed[k + 2], removed[k + 3],
+    c.removed.push_back({as_int(removed[k], "removed"), removed[k + 1], removed[k + 2], removed[k + 3],
                          removed[k + 4] != 0.0 ? "inside the bed" : "outside the tank"});
   if (H5Lexists(f.id, "density_extremes", H5P_DEFAULT) > 0) {
     const auto d = h5::read_array<double>(f.id, "density_extremes", path);
     if (d.size() != 10) throw std::runtime_error(path + ": density_extremes holds " + std::to_string(d.size()) + " values, allowed 10");
     for (int k = 0; k < 2; ++k)
       (k == 0 ? c.density.fluid : c.density.walls) = {d[5 * k], d[5 * k + 1], d[5 * k + 2], d[5 * k + 3],
-                                                      static_cast<int>(d[5 * k + 4])};
+                                                      as_int(d[5 * k + 4], "density_extremes")};
   }
   c.gauge_t = h5::read_array<double>(f.id, "gauge_t", path);
   const auto eta = h5::read_array<double>(f.id, "gauge_eta", path);
   const auto gauges = h5::read_attribute<std::int32_t>(f.id, "gauges", path);
   const std::size_t n = c.gauge_t.size();
-  if (gauges < 0 || eta.size() != n * static_cast<std::size_t>(gauges))
+  if (gauges < 0 || gauges > 1000000 || eta.size() != n * static_cast<std::size_t>(gauges))
     throw std::runtime_error(path + ": gauge_eta holds " + std::to_string(eta.size()) + " values for " +
                              std::to_string(gauges) + " gauges of " + std::to_string(n) + " samples");
   for (int g = 0; g < gauges; ++g) c.gauge_eta.emplace_back(eta.begin() + g * n, eta.begin() + (g + 1) * n);

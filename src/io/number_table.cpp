@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -83,8 +84,9 @@ NumberTable read_number_table(const std::string& path, const std::string& shown)
 std::size_t column_index(const NumberTable& t, const std::string& name, const std::string& key) {
   const bool number = !name.empty() && std::all_of(name.begin(), name.end(), [](unsigned char c) { return std::isdigit(c); });
   if (number) {
-    const std::size_t i = std::stoul(name);
-    if (i >= 1 && i <= t.columns.size()) return i - 1;
+    std::size_t i = 0;
+    const auto [end, ec] = std::from_chars(name.data(), name.data() + name.size(), i);
+    if (ec == std::errc{} && i >= 1 && i <= t.columns.size()) return i - 1;
   } else {
     const auto it = std::find(t.names.begin(), t.names.end(), name);
     if (it != t.names.end()) return static_cast<std::size_t>(it - t.names.begin());

@@ -53,9 +53,9 @@ std::vector<SceneKey> particle_and_kernel_keys() {
       {.path = "sph.kernel", .type = T::choice, .options = {"cubic_spline", "wendland_c2"}, .value = "cubic_spline",
        .rule = "wendland_c2 warned about under h/dx = 1.4", .meaning = "smoothing kernel",
        .reference = "Monaghan & Lattanzio 1985; Wendland 1995"},
-      {.path = "sph.h", .absent = "sph.h_over_dx times particles.dx", .unit = "m", .range = open_closed(0.0, "4 dx"),
+      {.path = "sph.h", .absent = "sph.h_over_dx times particles.dx", .unit = "m", .range = closed("0.5 dx", "4 dx"),
        .rule = "not with sph.h_over_dx; h/dx outside [1, 2] warned about", .meaning = "smoothing length (support 2h)"},
-      {.path = "sph.h_over_dx", .value = 1.3, .range = open_closed(0.0, 4.0), .rule = "not with sph.h",
+      {.path = "sph.h_over_dx", .value = 1.3, .range = closed(0.5, 4.0), .rule = "not with sph.h",
        .meaning = "or h as a multiple of dx"},
       {.path = "sph.xsph_epsilon", .value = 0.5, .range = closed(0.0, 1.0),
        .meaning = "XSPH coefficient; 0 builds no XSPH sums", .reference = "Monaghan 1989"},
@@ -130,7 +130,7 @@ std::vector<SceneKey> diffusion_shifting_and_boundary_keys() {
 std::vector<SceneKey> time_output_and_stability_keys() {
   return {
       {.path = "time", .type = T::table, .meaning = "time stepping"},
-      {.path = "time.end", .unit = "s", .range = positive(), .meaning = "simulated duration"},
+      {.path = "time.end", .unit = "s", .range = open_closed(0.0, 1e6), .meaning = "simulated duration"},
       {.path = "time.integrator", .type = T::choice, .options = {"predictor_corrector", "symplectic"},
        .value = "predictor_corrector", .meaning = "time integrator: predictor-corrector or position Verlet",
        .reference = "Monaghan 1989"},

@@ -34,6 +34,12 @@ LoadedScene load(toml::table root, const std::string& shown, const std::filesyst
   read_numerics(r, s, out.warnings);
   read_time(r, s);
   read_gauges(r, s, out.warnings);
+  // Allocation guard: refuse scenes whose particle count would not fit before anything is built, and before the
+  // sections' checks walk the tank at fractions of dx.
+  const double cells = s.particle_bound();
+  if (!(cells <= Scene::max_particles))
+    throw SceneError(shown + ": key 'particles.dx' = " + fmt_num(s.numerics.dx) + " gives up to " + fmt_num(cells) +
+                     " particles: allowed at most 5e7 (raise dx)");
   for (const SceneSection& sec : sections)
     if (sec.read) sec.read(r, s);
   r.reject_unknown();
@@ -41,11 +47,6 @@ LoadedScene load(toml::table root, const std::string& shown, const std::filesyst
     if (sec.check) sec.check(r, s, out.warnings);
   warn_partial_last_column(r, s, out.warnings);
   out.keys = r.keys();
-  // Allocation guard: refuse scenes whose particle count would not fit before anything is built.
-  const double cells = s.particle_bound();
-  if (cells > Scene::max_particles)
-    throw SceneError(shown + ": key 'particles.dx' = " + fmt_num(s.numerics.dx) + " gives up to " + fmt_num(cells) +
-                     " particles: allowed at most 5e7 (raise dx)");
   return out;
 }
 

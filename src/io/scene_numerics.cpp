@@ -21,7 +21,7 @@ void read_sph(SceneReader& r, Scene& s, std::vector<std::string>& warnings) {
   Numerics& n = s.numerics;
   const toml::table& sph = r.table(r.root(), "", "sph");
   n.kernel = r.choice(sph, "sph", "kernel", {KernelKind::cubic_spline, KernelKind::wendland_c2});
-  const auto h = r.optional_number(sph, "sph", "h", {.hi = 4.0 * n.dx});
+  const auto h = r.optional_number(sph, "sph", "h", {.lo = 0.5 * n.dx, .hi = 4.0 * n.dx});
   const double h_over_dx = r.number(sph, "sph", "h_over_dx");
   if (h && r.has(sph, "h_over_dx")) r.fail(sph.get("h_over_dx"), "sph.h_over_dx", "conflicts with sph.h: give one of them");
   n.h = h ? *h : h_over_dx * n.dx;

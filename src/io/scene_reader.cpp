@@ -308,7 +308,13 @@ void apply_override(toml::table& root, const std::string& assignment) {
     std::string name = parts[i];
     std::optional<std::size_t> index;
     if (auto b = name.find('['); b != std::string::npos) {
-      index = std::stoul(name.substr(b + 1));
+      const std::string digits = name.substr(b + 1, name.size() >= b + 2 ? name.size() - b - 2 : 0);
+      std::size_t entry = 0;
+      const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), entry);
+      if (name.back() != ']' || digits.empty() || ec != std::errc{} || end != digits.data() + digits.size())
+        throw SceneError("--set '" + assignment + "': '" + name + "': allowed an entry by its 0-based number, e.g. " +
+                         name.substr(0, b) + "[0]");
+      index = entry;
       name = name.substr(0, b);
     }
     toml::node* n = t->get(name);

@@ -36,7 +36,10 @@ std::vector<BedPoint> read_inline_bed(const SceneReader& r, const toml::node& be
     const auto* pt = arr->get(i)->as_array();
     if (!pt || pt->size() != 2 || !pt->get(0)->is_number() || !pt->get(1)->is_number())
       r.fail(arr->get(i), "tank.bed[" + std::to_string(i) + "]", "= " + node_text(*arr->get(i)) + ": expected [x, z] (two numbers)");
-    points.push_back({pt->get(0)->value<double>().value(), pt->get(1)->value<double>().value()});
+    const BedPoint b{pt->get(0)->value<double>().value(), pt->get(1)->value<double>().value()};
+    if (!std::isfinite(b.x) || !std::isfinite(b.z))
+      r.fail(arr->get(i), "tank.bed[" + std::to_string(i) + "]", "= " + node_text(*arr->get(i)) + ": allowed finite numbers");
+    points.push_back(b);
   }
   return points;
 }

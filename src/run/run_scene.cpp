@@ -147,7 +147,7 @@ void SceneRun::resume_from_checkpoint() {
     res_.dt_min = c.dt_min;
     res_.dt_max = c.dt_max;
     wall_before_ = c.wall_seconds;
-  } catch (const std::runtime_error& e) {
+  } catch (const std::exception& e) {  // a damaged file: every reader error, the paddle record's too
     const std::string what = e.what();
     throw SceneError(what.find(opt_.out_dir) != std::string::npos ? what : checkpoint_path_ + ": " + what);
   }

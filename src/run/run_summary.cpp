@@ -74,6 +74,7 @@ void write_run_json(const std::string& dir, const Scene& s, const RunResult& r) 
   std::ofstream out(dir + "/run.json.tmp");
   out << j.dump(2) << "\n";
   out.close();
+  if (!out) throw std::runtime_error(dir + "/run.json.tmp: cannot write (disk full?): the run's summary is not written");
   std::filesystem::rename(dir + "/run.json.tmp", dir + "/run.json");
 }
 

@@ -166,6 +166,14 @@ void Integrator::resume(IntegratorState s) {
   need(s.normal_x.size() == (normal_x_.empty() ? 0 : n) && s.normal_z.size() == s.normal_x.size(), "wall normals");
   need(s.rest_x.size() == (rest_x_.empty() ? 0 : n) && s.rest_z.size() == s.rest_x.size(), "paddle rest positions");
   need(s.cell_start.size() == grid_.cell_start.size(), "the neighbour grid has another size");
+  // The pair sweep indexes particles through the grid: each cell's range within the particles, in order,
+  // and each particle in the cell its cell_of names (a damaged file must not send the sweep out of bounds).
+  need(!s.cell_start.empty() && s.cell_start.front() == 0 && s.cell_start.back() == n, "the neighbour grid's cell ranges");
+  for (std::size_t c = 0; c + 1 < s.cell_start.size(); ++c) {
+    need(s.cell_start[c] <= s.cell_start[c + 1], "the neighbour grid's cell ranges");
+    for (std::size_t i = s.cell_start[c]; i < s.cell_start[c + 1]; ++i)
+      need(s.cell_of[i] == c, "the neighbour grid's cell of particle " + std::to_string(i));
+  }
   P_.x = std::move(s.x); P_.z = std::move(s.z); P_.u = std::move(s.u); P_.w = std::move(s.w);
   P_.rho = std::move(s.rho);
   P_.kind = std::move(s.kind);

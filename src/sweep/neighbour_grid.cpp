@@ -2,13 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace sphflume {
 
 NeighbourGrid::NeighbourGrid(double x_lo, double x_hi, double z_lo, double z_hi, double cell_size)
     : x_min(x_lo), z_min(z_lo), cell(cell_size) {
-  ncx = std::max(1, static_cast<int>(std::ceil((x_hi - x_lo) / cell_size)));
-  ncz = std::max(1, static_cast<int>(std::ceil((z_hi - z_lo) / cell_size)));
+  const double nx = std::ceil((x_hi - x_lo) / cell_size), nz = std::ceil((z_hi - z_lo) / cell_size);
+  // The scene loader bounds the particles and h >= dx / 2, so a grid this large is a caller's error.
+  if (!(nx * nz <= 2e9)) throw std::runtime_error("neighbour grid: " + std::to_string(nx) + " x " + std::to_string(nz) + " cells");
+  ncx = std::max(1, static_cast<int>(nx));
+  ncz = std::max(1, static_cast<int>(nz));
   cell_start.assign(static_cast<std::size_t>(ncx) * ncz + 1, 0);
 }
 

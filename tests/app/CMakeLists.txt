@@ -109,6 +109,16 @@ sphflume_refusal(paddle_servo_overshoot "paddle.stroke_limit: paddle \\|X\\| = 0
   --set paddle.stroke_limit=0.03 --out ${CMAKE_CURRENT_BINARY_DIR}/overshoot)
 sphflume_refusal(paddle_needs_a_paddle "no \\[paddle\\] table" paddle ${CMAKE_SOURCE_DIR}/cases/still_water.toml
   --out ${CMAKE_CURRENT_BINARY_DIR}/no_paddle)
+# Hostile command lines: an entry index that is not a number, a NaN option (CLI11's range checks pass NaN),
+# a period of zero or one the depth cannot carry: each refused before anything runs, exit 2.
+sphflume_refusal(set_index_not_a_number "--set 'gauge\\[\\]\\.x=1': 'gauge\\[\\]': allowed an entry by its 0-based number, e.g. gauge\\[0\\]"
+  check ${CMAKE_SOURCE_DIR}/cases/flume.toml "--set=gauge[].x=1")
+sphflume_refusal(nan_option "--segment: 'nan': allowed a finite number"
+  spectrum ${CMAKE_SOURCE_DIR}/cases/data/flume_jonswap_x0.9.csv --column eta --segment nan)
+sphflume_refusal(transfer_zero_period "option --periods: 0 s: allowed periods > 0"
+  transfer ${CMAKE_SOURCE_DIR}/cases/transfer_flat.toml --periods 0 --out ${CMAKE_CURRENT_BINARY_DIR}/transfer_refused)
+sphflume_refusal(transfer_short_period "T = 0.1 s \\(--periods or --kd\\): paddle.wave.period = 0.1: allowed a period the depth"
+  transfer ${CMAKE_SOURCE_DIR}/cases/transfer_flat.toml --periods 1,0.1 --out ${CMAKE_CURRENT_BINARY_DIR}/transfer_refused)
 add_test(NAME app.run_with_paddle_writes_gauges
   COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${REGULAR}
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_paddle -P ${CMAKE_CURRENT_SOURCE_DIR}/paddle_run.cmake)

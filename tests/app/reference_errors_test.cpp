@@ -175,5 +175,21 @@ TEST_F(ReferenceErrors, AShortWindowIsSaidNotToBeCompared) {
   EXPECT_FALSE(errors()["references"]["g2_linear_elevation"]["compared"].get<bool>());
 }
 
+// g1's cosine (amplitude 0.025 m, period 1.5 s, at its crest at t = 0) first rises through half its amplitude
+// at 5/6 of a period, t = 1.25 s; the bed sensor's constant pressure never rises through anything.
+TEST_F(ReferenceErrors, AnArrivalIsTheFirstCrossingFromBelow) {
+  const Scene s = scene("[[reference]]\nkind = \"arrival\"\ngauge = \"g1\"\nthreshold = 0.0125\narrival_time = 1.2\n"
+                        "[[reference]]\nkind = \"arrival\"\nsensor = \"bed\"\nthreshold = 1e5\narrival_time = 1.0\n");
+  write_run(0.0, 1.0);
+  const auto out = evaluate_references(s, dir.string());
+  const auto r = errors()["references"]["g1_arrival"];
+  ASSERT_TRUE(r["compared"].get<bool>()) << r.dump();
+  EXPECT_NEAR(r["arrival_sph"].get<double>(), 1.25, 1e-4);  // linear between samples 0.01 s apart
+  EXPECT_NEAR(r["arrival_error"].get<double>(), 0.05, 1e-4);
+  EXPECT_NEAR(r["arrival_relative_error"].get<double>(), 0.05 / 1.2, 1e-4);
+  EXPECT_FALSE(errors()["references"]["bed_arrival"]["compared"].get<bool>());
+  EXPECT_NE(out[1].line.find("p_bed never passes 1e+05 Pa from below"), std::string::npos) << out[1].line;
+}
+
 }  // namespace
 }  // namespace sphflume::app

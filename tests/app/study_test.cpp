@@ -51,7 +51,9 @@ TEST(Study, ARowHoldsTheValuesTheCostAndEveryNumericMetric) {
     "wall_seconds": 4.0, "particle_steps_per_second": 1250.0,
     "errors": {"wall_seconds": 4.0, "references": {
       "g1_record": {"compared": true, "window": [1, 2], "correlation": 0.9, "lag": 0.01},
-      "height_points": {"compared": true, "rms_error": 0.004, "largest_sph": {"x": 3.0, "height": 0.1}}}}})");
+      "height_points": {"compared": true, "rms_error": 0.004, "largest_sph": {"x": 3.0, "height": 0.1}}}},
+    "gauges": {"s47": {"x": 13.26, "mean": 0.012, "std": 0.03, "skewness": 0.8, "wave_height": 0.09, "period_height": 0.1},
+               "g2": {"x": 2.0, "mean": 0.0, "std": 0.01, "skewness": 0.1, "wave_height": 0.04, "period_height": 0.0}}})");
   const auto row = study_row(axes, run, j);
   EXPECT_DOUBLE_EQ(row["particles.dx"].get<double>(), 0.02);  // a number where it reads as one
   EXPECT_EQ(row["density_diffusion.model"], "fourtakas_2019");
@@ -61,6 +63,11 @@ TEST(Study, ARowHoldsTheValuesTheCostAndEveryNumericMetric) {
   EXPECT_DOUBLE_EQ(row["height_points.largest_sph.height"].get<double>(), 0.1);
   EXPECT_FALSE(row.contains("g1_record.compared"));
   EXPECT_FALSE(row.contains("g1_record.window"));
+  // each gauge's height (the period height of a regular wave, else the zero-crossing height), mean, std, skewness
+  EXPECT_DOUBLE_EQ(row["gauge.s47.height"].get<double>(), 0.1);
+  EXPECT_DOUBLE_EQ(row["gauge.g2.height"].get<double>(), 0.04);
+  EXPECT_DOUBLE_EQ(row["gauge.s47.skewness"].get<double>(), 0.8);
+  EXPECT_DOUBLE_EQ(row["gauge.s47.mean"].get<double>(), 0.012);
   EXPECT_EQ(study_row(axes, run, nlohmann::ordered_json::object())["status"], "not run");
 }
 

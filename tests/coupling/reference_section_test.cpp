@@ -92,6 +92,20 @@ TEST(SceneReference, ARecordsTimesMustIncreaseAndItsColumnExist) {
   EXPECT_TRUE(has(col, "eta")) << col;  // the columns there are
 }
 
+TEST(SceneReference, AnArrivalNeedsItsThresholdAndTimeAndOneOfGaugeAndSensor) {
+  const auto ls = load_flume_scene_text(
+      tank() + "[[reference]]\nkind = \"arrival\"\nsensor = \"bed\"\nthreshold = 300\narrival_time = 0.42\n", "scene.toml");
+  ASSERT_EQ(ls.scene.references.size(), 1u);
+  EXPECT_EQ(ls.scene.references[0].name, "bed_arrival");
+  EXPECT_DOUBLE_EQ(ls.scene.references[0].threshold, 300.0);
+  EXPECT_DOUBLE_EQ(ls.scene.references[0].arrival_time, 0.42);
+  const std::string no_time = error_of(tank() + "[[reference]]\nkind = \"arrival\"\ngauge = \"g1\"\nthreshold = 0.01\n");
+  EXPECT_TRUE(has(no_time, "reference[0].arrival_time' is missing")) << no_time;
+  const std::string both = error_of(tank() + "[[reference]]\nkind = \"arrival\"\ngauge = \"g1\"\nsensor = \"bed\"\n"
+                                             "threshold = 0.01\narrival_time = 1\n");
+  EXPECT_TRUE(has(both, "key 'reference[0].sensor' conflicts with reference[0].gauge: an arrival judges one of them")) << both;
+}
+
 TEST(SceneReference, NamesMustBeUnique) {
   const std::string e = error_of(tank() + "[[reference]]\nkind = \"linear_shoaling\"\ngauge = \"g1\"\n"
                                           "[[reference]]\nkind = \"linear_shoaling\"\ngauge = \"g1\"\n");

@@ -14,6 +14,7 @@ enum class ReferenceKind {
   hydrostatic,       // rho0 g (still level - z) at a pressure sensor
   points,            // measured values along the flume (a wave height or a mean level) against the gauges'
   reflection,        // a row of gauges split into incident and reflected waves (Mansard & Funke 1980)
+  arrival,           // the first time a gauge's elevation or a sensor's pressure passes a threshold (a front, an impact)
 };
 enum class PointsQuantity { height, mean_level };
 
@@ -32,6 +33,8 @@ struct ReferenceScene {
   std::vector<std::string> gauges;  // reflection: the row of [[gauge]]s, by x
   double f_lo = 0.0, f_hi = 0.0;    // reflection: the band [Hz]
   double period = 0.0;              // reflection: a regular paddle wave's period [s] (the window is cut to whole periods); 0: none
+  double threshold = 0.0;           // arrival: the elevation [m] or pressure [Pa] that marks it
+  double arrival_time = 0.0;        // arrival: the measured arrival [s]
 };
 
 }  // namespace sphflume
