@@ -49,6 +49,17 @@ def fit_order(hs, es):
     return slope, pairs
 
 
+def plain_ticks(ax):
+    """Log axes spanning less than a decade: a few plain tick labels instead of overlapping powers of ten."""
+    from matplotlib.ticker import MaxNLocator, NullLocator, ScalarFormatter
+
+    for axis, lims in ((ax.xaxis, ax.get_xlim()), (ax.yaxis, ax.get_ylim())):
+        if lims[0] > 0 and lims[1] / lims[0] < 10.0:
+            axis.set_major_locator(MaxNLocator(4))
+            axis.set_major_formatter(ScalarFormatter())
+            axis.set_minor_locator(NullLocator())
+
+
 def label(row, keys):
     return ", ".join(f"{k}={row[k]}" for k in keys)
 
@@ -95,6 +106,11 @@ def main():
         ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o", color="0.6", ms=4)
         front = pareto(pts)
         ax.loglog([p[0] for p in front], [p[1] for p in front], "o-", color="C3", ms=5, label="Pareto front")
+        # each run named by its varied values, the keys' last parts (dx=0.02, alpha=0.045)
+        for c, e, lab in pts:
+            short = ", ".join(part.split("=")[0].split(".")[-1] + "=" + part.split("=")[1] for part in lab.split(", ") if "=" in part)
+            ax.annotate(short or lab, (c, e), fontsize=6, xytext=(3, 3), textcoords="offset points")
+        plain_ticks(ax)
         ax.set_title(m, fontsize=8)
         ax.set_xlabel("wall time [s]")
         ax.set_ylabel("|error|")

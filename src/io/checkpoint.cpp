@@ -1,6 +1,10 @@
 #include "sphflume/io/checkpoint.hpp"
 
+#include <algorithm>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <optional>
 
 #include "hdf5_arrays.hpp"
 
@@ -11,6 +15,54 @@ namespace {
 constexpr std::int32_t format_version = 1;
 
 std::vector<std::uint8_t> bytes_of(const std::string& s) { return {s.begin(), s.end()}; }
+
+// The checksum trailer: the HDF5 library trusts the file it parses (a damaged header can send it reading
+// out of bounds), so a checkpoint carries, after the HDF5 bytes, a magic word and the FNV-1a 64 of those
+// bytes, and a file whose trailer does not match never reaches HDF5. HDF5 ignores bytes past its end.
+constexpr char trailer_magic[8] = {'S', 'P', 'H', 'F', 'C', 'K', 'S', 'M'};
+constexpr std::size_t trailer_size = sizeof trailer_magic + sizeof(std::uint64_t);
+
+// FNV-1a 64 of the first `bytes` bytes of the file, or nullopt when it cannot read them.
+std::optional<std::uint64_t> file_fnv1a64(const std::string& path, std::uintmax_t bytes) {
+  std::ifstream in(path, std::ios::binary);
+  std::uint64_t h = 14695981039346656037ull;
+  std::vector<char> buf(1 << 20);
+  while (bytes > 0 && in) {
+    const auto want = static_cast<std::streamsize>(std::min<std::uintmax_t>(bytes, buf.size()));
+    in.read(buf.data(), want);
+    if (in.gcount() != want) return std::nullopt;
+    for (std::streamsize i = 0; i < want; ++i) h = (h ^ static_cast<unsigned char>(buf[static_cast<std::size_t>(i)])) * 1099511628211ull;
+    bytes -= static_cast<std::uintmax_t>(want);
+  }
+  return h;
+}
+
+void append_checksum(const std::string& path) {
+  const auto h = file_fnv1a64(path, std::filesystem::file_size(path));
+  std::ofstream out(path, std::ios::binary | std::ios::app);
+  if (!h || !out) throw std::runtime_error("cannot write the checksum");
+  out.write(trailer_magic, sizeof trailer_magic);
+  out.write(reinterpret_cast<const char*>(&*h), sizeof *h);
+  out.close();
+  if (!out) throw std::runtime_error("cannot write the checksum");
+}
+
+void verify_checksum(const std::string& path) {
+  const std::uintmax_t size = std::filesystem::file_size(path);
+  char tail[trailer_size] = {};
+  std::ifstream in(path, std::ios::binary);
+  if (size >= trailer_size) {
+    in.seekg(static_cast<std::streamoff>(size - trailer_size));
+    in.read(tail, trailer_size);
+  }
+  std::uint64_t stored = 0;
+  std::memcpy(&stored, tail + sizeof trailer_magic, sizeof stored);
+  if (size < trailer_size || !in || std::memcmp(tail, trailer_magic, sizeof trailer_magic) != 0)
+    throw std::runtime_error(path + ": no checksum at its end: not a whole checkpoint of this build (damaged, cut "
+                                    "short, or written by a build before checkpoints carried one): run again without --resume");
+  if (file_fnv1a64(path, size - trailer_size) != stored)
+    throw std::runtime_error(path + ": its bytes do not match its checksum: a damaged checkpoint: run again without --resume");
+}
 
 }  // namespace
 
@@ -69,6 +121,13 @@ void write_checkpoint(const std::string& path, const RunCheckpoint& c) {
     std::filesystem::remove(tmp, ec);  // the previous checkpoint, if any, stays whole
     throw std::runtime_error(tmp + ": " + e.what());
   }
+  try {
+    append_checksum(tmp);  // after the HDF5 file is closed: the checksum covers its final bytes
+  } catch (const std::exception& e) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);  // the previous checkpoint, if any, stays whole
+    throw std::runtime_error(tmp + ": " + e.what());
+  }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
@@ -80,6 +139,7 @@ void write_checkpoint(const std::string& path, const RunCheckpoint& c) {
 
 RunCheckpoint read_checkpoint(const std::string& path) {
   if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": no checkpoint (nothing to resume)");
+  verify_checksum(path);
   // Asked first: H5Fopen on a foreign file would print HDF5's error stack before the exception says it once.
   if (H5Fis_hdf5(path.c_str()) <= 0) throw std::runtime_error(path + ": not an HDF5 file");
   const h5::Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);

@@ -48,6 +48,21 @@ std::vector<T> read_array(hid_t loc, const std::string& name, const std::string&
   const hid_t space = H5Dget_space(ds);
   const hssize_t n = H5Sget_simple_extent_npoints(space);
   H5Sclose(space);
+  // The files sphflume writes store their datasets whole and uncompressed: a dataset claiming more values
+  // than the file has bytes is a damaged header, refused before its vector is allocated.
+  const hid_t ftype = H5Dget_type(ds);
+  const std::size_t value_bytes = ftype < 0 ? 0 : H5Tget_size(ftype);
+  if (ftype >= 0) H5Tclose(ftype);
+  const hid_t fid = H5Iget_file_id(ds);
+  hsize_t file_bytes = 0;
+  if (fid < 0 || H5Fget_filesize(fid, &file_bytes) < 0) file_bytes = 0;
+  if (fid >= 0) H5Fclose(fid);
+  if (n < 0 || value_bytes == 0 || static_cast<double>(n) * static_cast<double>(value_bytes) > static_cast<double>(file_bytes)) {
+    H5Dclose(ds);
+    throw std::runtime_error(file + ": dataset " + name + " claims " + std::to_string(n) + " values of " +
+                             std::to_string(value_bytes) + " bytes in a file of " + std::to_string(file_bytes) +
+                             " bytes: a damaged file");
+  }
   std::vector<T> out(n > 0 ? static_cast<std::size_t>(n) : 0);
   const herr_t r = out.empty() ? 0 : H5Dread(ds, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data());
   H5Dclose(ds);

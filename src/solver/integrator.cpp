@@ -170,7 +170,7 @@ void Integrator::resume(IntegratorState s) {
   // and each particle in the cell its cell_of names (a damaged file must not send the sweep out of bounds).
   need(!s.cell_start.empty() && s.cell_start.front() == 0 && s.cell_start.back() == n, "the neighbour grid's cell ranges");
   for (std::size_t c = 0; c + 1 < s.cell_start.size(); ++c) {
-    need(s.cell_start[c] <= s.cell_start[c + 1], "the neighbour grid's cell ranges");
+    need(s.cell_start[c] <= s.cell_start[c + 1] && s.cell_start[c + 1] <= n, "the neighbour grid's cell ranges");
     for (std::size_t i = s.cell_start[c]; i < s.cell_start[c + 1]; ++i)
       need(s.cell_of[i] == c, "the neighbour grid's cell of particle " + std::to_string(i));
   }

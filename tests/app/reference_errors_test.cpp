@@ -12,6 +12,7 @@
 #include <wavegen/dispersion.hpp>
 
 #include "app/reference_errors.hpp"
+#include "app/run_json.hpp"
 #include "sphflume/coupling/flume_scene.hpp"
 
 namespace sphflume::app {
@@ -173,6 +174,17 @@ TEST_F(ReferenceErrors, AShortWindowIsSaidNotToBeCompared) {
   const auto out = evaluate_references(s, dir.string());
   EXPECT_NE(out[0].line.find("not compared: 6 samples"), std::string::npos) << out[0].line;
   EXPECT_FALSE(errors()["references"]["g2_linear_elevation"]["compared"].get<bool>());
+}
+
+// A run.json cut short (a killed run, a full disk) is named as such, not parsed into a JSON library's message.
+TEST_F(ReferenceErrors, ARunJsonCutShortIsNamed) {
+  std::ofstream(dir / "run.json") << "{\"status\": \"ok\", \"gaug";
+  try {
+    read_run_json(dir.string());
+    FAIL() << "a run.json cut short parsed";
+  } catch (const RunJsonError& e) {
+    EXPECT_NE(std::string(e.what()).find((dir / "run.json").string() + ": not a whole run.json"), std::string::npos) << e.what();
+  }
 }
 
 // g1's cosine (amplitude 0.025 m, period 1.5 s, at its crest at t = 0) first rises through half its amplitude

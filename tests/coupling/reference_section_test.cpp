@@ -106,6 +106,16 @@ TEST(SceneReference, AnArrivalNeedsItsThresholdAndTimeAndOneOfGaugeAndSensor) {
   EXPECT_TRUE(has(both, "key 'reference[0].sensor' conflicts with reference[0].gauge: an arrival judges one of them")) << both;
 }
 
+// Linear theory has no wavenumber where the bed stands above the still water: refused when the scene loads,
+// not after the run.
+TEST(SceneReference, ALinearReferenceAtADryGaugeIsRefused) {
+  const std::string e = testing::scene_error_of(
+      tank() + "[[gauge]]\nname = \"beach\"\nx = 9.0\n[[reference]]\nkind = \"linear_shoaling\"\ngauge = \"beach\"\n",
+      "scene.toml", {"tank.bed=[[0.0, 0.0], [5.0, 0.0], [10.0, 0.75]]"}, flume_sections());
+  EXPECT_TRUE(has(e, "key 'reference[0].kind' = \"linear_shoaling\": gauge beach (x = 9 m) stands where the bed is above "
+                     "the still water (depth -0.1 m): allowed a gauge in water at rest")) << e;
+}
+
 TEST(SceneReference, NamesMustBeUnique) {
   const std::string e = error_of(tank() + "[[reference]]\nkind = \"linear_shoaling\"\ngauge = \"g1\"\n"
                                           "[[reference]]\nkind = \"linear_shoaling\"\ngauge = \"g1\"\n");

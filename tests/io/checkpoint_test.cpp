@@ -129,7 +129,39 @@ TEST(Checkpoint, AMissingOrForeignFileIsNamed) {
     read_checkpoint(text);
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(text + ": not an HDF5 file"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(text + ": no checksum at its end"), std::string::npos) << e.what();
+  }
+}
+
+// A checkpoint whose bytes changed after it was written (one flipped byte inside the HDF5 data, or the file cut
+// short) is refused by its checksum before the HDF5 library parses it (libhdf5 can read out of bounds on a
+// damaged header: docs/fuzzing.md).
+TEST(Checkpoint, AByteChangedAfterWritingIsRefusedByTheChecksum) {
+  const auto path = temp_path("sphflume_checkpoint_flipped_test.h5");
+  write_checkpoint(path, sample_checkpoint());
+  EXPECT_NO_THROW(read_checkpoint(path));
+  const auto size = std::filesystem::file_size(path);
+  {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekg(static_cast<std::streamoff>(size / 2));
+    char b = 0;
+    f.read(&b, 1);
+    f.seekp(static_cast<std::streamoff>(size / 2));
+    b = static_cast<char>(b ^ 0x10);
+    f.write(&b, 1);
+  }
+  try {
+    read_checkpoint(path);
+    FAIL() << "a changed checkpoint was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ": its bytes do not match its checksum"), std::string::npos) << e.what();
+  }
+  std::filesystem::resize_file(path, size - 5);
+  try {
+    read_checkpoint(path);
+    FAIL() << "a checkpoint cut short was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ": no checksum at its end"), std::string::npos) << e.what();
   }
 }
 

@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <map>
 #include <set>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -56,6 +58,32 @@ end = 0.1
   for (std::size_t i = 0; i < P.size(); ++i) EXPECT_DOUBLE_EQ(P.x[i], x0_of_id.at(P.id[i])) << P.id[i];
   it.step();  // and the run goes on
   EXPECT_EQ(P.size(), n - 3);
+}
+
+// A saved state whose grid does not index its particles (a damaged checkpoint) is refused before the pair
+// sweep could read through it; the state as saved resumes.
+TEST(Integrator, AStateWhoseGridDoesNotIndexItsParticlesIsRefused) {
+  const Scene s = load_scene_text("[tank]\nlength = 0.6\nheight = 0.4\n[fluid]\nlevel = 0.2\n[particles]\ndx = 0.02\n"
+                                  "[time]\nend = 0.1\n", "i.toml").scene;
+  Integrator it(s, build_flume(s));
+  it.step();
+  const IntegratorState good = it.state();
+  auto refusal = [&](IntegratorState bad) -> std::string {
+    Integrator other(s, build_flume(s));
+    try {
+      other.resume(std::move(bad));
+    } catch (const std::runtime_error& e) {
+      return e.what();
+    }
+    return "resumed";
+  };
+  EXPECT_EQ(refusal(good), "resumed");
+  IntegratorState past_end = good;
+  past_end.cell_start[past_end.cell_start.size() / 2] = 1000000;
+  EXPECT_NE(refusal(past_end).find("the neighbour grid's cell ranges"), std::string::npos) << refusal(past_end);
+  IntegratorState wrong_cell = good;
+  std::swap(wrong_cell.cell_of.front(), wrong_cell.cell_of.back());
+  EXPECT_NE(refusal(wrong_cell).find("the neighbour grid's cell of particle"), std::string::npos) << refusal(wrong_cell);
 }
 
 // A square tank of side `tank` with one block of water [x0, x1] x [z0, z1], spacing dx, run to `end` with the

@@ -1,6 +1,7 @@
 #pragma once
 // Checkpoints: everything a stopped run needs to go on bit for bit, in one HDF5 file (checkpoint.h5 in the
-// run directory), written to a temporary name and renamed so that a checkpoint on disk is always whole.
+// run directory), written to a temporary name and renamed so that a checkpoint on disk is always whole, and
+// ending in a checksum of its bytes that the reader checks before the HDF5 library sees the file.
 #include <string>
 #include <vector>
 
