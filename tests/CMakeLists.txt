@@ -33,7 +33,7 @@ if(SPHFLUME_BUILD_CORE)
   sphflume_add_gtest(core_integration_tests
     SOURCES integration/still_water_test.cpp integration/dam_break_test.cpp integration/stability_test.cpp
             integration/viscous_decay_test.cpp
-    LIBS sphflume_core hdf5::hdf5)
+    LIBS sphflume_core sphflume_coupling hdf5::hdf5)
   target_include_directories(core_integration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   gtest_discover_tests(core_integration_tests PROPERTIES LABELS integration TIMEOUT 600)
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "sphflume/coupling/flume_scene.hpp"
 #include "sphflume/io/scene_loader.hpp"
 #include "sphflume/run/run_scene.hpp"
 
@@ -38,7 +39,8 @@ struct FrontHistory {
 // out_dir empty: nothing written (a case's pressure sensors then record nowhere).
 inline FrontHistory run_dam_break(const std::string& case_name = "dam_break",
                                   const std::vector<std::string>& sets = {}, const std::string& out_dir = "") {
-  const auto ls = load_scene_file(std::string(SPHFLUME_SOURCE_DIR) + "/cases/" + case_name + ".toml", sets);
+  // with every section: a case may judge itself with [[reference]] tables (coupling's reader)
+  const auto ls = load_flume_scene(std::string(SPHFLUME_SOURCE_DIR) + "/cases/" + case_name + ".toml", sets);
   const Scene& s = ls.scene;
   FrontHistory f;
   const FluidBlock& column = s.fluid.blocks.at(0);
