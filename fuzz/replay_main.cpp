@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
     const std::filesystem::path p(argv[i]);
     if (std::filesystem::is_directory(p)) {
       for (const auto& e : std::filesystem::directory_iterator(p))
-        if (e.is_regular_file()) replay(e.path()), ++inputs;
+        if (e.is_regular_file() && e.path().filename() != "README.md") replay(e.path()), ++inputs;  // the folder's note
     } else if (std::filesystem::is_regular_file(p)) {
       replay(p), ++inputs;
     } else {
