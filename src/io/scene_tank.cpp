@@ -38,7 +38,8 @@ std::vector<BedPoint> read_inline_bed(const SceneReader& r, const toml::node& be
       r.fail(arr->get(i), "tank.bed[" + std::to_string(i) + "]", "= " + node_text(*arr->get(i)) + ": expected [x, z] (two numbers)");
     const BedPoint b{pt->get(0)->value<double>().value(), pt->get(1)->value<double>().value()};
     if (!std::isfinite(b.x) || !std::isfinite(b.z))
-      r.fail(arr->get(i), "tank.bed[" + std::to_string(i) + "]", "= " + node_text(*arr->get(i)) + ": allowed finite numbers");
+      r.fail(arr->get(i), "tank.bed[" + std::to_string(i) + "]",
+             "= [" + fmt_num(b.x) + ", " + fmt_num(b.z) + "]: allowed finite numbers");
     points.push_back(b);
   }
   return points;
