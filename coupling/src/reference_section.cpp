@@ -274,6 +274,11 @@ const toml::node* entry_node(const SceneReader& r, std::size_t i, const std::str
   return entry.get(key) ? entry.get(key) : &entry;
 }
 
+// A gauge the reader found by name (existing_name checked it is there).
+const GaugeScene& gauge_named(const Scene& s, const std::string& name) {
+  return *std::find_if(s.gauges.begin(), s.gauges.end(), [&](const GaugeScene& gs) { return gs.name == name; });
+}
+
 // A window past the run's end: clipped to it, or the gauges' window when nothing of it is left.
 void clip_window(const SceneReader& r, const Scene& s, std::size_t i, ReferenceScene& ref,
                  std::vector<std::string>& warnings) {
@@ -306,26 +311,25 @@ void check_references(const SceneReader& r, Scene& s, std::vector<std::string>& 
     if (ref.kind == ReferenceKind::linear_shoaling && !std::holds_alternative<wavegen::RegularWave>(s.paddle->wave.wave))
       r.fail(kind, at + ".kind", "= \"linear_shoaling\": needs [paddle.wave] kind = \"regular\"");
     // Linear theory and the reflection analysis need water under the gauge at rest (a wavenumber).
-    std::vector<std::string> need_water = ref.gauges;
-    if (ref.kind == ReferenceKind::linear_shoaling || ref.kind == ReferenceKind::linear_elevation) need_water = {ref.gauge};
+    const std::vector<std::string> need_water = linear ? std::vector<std::string>{ref.gauge} : ref.gauges;
     for (const auto& name : need_water) {
-      const auto g = std::find_if(s.gauges.begin(), s.gauges.end(), [&](const GaugeScene& gs) { return gs.name == name; });
-      const double depth = s.surface_level() - s.tank.bed_z(g->x);
+      const GaugeScene& g = gauge_named(s, name);
+      const double depth = s.surface_level() - s.tank.bed_z(g.x);
       if (!(depth > 0.0))
-        r.fail(kind, at + ".kind", "= " + node_text(*kind) + ": gauge " + name + " (x = " + fmt_num(g->x) +
+        r.fail(kind, at + ".kind", "= " + node_text(*kind) + ": gauge " + name + " (x = " + fmt_num(g.x) +
                                        " m) stands where the bed is above the still water (depth " + fmt_num(depth) +
                                        " m): allowed a gauge in water at rest");
     }
     if (ref.kind == ReferenceKind::linear_elevation) {
-      const auto g = std::find_if(s.gauges.begin(), s.gauges.end(), [&](const GaugeScene& gs) { return gs.name == ref.gauge; });
+      const GaugeScene& g = gauge_named(s, ref.gauge);
       const double z0 = s.tank.bed_z(0.0);
-      std::vector<double> xs{g->x};
+      std::vector<double> xs{g.x};
       for (const auto& b : s.tank.bed)
-        if (b.x > 0.0 && b.x < g->x) xs.push_back(b.x);
+        if (b.x > 0.0 && b.x < g.x) xs.push_back(b.x);
       for (double x : xs)
         if (std::abs(s.tank.bed_z(x) - z0) > 1e-9)
           r.fail(kind, at + ".kind", "= \"linear_elevation\": the bed between the paddle and gauge " + ref.gauge +
-                                         " (x = " + fmt_num(g->x) + " m) is not flat (z = " + fmt_num(s.tank.bed_z(x)) +
+                                         " (x = " + fmt_num(g.x) + " m) is not flat (z = " + fmt_num(s.tank.bed_z(x)) +
                                          " at x = " + fmt_num(x) + " m): allowed a flat bed there (linear_shoaling takes a slope)");
     }
     if (ref.kind == ReferenceKind::points) {

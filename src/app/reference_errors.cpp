@@ -291,9 +291,8 @@ std::vector<ReferenceError> evaluate_references(const Scene& s, const std::strin
   std::unique_ptr<wavegen::TargetElevation> target;
   if (s.paddle && !s.paddle->from_file) target = std::make_unique<wavegen::TargetElevation>(s.paddle->wave);
   for (const ReferenceScene& ref : s.references) {
-    const bool series = ref.kind == ReferenceKind::record || ref.kind == ReferenceKind::linear_elevation ||
-                        ref.kind == ReferenceKind::hydrostatic || ref.kind == ReferenceKind::reflection ||
-                        ref.kind == ReferenceKind::arrival;
+    // all but the two that read run.json's gauge statistics read gauges.csv
+    const bool series = ref.kind != ReferenceKind::linear_shoaling && ref.kind != ReferenceKind::points;
     if (series && csv.rows() == 0) {
       out.push_back(not_compared(ref, "the run left no gauges.csv"));
       continue;

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "hdf5_arrays.hpp"
+#include "sphflume/io/scene_fingerprint.hpp"
 
 namespace sphflume {
 
@@ -25,13 +26,13 @@ constexpr std::size_t trailer_size = sizeof trailer_magic + sizeof(std::uint64_t
 // FNV-1a 64 of the first `bytes` bytes of the file, or nullopt when it cannot read them.
 std::optional<std::uint64_t> file_fnv1a64(const std::string& path, std::uintmax_t bytes) {
   std::ifstream in(path, std::ios::binary);
-  std::uint64_t h = 14695981039346656037ull;
+  std::uint64_t h = fnv1a64_basis;
   std::vector<char> buf(1 << 20);
   while (bytes > 0 && in) {
     const auto want = static_cast<std::streamsize>(std::min<std::uintmax_t>(bytes, buf.size()));
     in.read(buf.data(), want);
     if (in.gcount() != want) return std::nullopt;
-    for (std::streamsize i = 0; i < want; ++i) h = (h ^ static_cast<unsigned char>(buf[static_cast<std::size_t>(i)])) * 1099511628211ull;
+    h = fnv1a64(std::string_view(buf.data(), static_cast<std::size_t>(want)), h);
     bytes -= static_cast<std::uintmax_t>(want);
   }
   return h;

@@ -161,11 +161,14 @@ std::string scene_fingerprint(const Scene& s) {
   return fnv1a64_hex(resolved_scene_text(unnamed));
 }
 
+std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t h) {
+  for (unsigned char c : bytes) { h ^= c; h *= 1099511628211ull; }
+  return h;
+}
+
 std::string fnv1a64_hex(const std::string& bytes) {
-  std::uint64_t hsh = 14695981039346656037ull;  // FNV-1a 64 offset basis
-  for (unsigned char c : bytes) { hsh ^= c; hsh *= 1099511628211ull; }
   char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(hsh));
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a64(bytes)));
   return buf;
 }
 

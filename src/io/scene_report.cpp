@@ -1,5 +1,6 @@
 #include "sphflume/io/scene_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -73,7 +74,7 @@ std::string scene_report(const Scene& s, const Flume& f, std::span<const SceneSe
   o << "\nintegrator       " << name(s.time.integrator) << ", "
     << (s.time.fixed_dt ? "fixed dt" : "variable dt (Monaghan & Kos 1999), CFL " + std::to_string(s.time.cfl)) << "\n"
     << "first dt         " << dt << " s (estimate)\n"
-    << "end time         " << s.time.end << " s, about " << (steps < 1e15 ? static_cast<long long>(std::ceil(steps)) : -1LL) << " steps, "
+    << "end time         " << s.time.end << " s, about " << static_cast<long long>(std::ceil(std::min(steps, 9e18))) << " steps, "
     << static_cast<double>(p.size()) * steps << " particle-steps\n"
     << "memory           " << p.size() * p.bytes_per_particle() / 1048576.0 << " MiB ("
     << p.bytes_per_particle() << " bytes/particle, particle arrays)\n"
