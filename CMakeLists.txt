@@ -15,6 +15,9 @@ option(SPHFLUME_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SPHFLUME_BUILD_BENCH "Build the benchmarks under bench/" ON)
 # On by default: the README builds where it runs, and the pair loop gains about 17% (FMA, wider registers;
 # docs/validation/performance.md). OFF for a binary that must run on other x86-64 CPUs.
+# Off by default: a run in one process needs no MPI. On, `mpirun -np N` shares a run among N processes in
+# slabs along the flume (docs/parallel.md); Debian's OpenMPI: apt-get install libopenmpi-dev openmpi-bin.
+option(SPHFLUME_MPI "Build the MPI slab decomposition (needs OpenMPI)" OFF)
 option(SPHFLUME_NATIVE "Tune for this CPU (-march=native)" ON)
 set(SPHFLUME_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
     "Reference data (../shared/data); tests that need it are skipped where it is absent")
@@ -43,6 +46,9 @@ if(SPHFLUME_BUILD_CORE)
   sphflume_require(tomlplusplus libtomlplusplus-dev)
   sphflume_require(CLI11 libcli11-dev)
   sphflume_require(nlohmann_json nlohmann-json3-dev)
+  if(SPHFLUME_MPI)
+    sphflume_require(MPI libopenmpi-dev COMPONENTS CXX)
+  endif()
 endif()
 
 set(SPHFLUME_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)

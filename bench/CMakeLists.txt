@@ -4,3 +4,8 @@ target_link_libraries(throughput PRIVATE sphflume_core nlohmann_json::nlohmann_j
 # ./build/bench/inversion_accuracy: the record inversion against linear theory (docs/validation/coupling.md)
 add_executable(inversion_accuracy inversion_accuracy.cpp)
 target_link_libraries(inversion_accuracy PRIVATE wavegen)
+# mpiexec -n N ./build-mpi/bench/mpi_scaling [dx] [steps]: strong scaling of a shared run (bench/mpi_scaling.sh)
+if(SPHFLUME_MPI)
+  add_executable(mpi_scaling mpi_scaling.cpp)
+  target_link_libraries(mpi_scaling PRIVATE sphflume_core MPI::MPI_CXX)
+endif()

@@ -1,5 +1,5 @@
 # The layer rule of docs/architecture.md, checked over the source tree at ROOT:
-#   kern <- sweep <- solver <- io <- coupling <- run <- app     (each may include only itself and what is left of it)
+#   kern <- sweep <- solver <- parallel <- io <- coupling <- run <- app     (each may include only itself and what is left of it)
 # and what the lower layers may not use at all: the solver layers (kern, sweep, solver) no wave theory, no
 # file formats and no printing (progress and messages belong to run and app); io only wavegen's plain-struct
 # headers (the paddle's wave input is part of the scene model) and its record statistics (a gauge's wave
@@ -10,11 +10,11 @@ cmake_policy(SET CMP0007 NEW)
 if(NOT ROOT)
   message(FATAL_ERROR "check_layers.cmake: give -DROOT=<source tree>")
 endif()
-set(order kern sweep solver io coupling run app)
+set(order kern sweep solver parallel io coupling run app)
 
 function(layer_of path out)
   set(l "")
-  foreach(cand kern sweep solver io run)
+  foreach(cand kern sweep solver parallel io run)
     if(path MATCHES "^include/sphflume/${cand}/" OR path MATCHES "^src/${cand}/")
       set(l ${cand})
     endif()

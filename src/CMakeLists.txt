@@ -1,5 +1,5 @@
 # The SPH core in layers, each a library that links only downward (docs/architecture.md):
-#   kern <- sweep <- solver <- io <- (coupling, top level) <- run <- app
+#   kern <- sweep <- solver <- parallel <- io <- (coupling, top level) <- run <- app
 # cmake/check_layers.cmake fails the build on an include that points up.
 set(SPHFLUME_INCLUDE ${CMAKE_SOURCE_DIR}/include)
 
@@ -30,6 +30,17 @@ target_compile_options(sphflume_solver PRIVATE ${SPHFLUME_WARNINGS})
 # loop's block of pairs from vectorising. Only there: elsewhere the flag measured 3-5% slower
 # (docs/validation/performance.md).
 set_source_files_properties(solver/rates.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+
+# parallel: the slabs of a run shared among processes along the flume (pure functions of positions) and, with
+# -DSPHFLUME_MPI=ON, their MPI exchange (migration and halo; the solver sees it as a ParticleDomain).
+add_library(sphflume_parallel STATIC parallel/slabs.cpp)
+target_link_libraries(sphflume_parallel PUBLIC sphflume_solver)
+target_compile_options(sphflume_parallel PRIVATE ${SPHFLUME_WARNINGS})
+if(SPHFLUME_MPI)
+  target_sources(sphflume_parallel PRIVATE parallel/slab_exchange.cpp)
+  target_link_libraries(sphflume_parallel PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(sphflume_parallel PUBLIC SPHFLUME_MPI=1)
+endif()
 
 # io: the scene model, its key table and loader, the scene report, probes, gauges, particle files and
 # checkpoints. wavegen's plain-struct headers only (the paddle's wave input is part of the scene model).
@@ -63,7 +74,7 @@ target_compile_options(sphflume_io PRIVATE ${SPHFLUME_WARNINGS})
 
 # run: the time loop, its outputs and run.json.
 add_library(sphflume_run STATIC run/run_scene.cpp run/run_summary.cpp run/progress.cpp run/output_room.cpp)
-target_link_libraries(sphflume_run PUBLIC sphflume_io PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(sphflume_run PUBLIC sphflume_io sphflume_parallel PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(sphflume_run PRIVATE ${SPHFLUME_WARNINGS})
 target_compile_definitions(sphflume_run PRIVATE
   SPHFLUME_BUILD_TYPE="${CMAKE_BUILD_TYPE}" SPHFLUME_VERSION="${PROJECT_VERSION}")

@@ -111,9 +111,14 @@ double Integrator::time_step_limit() const {
   double dtf = std::numeric_limits<double>::infinity(), dtcv = dtf;
 #pragma omp parallel for reduction(min : dtf, dtcv) schedule(static)
   for (std::size_t i = 0; i < P_.size(); ++i) {
+    if (!owns(i)) continue;  // a halo copy's rates miss the neighbours beyond the halo
     const ParticleStepLimits l = step_limits(i);
     dtf = std::min(dtf, l.force);
     dtcv = std::min(dtcv, l.courant_viscous);
+  }
+  if (domain_) {
+    dtf = domain_->min_over_parts(dtf);
+    dtcv = domain_->min_over_parts(dtcv);
   }
   double dt = monaghan_kos_1999_dt(par_.time.cfl, dtf, dtcv);
   if (stress_) dt = std::min(dt, dt_viscous_diffusion(par_.numerics.h, stress_->largest_viscosity()));
@@ -215,6 +220,8 @@ void Integrator::resume(IntegratorState s) {
 }
 
 void Integrator::restore_step_start() {
+  // the step's end moved particles between the processes: the step-start copies no longer match them
+  if (domain_) throw std::logic_error("a run shared among processes cannot undo its last step yet");
   P_.x = P_.x0; P_.z = P_.z0; P_.u = P_.u0; P_.w = P_.w0; P_.rho = P_.rho0;
   if (turbulence_) turbulence_->restore_step_start();
   t_ = t_start_;
@@ -222,6 +229,7 @@ void Integrator::restore_step_start() {
 
 void Integrator::remove_particles(const std::vector<std::size_t>& indices) {
   if (indices.empty()) return;
+  if (domain_) throw std::invalid_argument("a run shared among processes does not remove particles yet");
   std::vector<char> drop(P_.size(), 0);
   for (std::size_t i : indices) drop[i] = 1;
   for (auto* v : {&normal_x_, &normal_z_, &rest_x_, &rest_z_}) erase_flagged(*v, drop);
@@ -235,14 +243,34 @@ void Integrator::remove_particles(const std::vector<std::size_t>& indices) {
   sort(true);
 }
 
-bool Integrator::sort(bool with_step_start) {
-  std::vector<std::vector<double>*> extra;
-  if (with_step_start) extra = {&P_.x0, &P_.z0, &P_.u0, &P_.w0, &P_.rho0};
-  if (!normal_x_.empty()) { extra.push_back(&normal_x_); extra.push_back(&normal_z_); }
-  if (!rest_x_.empty()) { extra.push_back(&rest_x_); extra.push_back(&rest_z_); }
+std::vector<std::vector<double>*> Integrator::particle_arrays(bool with_step_start) {
+  std::vector<std::vector<double>*> a;
+  if (with_step_start) a = {&P_.x0, &P_.z0, &P_.u0, &P_.w0, &P_.rho0};
+  if (!normal_x_.empty()) { a.push_back(&normal_x_); a.push_back(&normal_z_); }
+  if (!rest_x_.empty()) { a.push_back(&rest_x_); a.push_back(&rest_z_); }
   if (turbulence_)
-    for (auto* v : turbulence_->particle_arrays(with_step_start)) extra.push_back(v);
-  return grid_.sort(P_, extra);
+    for (auto* v : turbulence_->particle_arrays(with_step_start)) a.push_back(v);
+  return a;
+}
+
+bool Integrator::sort(bool with_step_start) {
+  std::vector<std::vector<double>*> extra = particle_arrays(with_step_start);
+  if (!domain_) return grid_.sort(P_, extra);
+  for (auto* v : domain_->sorted_arrays()) extra.push_back(v);
+  const bool moved = grid_.sort(P_, extra);
+  domain_->sorted();
+  return moved;
+}
+
+void Integrator::share(ParticleDomain& domain) {
+  if (stress_ || turbulence_)
+    throw std::invalid_argument("a run shared among processes does not take the viscous stresses or the k-epsilon "
+                                "closure yet");
+  domain_ = &domain;
+  domain_->take_own_part(P_, particle_arrays(false));
+  sort();
+  prm_.normal_x = normal_x_.empty() ? nullptr : normal_x_.data();
+  prm_.normal_z = normal_z_.empty() ? nullptr : normal_z_.data();
 }
 
 // phi = phi(step start) + tau * rate for the fluid, and the density of dynamic boundary particles.
@@ -281,6 +309,10 @@ StepReport Integrator::step(double dt_max) {
   advance_from_step_start(half);
   if (wall_density_evolves_) clamp_boundary_density();
   move_boundaries(t_ + half);
+  // The halo's copies take their owners' half-step state: their own rates miss the neighbours beyond the
+  // halo. The corrector needs no refresh before the shift: with the half step's rates right within two
+  // supports of a cut, so are the copies' corrected positions, and the shift reads no further.
+  if (domain_) domain_->refresh_halo(P_, {});
   evaluate(shift_now, true);
 
   if (par_.time.integrator == IntegratorKind::predictor_corrector) {
@@ -331,6 +363,11 @@ StepReport Integrator::step(double dt_max) {
   t_ += dt;
   move_boundaries(t_);
   ++steps_;
+  if (domain_) {
+    // between steps every process holds its own particles and a current halo, sorted (gauges read them)
+    domain_->redistribute(P_, particle_arrays(false));
+    sort();
+  }
   return rep;
 }
 

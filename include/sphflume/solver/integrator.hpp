@@ -17,6 +17,7 @@
 #include "sphflume/solver/shifting.hpp"
 #include "sphflume/solver/viscous_stress.hpp"
 #include "sphflume/solver/k_epsilon.hpp"
+#include "sphflume/solver/particle_domain.hpp"
 
 namespace sphflume {
 
@@ -68,6 +69,13 @@ class Integrator {
   const MotionState& paddle_state() const { return paddle_state_; }
   BoundaryMotion* paddle() { return paddle_.get(); }
   const KEpsilonTurbulence* turbulence() const { return turbulence_ ? &*turbulence_ : nullptr; }
+  // Step only this process's part of the flume from now on (`domain` outlives the integrator): the whole
+  // flume was built, the domain keeps its part and a halo, and every step keeps the halo current. The
+  // viscous stresses, the k-epsilon closure and particle removal are not shared yet (std::invalid_argument),
+  // nor undoing a step (std::logic_error).
+  void share(ParticleDomain& domain);
+  // Whether particle i is stepped by this process (always, without a domain).
+  bool owns(std::size_t i) const { return domain_ == nullptr || domain_->owns(i); }
   // Heap bytes held by the particle arrays, the wall data and the neighbour grid.
   std::size_t bytes() const;
   // The time step the scene's rule gives for the current rates.
@@ -91,6 +99,8 @@ class Integrator {
   void advance_from_step_start(double tau);
   // Cell-sort the particles and their per-particle wall data (and the step-start copies when asked).
   bool sort(bool with_step_start = false);
+  // The per-particle arrays beside Particles' own (wall normals, paddle rest positions, k and epsilon).
+  std::vector<std::vector<double>*> particle_arrays(bool with_step_start);
   void move_boundaries(double t);
   void clamp_boundary_density();
 
@@ -108,6 +118,7 @@ class Integrator {
   std::optional<ParticleShifter> shifter_;
   std::optional<ViscousStress> stress_;  // with viscosity.laminar or viscosity.smagorinsky
   std::optional<KEpsilonTurbulence> turbulence_;  // with [turbulence]
+  ParticleDomain* domain_ = nullptr;              // a run shared among processes
   double unshifted_time_ = 0.0;  // simulated time since the last shift: its amount
   double t_ = 0.0, t_start_ = 0.0;
   long steps_ = 0;

@@ -1,0 +1,215 @@
+#include "sphflume/parallel/slab_exchange.hpp"
+
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+namespace sphflume {
+
+namespace {
+
+constexpr int kTagCount = 1, kTagData = 2;
+constexpr std::size_t kStateFields = 5;  // x, z, u, w, rho
+
+// The work arrays (step-start copies, rates) follow the particle count; their values are rebuilt by the step.
+void resize_work_arrays(Particles& P) {
+  const std::size_t n = P.size();
+  for (auto* v : {&P.x0, &P.z0, &P.u0, &P.w0, &P.rho0, &P.ax, &P.az, &P.drho, &P.xu, &P.xw, &P.p, &P.pr, &P.c})
+    v->resize(n, 0.0);
+  P.max_mu.resize(n, 0.0f);
+  for (auto* v : {&P.uv, &P.wv})
+    if (!v->empty()) v->resize(n, 0.0);
+}
+
+std::array<double*, kStateFields> state_fields(Particles& P) { return {P.x.data(), P.z.data(), P.u.data(), P.w.data(), P.rho.data()}; }
+
+}  // namespace
+
+SlabExchange::SlabExchange(MPI_Comm comm, Slabs slabs, double halo_width)
+    : comm_(comm), slabs_(std::move(slabs)), width_(halo_width) {
+  MPI_Comm_rank(comm_, &rank_);
+  MPI_Comm_size(comm_, &ranks_);
+  if (slabs_.count() != ranks_)
+    throw std::invalid_argument("slab exchange: " + std::to_string(slabs_.count()) + " slabs for " +
+                                std::to_string(ranks_) + " ranks");
+  for (int r = 1; r + 1 < ranks_; ++r)
+    if (slabs_.right(r) - slabs_.left(r) < width_)
+      throw std::invalid_argument("slab exchange: slab " + std::to_string(r) + " is " +
+                                  std::to_string(slabs_.right(r) - slabs_.left(r)) + " m wide, under the halo's " +
+                                  std::to_string(width_) + " m");
+}
+
+void SlabExchange::pack(const Particles& P, const std::vector<std::vector<double>*>& carried,
+                        const std::vector<std::size_t>& idx, std::vector<double>& out) const {
+  out.clear();
+  out.reserve(idx.size() * (kStateFields + 2 + carried.size()));
+  for (std::size_t i : idx) {
+    out.insert(out.end(), {P.x[i], P.z[i], P.u[i], P.w[i], P.rho[i], static_cast<double>(P.kind[i]),
+                           static_cast<double>(P.id[i])});
+    for (const auto* v : carried) out.push_back((*v)[i]);
+  }
+}
+
+std::size_t SlabExchange::unpack(Particles& P, const std::vector<std::vector<double>*>& carried,
+                                 const std::vector<double>& in) const {
+  const std::size_t stride = kStateFields + 2 + carried.size(), n = in.size() / stride;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double* r = &in[k * stride];
+    P.x.push_back(r[0]); P.z.push_back(r[1]); P.u.push_back(r[2]); P.w.push_back(r[3]); P.rho.push_back(r[4]);
+    P.kind.push_back(static_cast<Kind>(static_cast<int>(r[5])));
+    P.id.push_back(static_cast<std::int32_t>(r[6]));
+    for (std::size_t c = 0; c < carried.size(); ++c) carried[c]->push_back(r[kStateFields + 2 + c]);
+  }
+  return n;
+}
+
+void SlabExchange::swap_with_neighbours(const std::array<std::vector<double>, 2>& out,
+                                        std::array<std::vector<double>, 2>& in, int tag) const {
+  const double t0 = MPI_Wtime();
+  const int nb[2] = {rank_ - 1, rank_ + 1};
+  unsigned long long n_out[2] = {out[0].size(), out[1].size()}, n_in[2] = {0, 0};
+  MPI_Request req[4];
+  int nreq = 0;
+  for (int s = 0; s < 2; ++s) {
+    if (nb[s] < 0 || nb[s] >= ranks_) continue;
+    // one message each way between two neighbours per tag: they match by (source, tag), in order
+    MPI_Irecv(&n_in[s], 1, MPI_UNSIGNED_LONG_LONG, nb[s], tag * 4 + kTagCount, comm_, &req[nreq++]);
+    MPI_Isend(&n_out[s], 1, MPI_UNSIGNED_LONG_LONG, nb[s], tag * 4 + kTagCount, comm_, &req[nreq++]);
+  }
+  MPI_Waitall(nreq, req, MPI_STATUSES_IGNORE);
+  nreq = 0;
+  for (int s = 0; s < 2; ++s) {
+    if (nb[s] < 0 || nb[s] >= ranks_) { in[s].clear(); continue; }
+    in[s].resize(n_in[s]);
+    MPI_Irecv(in[s].data(), static_cast<int>(n_in[s]), MPI_DOUBLE, nb[s], tag * 4 + kTagData, comm_, &req[nreq++]);
+    MPI_Isend(out[s].data(), static_cast<int>(n_out[s]), MPI_DOUBLE, nb[s], tag * 4 + kTagData, comm_, &req[nreq++]);
+    bytes_sent_ += static_cast<double>(n_out[s] * sizeof(double));
+  }
+  MPI_Waitall(nreq, req, MPI_STATUSES_IGNORE);
+  exchange_seconds_ += MPI_Wtime() - t0;
+}
+
+void SlabExchange::drop(Particles& P, const std::vector<std::vector<double>*>& carried, const std::vector<char>& flag) {
+  P.erase(flag);
+  for (auto* v : carried) erase_flagged(*v, flag);
+  erase_flagged(halo_slot_, flag);
+  erase_flagged(origin_, flag);
+}
+
+void SlabExchange::take_own_part(Particles& P, const std::vector<std::vector<double>*>& carried) {
+  halo_slot_.assign(P.size(), -1.0);
+  origin_.assign(P.size(), 0.0);
+  std::vector<char> other(P.size(), 0);
+  for (std::size_t i = 0; i < P.size(); ++i) other[i] = slabs_.owner(P.x[i]) != rank_;
+  drop(P, carried, other);
+  migrated_out_ = 0;
+  build_halo(P, carried);
+}
+
+void SlabExchange::redistribute(Particles& P, const std::vector<std::vector<double>*>& carried) {
+  std::vector<char> flag(P.size(), 0);
+  for (std::size_t i = 0; i < P.size(); ++i) flag[i] = halo_slot_[i] >= 0.0;
+  drop(P, carried, flag);
+  std::array<std::vector<std::size_t>, 2> leaving;
+  flag.assign(P.size(), 0);
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const int o = slabs_.owner(P.x[i]);
+    if (o == rank_) continue;
+    if (o != rank_ - 1 && o != rank_ + 1) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "particle id %d at x = %.6g m crossed a whole slab in one step (from rank %d to %d)",
+                    P.id[i], P.x[i], rank_, o);
+      throw std::runtime_error(buf);
+    }
+    leaving[o > rank_].push_back(i);
+    flag[i] = 1;
+  }
+  std::array<std::vector<double>, 2> out, in;
+  for (int s = 0; s < 2; ++s) pack(P, carried, leaving[s], out[s]);
+  migrated_out_ = leaving[0].size() + leaving[1].size();
+  drop(P, carried, flag);
+  swap_with_neighbours(out, in, 0);
+  for (int s = 0; s < 2; ++s) {
+    const std::size_t n = unpack(P, carried, in[s]);
+    halo_slot_.insert(halo_slot_.end(), n, -1.0);
+    origin_.insert(origin_.end(), n, 0.0);
+  }
+  build_halo(P, carried);
+}
+
+// The owned particles are all there is when this runs; the neighbours' copies are appended after them.
+void SlabExchange::build_halo(Particles& P, const std::vector<std::vector<double>*>& carried) {
+  owned_ = P.size();
+  for (auto& s : send_) s.clear();
+  for (std::size_t i = 0; i < owned_; ++i) {
+    const HaloSides h = halo_sides(slabs_, rank_, P.x[i], width_);
+    if (h.left) send_[0].push_back(i);
+    if (h.right) send_[1].push_back(i);
+  }
+  std::array<std::vector<double>, 2> out, in;
+  for (int s = 0; s < 2; ++s) pack(P, carried, send_[s], out[s]);
+  swap_with_neighbours(out, in, 1);
+  double slot = 0.0;
+  for (int s = 0; s < 2; ++s) {
+    received_[s] = unpack(P, carried, in[s]);
+    for (std::size_t k = 0; k < received_[s]; ++k) halo_slot_.push_back(slot++);
+  }
+  origin_.resize(P.size());
+  for (std::size_t i = 0; i < P.size(); ++i) origin_[i] = static_cast<double>(i);
+  resize_work_arrays(P);
+  sorted();
+}
+
+void SlabExchange::sorted() {
+  const std::size_t n = origin_.size();
+  std::vector<std::size_t> now_at(n);
+  slot_index_.assign(received_[0] + received_[1], 0);
+  for (std::size_t j = 0; j < n; ++j) {
+    now_at[static_cast<std::size_t>(origin_[j])] = j;
+    if (halo_slot_[j] >= 0.0) slot_index_[static_cast<std::size_t>(halo_slot_[j])] = j;
+  }
+  for (auto& s : send_)
+    for (auto& i : s) i = now_at[i];
+  for (std::size_t j = 0; j < n; ++j) origin_[j] = static_cast<double>(j);
+}
+
+void SlabExchange::refresh_halo(Particles& P, const std::vector<std::vector<double>*>& fields) {
+  const std::size_t stride = kStateFields + fields.size();
+  const auto state = state_fields(P);
+  std::array<std::vector<double>, 2> out, in;
+  for (int s = 0; s < 2; ++s) {
+    out[s].clear();
+    out[s].reserve(send_[s].size() * stride);
+    for (std::size_t i : send_[s]) {
+      for (const double* f : state) out[s].push_back(f[i]);
+      for (const auto* v : fields) out[s].push_back((*v)[i]);
+    }
+  }
+  swap_with_neighbours(out, in, 2);
+  std::size_t slot = 0;
+  for (int s = 0; s < 2; ++s) {
+    if (in[s].size() != received_[s] * stride)
+      throw std::logic_error("halo refresh: rank " + std::to_string(rank_) + " expected " +
+                             std::to_string(received_[s]) + " copies, got " + std::to_string(in[s].size() / stride));
+    for (std::size_t k = 0; k < received_[s]; ++k, ++slot) {
+      const std::size_t j = slot_index_[slot];
+      const double* r = &in[s][k * stride];
+      for (std::size_t f = 0; f < kStateFields; ++f) state[f][j] = r[f];
+      for (std::size_t f = 0; f < fields.size(); ++f) (*fields[f])[j] = r[kStateFields + f];
+    }
+  }
+}
+
+double SlabExchange::min_over_parts(double v) const {
+  double r = v;
+  MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_MIN, comm_);
+  return r;
+}
+
+double SlabExchange::max_over_parts(double v) const {
+  double r = v;
+  MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_MAX, comm_);
+  return r;
+}
+
+}  // namespace sphflume
