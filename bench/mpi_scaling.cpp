@@ -76,7 +76,8 @@ int main(int argc, char** argv) {
   const double width = sphflume::halo_width(2.0 * s.numerics.h, s.numerics.dx);
   const auto& P = it.particles();
   sphflume::SlabExchange ex(MPI_COMM_WORLD,
-                            sphflume::balanced_slabs(P.x, std::vector<double>(P.size(), 1.0), ranks, width), width);
+                            sphflume::balanced_slabs(P.x, std::vector<double>(P.size(), 1.0), ranks, width), width,
+                            100);  // the run loop's load balance (parallel/process_group.cpp)
   if (ranks > 1) it.share(ex);
   for (int k = 0; k < 20; ++k) it.step();  // warm-up: sorted, caches hot
   const double ex0 = ex.exchange_seconds(), bytes0 = ex.bytes_sent();

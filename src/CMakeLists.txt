@@ -33,7 +33,7 @@ set_source_files_properties(solver/rates.cpp PROPERTIES COMPILE_OPTIONS -fno-mat
 
 # parallel: the slabs of a run shared among processes along the flume (pure functions of positions) and, with
 # -DSPHFLUME_MPI=ON, their MPI exchange (migration and halo; the solver sees it as a ParticleDomain).
-add_library(sphflume_parallel STATIC parallel/slabs.cpp)
+add_library(sphflume_parallel STATIC parallel/slabs.cpp parallel/process_group.cpp)
 target_link_libraries(sphflume_parallel PUBLIC sphflume_solver)
 target_compile_options(sphflume_parallel PRIVATE ${SPHFLUME_WARNINGS})
 if(SPHFLUME_MPI)
@@ -73,7 +73,7 @@ target_link_libraries(sphflume_io PUBLIC sphflume_solver wavegen tomlplusplus::t
 target_compile_options(sphflume_io PRIVATE ${SPHFLUME_WARNINGS})
 
 # run: the time loop, its outputs and run.json.
-add_library(sphflume_run STATIC run/run_scene.cpp run/run_summary.cpp run/progress.cpp run/output_room.cpp)
+add_library(sphflume_run STATIC run/run_scene.cpp run/shared_run.cpp run/run_summary.cpp run/progress.cpp run/output_room.cpp)
 target_link_libraries(sphflume_run PUBLIC sphflume_io sphflume_parallel PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(sphflume_run PRIVATE ${SPHFLUME_WARNINGS})
 target_compile_definitions(sphflume_run PRIVATE

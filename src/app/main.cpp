@@ -15,6 +15,7 @@
 #include "app/commands.hpp"
 #include "app/csv_table.hpp"
 #include "sphflume/io/hdf5_messages.hpp"
+#include "sphflume/parallel/process_group.hpp"
 
 namespace {
 
@@ -165,6 +166,7 @@ int exit_of(F&& command) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  const sphflume::ProcessGroup processes(argc, argv);  // MPI, when built with it (docs/parallel.md)
   sphflume::silence_hdf5_error_stack();
   CLI::App app{"sphflume: a 2D SPH numerical wave flume"};
   app.require_subcommand(1);

@@ -12,6 +12,7 @@
 #include "app/reference_errors.hpp"
 #include "sphflume/coupling/flume_scene.hpp"
 #include "sphflume/coupling/wavegen_paddle.hpp"
+#include "sphflume/parallel/process_group.hpp"
 
 namespace sphflume::app {
 namespace {
@@ -23,9 +24,10 @@ std::unique_ptr<BoundaryMotion> make_wavegen_paddle(const Scene& sc) { return st
 
 void print_run_summary(const Scene& s, const RunResult& r, const std::string& out_dir, const std::string& scene_path) {
   std::printf("%s: %ld steps, %.4f s simulated, %.2f s wall, %.3g particle-steps/s, %zu fluid + %zu boundary "
-              "particles, %d threads%s\nstability: %s\noutputs in %s (run.json, particles.h5, particles.xdmf%s)\n",
+              "particles, %d threads%s%s\nstability: %s\noutputs in %s (run.json, particles.h5, particles.xdmf%s)\n",
               s.name.c_str(), r.steps, r.simulated_time, r.wall_seconds, r.particle_steps_per_second, r.fluid,
-              r.boundary, r.threads, r.segments > 1 ? (", " + std::to_string(r.segments) + " segments (resumed)").c_str() : "",
+              r.boundary, r.threads, r.processes > 1 ? (" x " + std::to_string(r.processes) + " processes").c_str() : "",
+              r.segments > 1 ? (", " + std::to_string(r.segments) + " segments (resumed)").c_str() : "",
               r.stability().c_str(), std::filesystem::absolute(out_dir).string().c_str(),
               !s.gauges.empty()             ? ", gauges.csv, stats.csv"
               : !s.pressure_sensors.empty() ? ", gauges.csv"
@@ -56,7 +58,8 @@ void print_run_summary(const Scene& s, const RunResult& r, const std::string& ou
 
 LoadedScene load_or_exit(const std::string& path, const std::vector<std::string>& sets) {
   LoadedScene ls = load_flume_scene(path, sets);
-  for (const auto& w : ls.warnings) std::cerr << "warning: " << w << "\n";
+  if (ProcessGroup::rank() == 0)  // one process of a shared run speaks for all
+    for (const auto& w : ls.warnings) std::cerr << "warning: " << w << "\n";
   return ls;
 }
 
@@ -71,7 +74,11 @@ RunOptions run_options(const std::string& out_dir, const RunFlags& f) {
   return ro;
 }
 
-void stop_on_sigint() { std::signal(SIGINT, on_sigint); }
+// SIGTERM too (what a batch system sends before it kills a job), and SIGUSR1: the signal OpenMPI's mpiexec
+// forwards to its processes (it kills them on SIGINT), so `kill -USR1` to mpiexec stops a shared run cleanly.
+void stop_on_sigint() {
+  for (int sig : {SIGINT, SIGTERM, SIGUSR1}) std::signal(sig, on_sigint);
+}
 bool stop_requested() { return g_stop.load(); }
 
 int run_command(const std::string& scene_path, const std::vector<std::string>& sets, std::string out_dir,
@@ -80,6 +87,7 @@ int run_command(const std::string& scene_path, const std::vector<std::string>& s
   if (out_dir.empty()) out_dir = "out/" + ls.scene.name;
   stop_on_sigint();
   const RunResult r = run_scene(ls.scene, run_options(out_dir, flags));
+  if (ProcessGroup::rank() > 0) return exit_code(r.status);  // the first process reports and post-processes
   print_run_summary(ls.scene, r, out_dir, scene_path);
   if (r.status == RunStatus::ok)
     if (const auto a = compare_with_record(ls.scene, out_dir))

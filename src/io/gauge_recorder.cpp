@@ -77,25 +77,40 @@ GaugeRecorder::~GaugeRecorder() {
   if (csv_) std::fclose(csv_);
 }
 
-void GaugeRecorder::sample(double t, const Particles& p, const NeighbourGrid& g) {
-  t_.push_back(t);
-  if (csv_) std::fprintf(csv_, "%.6f", t);
-  for (std::size_t k = 0; k < gauges_.size(); ++k) {
-    const double zs = free_surface_z(ctx_, p, g, gauges_[k].x, bed_[k], z_top_);
-    eta_[k].push_back(zs - swl_);
-    if (csv_) std::fprintf(csv_, ",%.6g", zs - swl_);
-  }
-  if (csv_) {
-    for (std::size_t k = 0; k < gauges_.size(); ++k)
-      for (double zh : gauges_[k].velocity_heights) {
-        const ProbeSample s = sample_point(ctx_, p, g, gauges_[k].x, bed_[k] + zh);
-        std::fprintf(csv_, ",%.6g,%.6g", s.u, s.w);
-      }
-    for (const auto& q : sensors_) std::fprintf(csv_, ",%.6g", sensor_pressure(ctx_, p, g, q.x, q.z));
-    std::fprintf(csv_, "\n");
-    if (t - last_flush_ >= 1.0) { flush(); last_flush_ = t; }
-  }
+std::vector<double> GaugeRecorder::probe(const Particles& p, const NeighbourGrid& g, bool all_columns) const {
+  std::vector<double> row;
+  for (std::size_t k = 0; k < gauges_.size(); ++k)
+    row.push_back(free_surface_z(ctx_, p, g, gauges_[k].x, bed_[k], z_top_) - swl_);
+  if (!csv_ && !all_columns) return row;  // only the elevations are kept
+  for (std::size_t k = 0; k < gauges_.size(); ++k)
+    for (double zh : gauges_[k].velocity_heights) {
+      const ProbeSample s = sample_point(ctx_, p, g, gauges_[k].x, bed_[k] + zh);
+      row.push_back(s.u);
+      row.push_back(s.w);
+    }
+  for (const auto& q : sensors_) row.push_back(sensor_pressure(ctx_, p, g, q.x, q.z));
+  return row;
 }
+
+std::vector<double> GaugeRecorder::probe_x() const {
+  std::vector<double> x;
+  for (const auto& gk : gauges_) x.push_back(gk.x);
+  for (const auto& gk : gauges_) x.insert(x.end(), 2 * gk.velocity_heights.size(), gk.x);
+  for (const auto& q : sensors_) x.push_back(q.x);
+  return x;
+}
+
+void GaugeRecorder::record(double t, const std::vector<double>& row) {
+  t_.push_back(t);
+  for (std::size_t k = 0; k < gauges_.size(); ++k) eta_[k].push_back(row[k]);
+  if (!csv_) return;
+  std::fprintf(csv_, "%.6f", t);
+  for (double v : row) std::fprintf(csv_, ",%.6g", v);
+  std::fprintf(csv_, "\n");
+  if (t - last_flush_ >= 1.0) { flush(); last_flush_ = t; }
+}
+
+void GaugeRecorder::sample(double t, const Particles& p, const NeighbourGrid& g) { record(t, probe(p, g, false)); }
 
 void GaugeRecorder::flush() {
   if (csv_) std::fflush(csv_);

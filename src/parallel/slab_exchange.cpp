@@ -1,6 +1,9 @@
 #include "sphflume/parallel/slab_exchange.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -25,8 +28,8 @@ std::array<double*, kStateFields> state_fields(Particles& P) { return {P.x.data(
 
 }  // namespace
 
-SlabExchange::SlabExchange(MPI_Comm comm, Slabs slabs, double halo_width)
-    : comm_(comm), slabs_(std::move(slabs)), width_(halo_width) {
+SlabExchange::SlabExchange(MPI_Comm comm, Slabs slabs, double halo_width, long balance_every)
+    : comm_(comm), slabs_(std::move(slabs)), width_(halo_width), balance_every_(balance_every) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &ranks_);
   if (slabs_.count() != ranks_)
@@ -140,6 +143,7 @@ void SlabExchange::redistribute(Particles& P, const std::vector<std::vector<doub
 // The owned particles are all there is when this runs; the neighbours' copies are appended after them.
 void SlabExchange::build_halo(Particles& P, const std::vector<std::vector<double>*>& carried) {
   owned_ = P.size();
+  stale_ = false;
   for (auto& s : send_) s.clear();
   for (std::size_t i = 0; i < owned_; ++i) {
     const HaloSides h = halo_sides(slabs_, rank_, P.x[i], width_);
@@ -160,8 +164,22 @@ void SlabExchange::build_halo(Particles& P, const std::vector<std::vector<double
   sorted();
 }
 
+void SlabExchange::erase(const std::vector<char>& drop) {
+  std::size_t gone = 0;
+  for (std::size_t i = 0; i < drop.size(); ++i) gone += drop[i] && halo_slot_[i] < 0.0;
+  erase_flagged(halo_slot_, drop);
+  erase_flagged(origin_, drop);
+  for (std::size_t i = 0; i < origin_.size(); ++i) origin_[i] = static_cast<double>(i);
+  owned_ -= gone;
+  stale_ = true;
+}
+
 void SlabExchange::sorted() {
   const std::size_t n = origin_.size();
+  if (stale_) {  // the send lists name particles that have left: the next rebuild makes them anew
+    for (std::size_t j = 0; j < n; ++j) origin_[j] = static_cast<double>(j);
+    return;
+  }
   std::vector<std::size_t> now_at(n);
   slot_index_.assign(received_[0] + received_[1], 0);
   for (std::size_t j = 0; j < n; ++j) {
@@ -174,6 +192,7 @@ void SlabExchange::sorted() {
 }
 
 void SlabExchange::refresh_halo(Particles& P, const std::vector<std::vector<double>*>& fields) {
+  if (stale_) throw std::logic_error("halo refresh on rank " + std::to_string(rank_) + " after particles left the run");
   const std::size_t stride = kStateFields + fields.size();
   const auto state = state_fields(P);
   std::array<std::vector<double>, 2> out, in;
@@ -200,6 +219,20 @@ void SlabExchange::refresh_halo(Particles& P, const std::vector<std::vector<doub
   }
 }
 
+void SlabExchange::balance(const Particles& P, const std::vector<double>& work) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (owns(i)) { lo = std::min(lo, P.x[i]); hi = std::max(hi, P.x[i]); }
+  lo = min_over_parts(lo);
+  hi = max_over_parts(hi);
+  const double w = width_ / 3.0;
+  std::vector<double> hist(static_cast<std::size_t>(std::floor((hi - lo) / w)) + 1, 0.0);
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (owns(i)) hist[static_cast<std::size_t>((P.x[i] - lo) / w)] += work[i];
+  sum_over_parts(hist);
+  slabs_ = rebalanced_slabs(slabs_, hist, lo, w, width_);
+}
+
 double SlabExchange::min_over_parts(double v) const {
   double r = v;
   MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_MIN, comm_);
@@ -210,6 +243,34 @@ double SlabExchange::max_over_parts(double v) const {
   double r = v;
   MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_MAX, comm_);
   return r;
+}
+
+void SlabExchange::sum_over_parts(std::vector<double>& v) const {
+  MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_SUM, comm_);
+}
+
+std::string SlabExchange::first_text_of_parts(const std::string& mine) const {
+  int first = mine.empty() ? ranks_ : rank_;
+  MPI_Allreduce(MPI_IN_PLACE, &first, 1, MPI_INT, MPI_MIN, comm_);
+  if (first == ranks_) return {};
+  int n = static_cast<int>(mine.size());
+  MPI_Bcast(&n, 1, MPI_INT, first, comm_);
+  std::string text = rank_ == first ? mine : std::string(static_cast<std::size_t>(n), ' ');
+  MPI_Bcast(text.data(), n, MPI_CHAR, first, comm_);
+  return text;
+}
+
+std::vector<double> SlabExchange::gather_on_first(const std::vector<double>& mine) const {
+  int n = static_cast<int>(mine.size());
+  std::vector<int> counts(rank_ == 0 ? ranks_ : 0), offsets(counts.size());
+  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_);
+  std::vector<double> all;
+  if (rank_ == 0) {
+    for (int r = 1; r < ranks_; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+    all.resize(static_cast<std::size_t>(offsets.back() + counts.back()));
+  }
+  MPI_Gatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, 0, comm_);
+  return all;
 }
 
 }  // namespace sphflume

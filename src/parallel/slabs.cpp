@@ -55,6 +55,36 @@ Slabs balanced_slabs(const std::vector<double>& x, const std::vector<double>& we
   return s;
 }
 
+Slabs rebalanced_slabs(const Slabs& now, const std::vector<double>& work, double x0, double w, double min_width) {
+  const int ranks = now.count();
+  if (ranks == 1 || work.empty()) return now;
+  const double total = std::accumulate(work.begin(), work.end(), 0.0);
+  if (!(total > 0.0)) return now;
+  const double lo = x0, hi = x0 + w * static_cast<double>(work.size());
+  Slabs next = now;
+  double sum = 0.0;
+  std::size_t b = 0;
+  for (int r = 1; r < ranks; ++r) {
+    const double target = total * r / ranks;
+    while (b < work.size() && sum + work[b] <= target) sum += work[b++];
+    // the edge of bin b, or the next one when the target lies in its nearer half
+    double cut = x0 + w * static_cast<double>(b);
+    if (b < work.size() && target - sum > 0.5 * work[b]) cut += w;
+    const double was = now.cuts[r - 1];
+    const double left = std::max(now.left(r - 1), lo), right = std::min(now.right(r), hi);
+    cut = std::clamp(cut, was - 0.5 * (was - left), was + 0.5 * (right - was));
+    next.cuts[r - 1] = cut;
+  }
+  // a cut that would leave a slab too narrow stays where it was; if one still would, nothing moves
+  for (int r = 0; r + 1 < ranks; ++r) {
+    const double a = r == 0 ? lo : next.cuts[r - 1], c = r + 2 == ranks ? hi : next.cuts[r + 1];
+    if (next.cuts[r] - a < min_width || c - next.cuts[r] < min_width) next.cuts[r] = now.cuts[r];
+  }
+  for (int r = 1; r + 1 < ranks; ++r)
+    if (next.cuts[r] - next.cuts[r - 1] < min_width) return now;
+  return next;
+}
+
 HaloSides halo_sides(const Slabs& s, int r, double x, double width) {
   return {r > 0 && x < s.left(r) + width, r + 1 < s.count() && x >= s.right(r) - width};
 }

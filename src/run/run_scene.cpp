@@ -16,9 +16,11 @@
 #include "sphflume/io/probes.hpp"
 #include "sphflume/io/scene_fingerprint.hpp"
 #include "sphflume/io/scene_loader.hpp"
+#include "sphflume/parallel/process_group.hpp"
 #include "sphflume/run/output_room.hpp"
 #include "sphflume/run/progress.hpp"
 #include "sphflume/run/run_summary.hpp"
+#include "sphflume/run/shared_run.hpp"
 #include "sphflume/solver/flume.hpp"
 #include "sphflume/solver/stability.hpp"
 
@@ -72,12 +74,18 @@ class SceneRun {
 
  private:
   void start_fresh();
+  void share_among_processes();
+  bool checkpoint_due() const;
   void resume_from_checkpoint();
   bool step_once();  // false: the run ends (res_ says why)
   std::string time_step_setter_text() const;  // which particle and condition set the step, for the floor's cause
   void save_checkpoint();
   void take_out_leaked();
   void write_snapshot(double t);
+  void sample_gauges(double t);
+  bool stop_requested() const;
+  // Process 0 of a shared run, or the only one: the one that writes the run's files and its progress.
+  static bool first() { return ProcessGroup::rank() == 0; }
   void finish();
   double wall_now() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
@@ -95,12 +103,14 @@ class SceneRun {
   Threads threads_;
   RunResult res_;
   Integrator integ_;
+  std::unique_ptr<ParticleDomain> domain_;  // a run shared among processes (mpirun): this one's slab
   const TaitEos eos_;
   const ProbeContext probe_;
   const double swl_;
   StabilityWatch watch_;
   const std::string checkpoint_path_, csv_, build_;
-  std::unique_ptr<ParticleWriter> writer_;
+  std::unique_ptr<ParticleWriter> writer_;  // on the first process only
+  const bool snapshots_;                     // every process takes part in each snapshot
   std::unique_ptr<GaugeRecorder> gauges_;
   double next_output_ = 0.0, next_gauge_ = 0.0, dt_sum_ = 0.0, wall_before_ = 0.0, last_checkpoint_ = 0.0;
   double last_dt_ = 0.0;
@@ -113,8 +123,11 @@ SceneRun::SceneRun(const Scene& scene, const RunOptions& opt)
       eos_(scene_eos(scene)), probe_{scene.numerics.kernel, scene.numerics.h, scene.numerics.dx, eos_},
       swl_(scene.fluid.level.value_or(scene.surface_level())), watch_(scene),
       checkpoint_path_(opt.out_dir.empty() ? std::string() : opt.out_dir + "/checkpoint.h5"),
-      csv_(opt.out_dir.empty() ? std::string() : opt.out_dir + "/gauges.csv"),
-      build_(std::string(SPHFLUME_VERSION) + " " + build_description()) {
+      // a shared run's gauge file is the first process's
+      csv_(opt.out_dir.empty() || ProcessGroup::rank() > 0 ? std::string() : opt.out_dir + "/gauges.csv"),
+      build_(std::string(SPHFLUME_VERSION) + " " + build_description()),
+      snapshots_(!opt.out_dir.empty() && scene.output.particles) {
+  res_.processes = ProcessGroup::size();
   res_.threads = omp_get_max_threads();
   res_.fingerprint = scene_fingerprint(scene);
   res_.dt_min = INFINITY;
@@ -123,9 +136,43 @@ SceneRun::SceneRun(const Scene& scene, const RunOptions& opt)
 
 // A snapshot of the particles, with each fluid particle's eddy viscosity when the run has the k-epsilon closure.
 void SceneRun::write_snapshot(double t) {
+  if (domain_) {  // the closure is not shared: no eddy viscosities
+    const Particles all = gathered_particles(integ_, *domain_);
+    if (writer_) writer_->write(all, eos_, t);
+    return;
+  }
   const Particles& P = integ_.particles();
   const KEpsilonTurbulence* k = integ_.turbulence();
   writer_->write(P, eos_, t, k ? k->eddy_viscosities(P) : std::vector<double>{});
+}
+
+void SceneRun::sample_gauges(double t) {
+  if (domain_) gauges_->record(t, shared_gauge_row(*gauges_, integ_, *domain_));
+  else gauges_->sample(t, integ_.particles(), integ_.grid());
+}
+
+// A stop asked of any process stops them all after the same step.
+bool SceneRun::stop_requested() const {
+  const bool mine = opt_.stop && opt_.stop->load();
+  return domain_ ? domain_->max_over_parts(mine ? 1.0 : 0.0) > 0.0 : mine;
+}
+
+// With more than one process: from the particles as they are (built, or resumed), each process keeps its
+// slab. What a shared run cannot take is bad input, named by the scene.
+void SceneRun::share_among_processes() {
+  try {
+    domain_ = slab_domain(integ_.particles(), 2.0 * scene_.numerics.h, scene_.numerics.dx);
+    if (domain_) integ_.share(*domain_);
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(scene_.file + ": " + e.what());
+  }
+}
+
+// Every process writes its part of a checkpoint at the same step: the first one's wall clock decides.
+bool SceneRun::checkpoint_due() const {
+  if (checkpoint_path_.empty() || opt_.checkpoint_every <= 0) return false;
+  const bool mine = first() && wall_now() - last_checkpoint_ >= opt_.checkpoint_every;
+  return domain_ ? domain_->max_over_parts(mine ? 1.0 : 0.0) > 0.0 : mine;
 }
 
 void SceneRun::resume_from_checkpoint() {
@@ -137,16 +184,16 @@ void SceneRun::resume_from_checkpoint() {
       throw std::runtime_error(checkpoint_path_ + ": written by a run of another scene (fingerprint " + c.fingerprint +
                                ", this scene " + res_.fingerprint +
                                "): resume with the scene file and --set options that started it");
-    if (c.threads != res_.threads || c.build != build_)
+    if (first() && (c.threads != res_.threads || c.build != build_))
       std::fprintf(stderr, "warning: %s was written by %s with %d threads, this is %s with %d: the run goes on, but "
                    "not bit for bit the run that was not stopped\n", checkpoint_path_.c_str(), c.build.c_str(),
                    c.threads, build_.c_str(), res_.threads);
     integ_.resume(std::move(c.state));
-    if (scene_.output.particles) writer_ = std::make_unique<ParticleWriter>(opt_.out_dir, c.snapshots);
+    if (scene_.output.particles && first()) writer_ = std::make_unique<ParticleWriter>(opt_.out_dir, c.snapshots);
     if (!scene_.gauges.empty() || !scene_.pressure_sensors.empty())
       gauges_ = std::make_unique<GaugeRecorder>(scene_.gauges, scene_.pressure_sensors, probe_, scene_.tank,
                                                 swl_, csv_, c.gauge_t, c.gauge_eta);
-    res_.removed = std::move(c.removed);
+    if (first()) res_.removed = std::move(c.removed);  // a shared run gathers them at its end
     res_.density = c.density;
     res_.segments = c.segments + 1;
     next_output_ = c.next_output;
@@ -162,12 +209,12 @@ void SceneRun::resume_from_checkpoint() {
 }
 
 void SceneRun::start_fresh() {
-  if (!checkpoint_path_.empty()) {  // another run's checkpoint must not be taken for this one's
+  if (!checkpoint_path_.empty() && first()) {  // another run's checkpoint must not be taken for this one's
     std::error_code ec;
     std::filesystem::remove(checkpoint_path_, ec);
   }
-  if (!opt_.out_dir.empty() && scene_.output.particles) writer_ = std::make_unique<ParticleWriter>(opt_.out_dir);
-  if (writer_) {
+  if (snapshots_ && first()) writer_ = std::make_unique<ParticleWriter>(opt_.out_dir);
+  if (snapshots_) {
     write_snapshot(0.0);
     next_output_ = scene_.output.interval;
   }
@@ -192,8 +239,9 @@ void SceneRun::save_checkpoint() {
   c.segments = res_.segments;
   c.threads = res_.threads;
   c.build = build_;
-  c.removed = res_.removed;
-  c.density = res_.density;
+  c.removed = domain_ ? shared_removed(res_.removed, *domain_) : res_.removed;
+  c.density = domain_ ? shared_density(res_.density, *domain_) : res_.density;
+  if (!first()) return;  // the first process writes the whole flume's
   if (gauges_) {
     gauges_->flush();  // gauges.csv holds at least the checkpoint's rows from now on
     c.gauge_t = gauges_->times();
@@ -216,6 +264,7 @@ void SceneRun::take_out_leaked() {
   const Particles& P = integ_.particles();
   std::vector<std::size_t> idx;
   for (const auto& l : leaks) {
+    if (!integ_.owns(l.index)) continue;  // a halo copy: its owner takes it out
     idx.push_back(l.index);
     res_.removed.push_back({P.id[l.index], integ_.time(), P.x[l.index], P.z[l.index], l.where});
     if (opt_.progress) {
@@ -225,7 +274,7 @@ void SceneRun::take_out_leaked() {
       ProgressLine(true, 0.0, 0, 1.0).announce(buf);
     }
   }
-  integ_.remove_particles(idx);
+  if (!idx.empty()) integ_.remove_particles(idx);
 }
 
 // One step, with the gauges sampled before it and the watch after it. Steps land on the gauge sampling
@@ -234,7 +283,7 @@ void SceneRun::take_out_leaked() {
 bool SceneRun::step_once() {
   const double gap_tol = 1e-3 * scene_.gauge_settings.interval, eps_t = 1e-12 * scene_.time.end;
   if (gauges_ && integ_.time() >= next_gauge_ - gap_tol) {
-    gauges_->sample(next_gauge_, integ_.particles(), integ_.grid());
+    sample_gauges(next_gauge_);
     next_gauge_ += scene_.gauge_settings.interval;
   }
   double dt_cap = scene_.time.end - integ_.time();
@@ -247,17 +296,23 @@ bool SceneRun::step_once() {
     res_.cause = std::string("stopped at step ") + std::to_string(integ_.steps() + 1) + ", t = " +
                  std::to_string(integ_.time()) + " s: " + e.what();
     integ_.restore_step_start();
-    if (writer_) write_snapshot(integ_.time());
+    if (snapshots_) write_snapshot(integ_.time());
     return false;
   }
   if (integ_.has_paddle()) watch_.set_paddle_face(integ_.paddle_state().x);
   if (scene_.stability.leaked == LeakAction::remove) take_out_leaked();
-  if (auto bad = watch_.check(integ_.particles(), rep.dt, integ_.steps(), integ_.time(), &res_.density)) {
+  auto bad = watch_.check(integ_.particles(), rep.dt, integ_.steps(), integ_.time(), &res_.density);
+  if (bad && !(rep.dt >= scene_.time.dt_min)) bad->cause += time_step_setter_text();
+  if (domain_) {  // one process's verdict stops them all, with its cause
+    std::string cause = domain_->first_text_of_parts(bad ? bad->cause + " (process " + std::to_string(domain_->part()) + ")" : "");
+    bad.reset();
+    if (!cause.empty()) bad = Instability{std::move(cause)};
+  }
+  if (bad) {
     res_.status = RunStatus::unstable;
     res_.cause = bad->cause;
-    if (!(rep.dt >= scene_.time.dt_min)) res_.cause += time_step_setter_text();
     integ_.restore_step_start();  // the last good state goes to disk, never the broken one
-    if (writer_) write_snapshot(integ_.time());
+    if (snapshots_) write_snapshot(integ_.time());
     return false;
   }
   last_dt_ = rep.dt;
@@ -265,7 +320,7 @@ bool SceneRun::step_once() {
   res_.dt_min = std::min(res_.dt_min, rep.dt);
   res_.dt_max = std::max(res_.dt_max, rep.dt);
   if (opt_.on_step) opt_.on_step(integ_);
-  if (writer_ && integ_.time() >= next_output_ - eps_t) {
+  if (snapshots_ && integ_.time() >= next_output_ - eps_t) {
     write_snapshot(integ_.time());
     next_output_ += scene_.output.interval;
   }
@@ -296,54 +351,70 @@ void SceneRun::finish() {
   res_.simulated_time = integ_.time();
   res_.dt_mean = res_.steps > 0 ? dt_sum_ / static_cast<double>(res_.steps) : 0.0;
   if (res_.steps == 0) res_.dt_min = 0.0;
-  res_.particle_steps_per_second = static_cast<double>(P.size()) * static_cast<double>(res_.steps) /
-                                   std::max(res_.wall_seconds, 1e-9);
+  const ParticleCounts now = domain_ ? shared_counts(integ_, *domain_) : ParticleCounts{P.count(Kind::fluid), 0};
+  const double particles = domain_ ? static_cast<double>(now.fluid + now.walls) : static_cast<double>(P.size());
+  res_.particle_steps_per_second = particles * static_cast<double>(res_.steps) / std::max(res_.wall_seconds, 1e-9);
+  if (domain_) {
+    res_.density = shared_density(res_.density, *domain_);
+    res_.removed = shared_removed(res_.removed, *domain_);
+  }
   if (gauges_) {
     if (res_.status == RunStatus::ok && integ_.time() >= next_gauge_ - 1e-3 * scene_.gauge_settings.interval)
-      gauges_->sample(next_gauge_, P, integ_.grid());
+      sample_gauges(next_gauge_);
     gauges_->flush();
     const auto* regular = scene_.paddle ? std::get_if<wavegen::RegularWave>(&scene_.paddle->wave.wave) : nullptr;
     for (std::size_t k = 0; k < gauges_->size(); ++k)
       res_.gauges.push_back(gauges_->statistics(k, scene_.gauge_settings.analysis_start,
                                                 scene_.gauge_settings.analysis_end, regular ? regular->period : 0.0));
-    if (!opt_.out_dir.empty() && gauges_->size() > 0) write_stats_csv(opt_.out_dir + "/stats.csv", res_.gauges);
+    if (!opt_.out_dir.empty() && gauges_->size() > 0 && first())
+      write_stats_csv(opt_.out_dir + "/stats.csv", res_.gauges);
   }
-  if (writer_) {
-    if (res_.status == RunStatus::stopped_by_user && (writer_->snapshots() == 0 || integ_.time() > 0))
-      write_snapshot(integ_.time());
-    res_.snapshots = writer_->snapshots();
+  if (snapshots_) {
+    double taken = writer_ ? writer_->snapshots() : 0;
+    if (domain_) taken = domain_->max_over_parts(taken);
+    if (res_.status == RunStatus::stopped_by_user && (taken == 0 || integ_.time() > 0)) write_snapshot(integ_.time());
+    if (writer_) res_.snapshots = writer_->snapshots();
   }
-  if (!opt_.out_dir.empty()) write_run_json(opt_.out_dir, scene_, res_);
-  if (res_.status == RunStatus::ok && !checkpoint_path_.empty()) {
+  if (!opt_.out_dir.empty() && first()) write_run_json(opt_.out_dir, scene_, res_);
+  if (res_.status == RunStatus::ok && !checkpoint_path_.empty() && first()) {
     std::error_code ec;
     std::filesystem::remove(checkpoint_path_, ec);
   }
 }
 
 RunResult SceneRun::run() {
-  if (!opt_.out_dir.empty()) prepare_output_folder(opt_.out_dir, scene_, integ_.particles().size());
+  if (!opt_.out_dir.empty() && first())
+    prepare_output_folder(opt_.out_dir, scene_, integ_.particles().size());
   if (opt_.resume) resume_from_checkpoint();
-  else start_fresh();
+  share_among_processes();
+  if (!opt_.resume) start_fresh();
   if (integ_.paddle())
     integ_.paddle()->attach_elevation_probe([this](double x) {
-      return free_surface_z(probe_, integ_.particles(), integ_.grid(), x, scene_.tank.bed_z(x), scene_.tank.height) -
-             swl_;
+      const double eta =
+          free_surface_z(probe_, integ_.particles(), integ_.grid(), x, scene_.tank.bed_z(x), scene_.tank.height) - swl_;
+      if (!domain_) return eta;
+      // every process moves its paddle alike: each asks, and the one whose slab holds x answers
+      std::vector<double> v{domain_->holds(x) ? eta : 0.0};
+      domain_->sum_over_parts(v);
+      return v[0];
     });
   // As at the start of the run: the particles that leaked out before a checkpoint count.
   const Particles& P = integ_.particles();
-  res_.boundary = P.size() - P.count(Kind::fluid);
-  res_.fluid = P.size() - res_.boundary + res_.removed.size();
+  const ParticleCounts n = domain_ ? shared_counts(integ_, *domain_)
+                                   : ParticleCounts{P.count(Kind::fluid), P.size() - P.count(Kind::fluid)};
+  res_.boundary = n.walls;
+  res_.fluid = n.fluid + res_.removed.size();
   t0_ = std::chrono::steady_clock::now();
-  ProgressLine progress(opt_.progress, integ_.time(), integ_.steps(), scene_.time.end);
+  ProgressLine progress(opt_.progress && first(), integ_.time(), integ_.steps(), scene_.time.end);
   while (integ_.time() < scene_.time.end - 1e-12 * scene_.time.end) {
-    if (opt_.stop && opt_.stop->load()) {
+    if (stop_requested()) {
       res_.status = RunStatus::stopped_by_user;
       if (!checkpoint_path_.empty()) save_checkpoint();
       break;
     }
     if (!step_once()) break;
     progress.update(integ_.time(), integ_.steps(), last_dt_);
-    if (!checkpoint_path_.empty() && opt_.checkpoint_every > 0 && wall_now() - last_checkpoint_ >= opt_.checkpoint_every) {
+    if (checkpoint_due()) {
       save_checkpoint();
       last_checkpoint_ = wall_now();
     }

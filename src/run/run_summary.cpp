@@ -54,6 +54,7 @@ void write_run_json(const std::string& dir, const Scene& s, const RunResult& r) 
   j["version"] = sphflume_version();
   j["build_type"] = build_description();
   j["threads"] = r.threads;
+  j["processes"] = r.processes;
   j["particles"] = {{"fluid", r.fluid}, {"boundary", r.boundary}, {"total", r.fluid + r.boundary}};
   j["steps"] = r.steps;
   j["simulated_time"] = r.simulated_time;

@@ -130,6 +130,7 @@ Integrator::TimeStepSetter Integrator::time_step_setter() const {
   if (par_.time.fixed_dt) return {"fixed", 0, *par_.time.fixed_dt};
   TimeStepSetter s{"", 0, std::numeric_limits<double>::infinity()};
   for (std::size_t i = 0; i < P_.size(); ++i) {
+    if (!owns(i)) continue;
     const ParticleStepLimits l = step_limits(i);
     if (l.force < s.limit) s = {"force", i, l.force};
     if (l.courant_viscous < s.limit) s = {"Courant-viscous", i, l.courant_viscous};
@@ -158,7 +159,66 @@ std::size_t Integrator::bytes() const {
   return b;
 }
 
+// A shared run's state as the whole flume's, on the first process (the others' arrays are empty): the owned
+// particles of every process with their wall data, sorted into a grid like this one. A run resumed from it,
+// in one process or shared among any number, starts from the same particles (not bit for bit the run that
+// was not stopped: the sums over neighbours run in another order).
+// Each owned particle's pair candidates, the particles in its 3 x 3 cells of the last sort: its share of the
+// pair sweep's work (0 for a halo copy).
+std::vector<double> Integrator::pair_candidates() const {
+  std::vector<double> n(P_.size(), 0.0);
+  for (std::size_t i = 0; i < P_.size(); ++i) {
+    if (!owns(i)) continue;
+    const int c = static_cast<int>(grid_.cell_of[i]);
+    NeighbourGrid::Range r[3];
+    grid_.stencil(c / grid_.ncz, c % grid_.ncz, r);
+    for (const auto& q : r) n[i] += q.end - q.begin;
+  }
+  return n;
+}
+
+IntegratorState Integrator::gathered_state() const {
+  IntegratorState s;
+  s.t = t_;
+  s.steps = steps_;
+  s.unshifted_time = unshifted_time_;
+  s.paddle = paddle_state_;
+  if (paddle_) s.paddle_record = paddle_->restart_record();
+  const std::vector<const std::vector<double>*> carried = {&normal_x_, &normal_z_, &rest_x_, &rest_z_};
+  std::vector<double> mine;
+  for (std::size_t i = 0; i < P_.size(); ++i) {
+    if (!owns(i)) continue;
+    mine.insert(mine.end(), {P_.x[i], P_.z[i], P_.u[i], P_.w[i], P_.rho[i], static_cast<double>(P_.kind[i]),
+                             static_cast<double>(P_.id[i])});
+    for (const auto* v : carried) mine.push_back(v->empty() ? 0.0 : (*v)[i]);
+  }
+  const std::vector<double> all = domain_->gather_on_first(mine);
+  Particles Q;
+  std::vector<std::vector<double>> extra(carried.size());
+  for (std::size_t k = 0; k + 11 <= all.size(); k += 11) {
+    Q.x.push_back(all[k]); Q.z.push_back(all[k + 1]); Q.u.push_back(all[k + 2]); Q.w.push_back(all[k + 3]);
+    Q.rho.push_back(all[k + 4]);
+    Q.kind.push_back(static_cast<Kind>(static_cast<int>(all[k + 5])));
+    Q.id.push_back(static_cast<std::int32_t>(all[k + 6]));
+    for (std::size_t c = 0; c < carried.size(); ++c) extra[c].push_back(all[k + 7 + c]);
+  }
+  std::vector<std::vector<double>*> sorted_extra;
+  for (std::size_t c = 0; c < carried.size(); ++c)
+    if (!carried[c]->empty()) sorted_extra.push_back(&extra[c]);
+  NeighbourGrid g = grid_;
+  if (!Q.x.empty()) g.sort(Q, sorted_extra);
+  s.x = std::move(Q.x); s.z = std::move(Q.z); s.u = std::move(Q.u); s.w = std::move(Q.w); s.rho = std::move(Q.rho);
+  s.kind = std::move(Q.kind);
+  s.id = std::move(Q.id);
+  if (!normal_x_.empty()) { s.normal_x = std::move(extra[0]); s.normal_z = std::move(extra[1]); }
+  if (!rest_x_.empty()) { s.rest_x = std::move(extra[2]); s.rest_z = std::move(extra[3]); }
+  s.cell_of = std::move(g.cell_of);
+  s.cell_start = std::move(g.cell_start);
+  return s;
+}
+
 IntegratorState Integrator::state() const {
+  if (domain_) return gathered_state();
   IntegratorState s;
   s.t = t_;
   s.steps = steps_;
@@ -220,8 +280,6 @@ void Integrator::resume(IntegratorState s) {
 }
 
 void Integrator::restore_step_start() {
-  // the step's end moved particles between the processes: the step-start copies no longer match them
-  if (domain_) throw std::logic_error("a run shared among processes cannot undo its last step yet");
   P_.x = P_.x0; P_.z = P_.z0; P_.u = P_.u0; P_.w = P_.w0; P_.rho = P_.rho0;
   if (turbulence_) turbulence_->restore_step_start();
   t_ = t_start_;
@@ -229,9 +287,12 @@ void Integrator::restore_step_start() {
 
 void Integrator::remove_particles(const std::vector<std::size_t>& indices) {
   if (indices.empty()) return;
-  if (domain_) throw std::invalid_argument("a run shared among processes does not remove particles yet");
   std::vector<char> drop(P_.size(), 0);
-  for (std::size_t i : indices) drop[i] = 1;
+  for (std::size_t i : indices) {
+    if (!owns(i)) throw std::logic_error("remove_particles: particle id " + std::to_string(P_.id[i]) + " is a halo copy");
+    drop[i] = 1;
+  }
+  if (domain_) domain_->erase(drop);
   for (auto* v : {&normal_x_, &normal_z_, &rest_x_, &rest_z_}) erase_flagged(*v, drop);
   if (turbulence_)
     for (auto* v : turbulence_->particle_arrays(true)) erase_flagged(*v, drop);
@@ -292,6 +353,13 @@ void Integrator::advance_from_step_start(double tau) {
 
 StepReport Integrator::step(double dt_max) {
   StepReport rep;
+  // the particles that crossed a cut during the last step go to their new owner, and the halo is built anew;
+  // every so often the cuts move first, to share the pair work evenly
+  if (domain_) {
+    const long every = domain_->balance_every();
+    if (every > 0 && steps_ > 0 && steps_ % every == 0) domain_->balance(P_, pair_candidates());
+    domain_->redistribute(P_, particle_arrays(false));
+  }
   rep.resorted = sort();
   evaluate(false, false);  // the turbulence's sources are the half step's
   const double dt = std::min(time_step_limit(), dt_max);
@@ -363,11 +431,8 @@ StepReport Integrator::step(double dt_max) {
   t_ += dt;
   move_boundaries(t_);
   ++steps_;
-  if (domain_) {
-    // between steps every process holds its own particles and a current halo, sorted (gauges read them)
-    domain_->redistribute(P_, particle_arrays(false));
-    sort();
-  }
+  // between steps the halo is current too: the gauges and probes read it
+  if (domain_) domain_->refresh_halo(P_, {});
   return rep;
 }
 

@@ -16,6 +16,7 @@
 #include "sphflume/parallel/slab_exchange.hpp"
 #include "sphflume/solver/flume.hpp"
 #include "sphflume/solver/integrator.hpp"
+#include "sphflume/sweep/neighbour_grid.hpp"
 
 namespace sphflume {
 namespace {
@@ -24,12 +25,15 @@ struct Difference {
   double position = 0.0, velocity = 0.0, density = 0.0;  // largest over the owned particles and the ranks
   int owned = 0;                                         // owned particles, summed over the ranks
   int fluid_moved = 0;                                   // fluid particles owned by another rank than at the start
+  double imbalance = 0.0;  // the largest rank's pair candidates over the mean rank's, at the end
+  bool cuts_moved = false;
 };
 
 // The cuts: at `cuts` (one list for each rank count, from 2 ranks on), or equal particle counts when empty
 // (and on one rank). The halo: `halo_supports` kernel supports and dx.
 Difference shared_against_single(const std::string& case_file, const std::vector<std::string>& sets, int steps,
-                                 const std::vector<std::vector<double>>& cuts = {}, double halo_supports = 3.0) {
+                                 const std::vector<std::vector<double>>& cuts = {}, double halo_supports = 3.0,
+                                 long balance_every = 0) {
   const auto ls = load_scene_file(std::string(SPHFLUME_SOURCE_DIR) + "/" + case_file, sets);
   const Scene& s = ls.scene;
   Integrator single(s, build_flume(s));
@@ -41,7 +45,7 @@ Difference shared_against_single(const std::string& case_file, const std::vector
   Slabs slabs;
   if (cuts.empty() || ranks == 1) slabs = balanced_slabs(P0.x, std::vector<double>(P0.size(), 1.0), ranks, width);
   else slabs.cuts = cuts.at(ranks - 2);
-  SlabExchange ex(MPI_COMM_WORLD, slabs, width);
+  SlabExchange ex(MPI_COMM_WORLD, slabs, width, balance_every);
   std::map<int, int> start_owner;
   for (std::size_t i = 0; i < P0.size(); ++i) start_owner[P0.id[i]] = ex.slabs().owner(P0.x[i]);
   shared.share(ex);
@@ -64,13 +68,27 @@ Difference shared_against_single(const std::string& case_file, const std::vector
     d.density = std::max(d.density, std::abs(A.rho[j] - B.rho[i]));
     d.fluid_moved += B.kind[i] == Kind::fluid && start_owner.at(B.id[i]) != ex.rank();
   }
+  // each owned particle's pair candidates: the particles in its 3 x 3 cells
+  const NeighbourGrid& g = shared.grid();
+  double work = 0.0;
+  for (std::size_t i = 0; i < B.size(); ++i) {
+    if (!shared.owns(i)) continue;
+    NeighbourGrid::Range r[3];
+    g.stencil(static_cast<int>(g.cell_of[i]) / g.ncz, static_cast<int>(g.cell_of[i]) % g.ncz, r);
+    for (const auto& q : r) work += q.end - q.begin;
+  }
+  const double most = ex.max_over_parts(work);
+  std::vector<double> total{work};
+  ex.sum_over_parts(total);
+  d.imbalance = most / (total[0] / ranks);
+  d.cuts_moved = ex.slabs().cuts != slabs.cuts;
   for (double* v : {&d.position, &d.velocity, &d.density}) MPI_Allreduce(MPI_IN_PLACE, v, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
   for (int* v : {&d.owned, &d.fluid_moved}) MPI_Allreduce(MPI_IN_PLACE, v, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
   EXPECT_EQ(d.owned, static_cast<int>(A.size())) << "every particle has one owner";
   if (ex.rank() == 0)
     std::printf("%d ranks, %d steps to t = %.4f s: largest difference %.3g m, %.3g m/s, %.3g kg/m^3; %d fluid "
-                "particles changed owner\n", ranks, steps, shared.time(), d.position, d.velocity, d.density,
-                d.fluid_moved);
+                "particles changed owner; the largest rank's work %.3f of the mean\n", ranks, steps, shared.time(), d.position,
+                d.velocity, d.density, d.fluid_moved, d.imbalance);
   return d;
 }
 
@@ -102,6 +120,21 @@ TEST(SharedRun, AShiftedDamBreakOnSeveralRanksIsTheSingleProcessRun) {
   EXPECT_LT(d.position, 1e-8);
   EXPECT_LT(d.velocity, 1e-6);
   EXPECT_LT(d.density, 1e-4);
+}
+
+// Load balance: the column collapses to the right, and every 100 steps the cuts follow the pair work (from
+// cuts at the column's middle, all the work on rank 0's side of them at first). The run stays the
+// single-process run, and the largest rank's work ends nearer the mean than with the cuts held.
+TEST(SharedRun, TheCutsFollowTheWorkAndTheRunStaysTheSame) {
+  const std::vector<std::vector<double>> cuts{{0.12}, {0.1, 0.2}};
+  const Difference held = shared_against_single("cases/dam_break.toml", {"particles.dx=0.0073"}, 1500, cuts, 1.0);
+  const Difference moved = shared_against_single("cases/dam_break.toml", {"particles.dx=0.0073"}, 1500, cuts, 1.0, 100);
+  EXPECT_FALSE(held.cuts_moved);
+  EXPECT_TRUE(moved.cuts_moved);
+  EXPECT_LT(moved.imbalance, held.imbalance);
+  EXPECT_LT(moved.position, 1e-10);
+  EXPECT_LT(moved.velocity, 1e-8);
+  EXPECT_LT(moved.density, 1e-6);
 }
 
 // The regular-slope preset's numerics (Wendland C2, four wall rows, shifting with its density update) on a

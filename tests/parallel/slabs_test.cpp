@@ -84,5 +84,29 @@ TEST(Slabs, TheHaloBandFacesOnlyExistingNeighbours) {
 
 TEST(Slabs, TheHaloReachesThreeSupportsAndTheMargin) { EXPECT_DOUBLE_EQ(halo_width(0.07, 0.02), 0.23); }
 
+TEST(Slabs, RebalancingMovesACutTowardsEqualWorkByAtMostHalfASlab) {
+  // work 1 per 0.1 m bin over [0, 4) m, three times that over [2, 4): equal shares cut at 2.667 m
+  std::vector<double> work(40, 1.0);
+  for (int b = 20; b < 40; ++b) work[b] = 3.0;
+  Slabs s;
+  s.cuts = {2.0};
+  const Slabs once = rebalanced_slabs(s, work, 0.0, 0.1, 0.3);
+  EXPECT_NEAR(once.cuts[0], 2.7, 1e-12);  // the bin edge nearest the share (2.667 m), within the half-slab limit
+  s.cuts = {1.0};  // far from the share: half the right slab's width at most, 1.5 m on
+  const Slabs limited = rebalanced_slabs(s, work, 0.0, 0.1, 0.3);
+  EXPECT_NEAR(limited.cuts[0], 2.5, 1e-12);
+  EXPECT_NEAR(rebalanced_slabs(limited, work, 0.0, 0.1, 0.3).cuts[0], 2.7, 1e-12) << "the next rebalance gets there";
+}
+
+TEST(Slabs, RebalancingKeepsEverySlabAsWideAsTheHalo) {
+  std::vector<double> work(40, 0.0);
+  work[5] = 100.0;  // all the work in one bin: the cuts would crowd into it
+  Slabs s;
+  s.cuts = {1.0, 2.0, 3.0};
+  const Slabs next = rebalanced_slabs(s, work, 0.0, 0.1, 0.4);
+  for (int r = 1; r + 1 < next.count(); ++r) EXPECT_GE(next.right(r) - next.left(r), 0.4 - 1e-12);
+  for (std::size_t k = 1; k < next.cuts.size(); ++k) EXPECT_GT(next.cuts[k], next.cuts[k - 1]);
+}
+
 }  // namespace
 }  // namespace sphflume

@@ -44,6 +44,13 @@ class GaugeRecorder {
   GaugeRecorder& operator=(const GaugeRecorder&) = delete;
 
   void sample(double t, const Particles& p, const NeighbourGrid& g);
+  // sample() in two halves, for a run shared among processes (each process probes where it holds the water,
+  // and the rows are summed): one row's values in gauges.csv's order after t (each gauge's elevation, each
+  // velocity probe's u and w, each sensor's pressure; `all_columns` false and no csv: the elevations only),
+  // the x at which each is measured, and the row's recording.
+  std::vector<double> probe(const Particles& p, const NeighbourGrid& g, bool all_columns) const;
+  std::vector<double> probe_x() const;
+  void record(double t, const std::vector<double>& row);
   void flush();
 
   std::size_t size() const { return gauges_.size(); }

@@ -6,6 +6,7 @@
 // to the two neighbouring ranks only, nonblocking, both directions at once.
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <mpi.h>
@@ -17,8 +18,9 @@ namespace sphflume {
 
 class SlabExchange final : public ParticleDomain {
  public:
-  // `comm` is used, not owned; every rank passes the same slabs and width.
-  SlabExchange(MPI_Comm comm, Slabs slabs, double halo_width);
+  // `comm` is used, not owned; every rank passes the same slabs, width and balance interval (steps; 0: the
+  // cuts never move).
+  SlabExchange(MPI_Comm comm, Slabs slabs, double halo_width, long balance_every = 0);
 
   int rank() const { return rank_; }
   int ranks() const { return ranks_; }
@@ -29,9 +31,19 @@ class SlabExchange final : public ParticleDomain {
   std::vector<std::vector<double>*> sorted_arrays() override { return {&halo_slot_, &origin_}; }
   void sorted() override;
   void refresh_halo(Particles& P, const std::vector<std::vector<double>*>& fields) override;
+  void erase(const std::vector<char>& drop) override;
+  long balance_every() const override { return balance_every_; }
+  // The work summed in bins of a third of the halo's width along the whole flume, and the cuts moved towards
+  // equal shares of it (parallel/slabs.hpp rebalanced_slabs).
+  void balance(const Particles& P, const std::vector<double>& work) override;
   bool owns(std::size_t i) const override { return halo_slot_[i] < 0.0; }
+  int part() const override { return rank_; }
+  bool holds(double x) const override { return slabs_.owner(x) == rank_; }
   double min_over_parts(double v) const override;
   double max_over_parts(double v) const override;
+  void sum_over_parts(std::vector<double>& v) const override;
+  std::string first_text_of_parts(const std::string& mine) const override;
+  std::vector<double> gather_on_first(const std::vector<double>& mine) const override;
 
   // Counts of the last redistribution, for the tests and the scaling figures.
   std::size_t owned() const { return owned_; }
@@ -57,6 +69,7 @@ class SlabExchange final : public ParticleDomain {
   int rank_ = 0, ranks_ = 1;
   Slabs slabs_;
   double width_;
+  long balance_every_;
   // Per particle, carried through the sorts: for a halo copy the slot it was received in (left neighbour's
   // copies first), -1 for an owned particle; the index before the sort (to follow the send lists through it).
   std::vector<double> halo_slot_, origin_;
@@ -64,6 +77,7 @@ class SlabExchange final : public ParticleDomain {
   std::vector<std::size_t> slot_index_;           // where each received halo slot sits now
   std::array<std::size_t, 2> received_{0, 0};
   std::size_t owned_ = 0, migrated_out_ = 0;
+  bool stale_ = false;  // particles left since the halo's rebuild: no refresh until the next one
   mutable double exchange_seconds_ = 0.0, bytes_sent_ = 0.0;
 };
 

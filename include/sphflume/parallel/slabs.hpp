@@ -25,6 +25,12 @@ struct Slabs {
 // (its halo would then reach past its neighbours), naming the widths.
 Slabs balanced_slabs(const std::vector<double>& x, const std::vector<double>& weight, int ranks, double min_width);
 
+// Load balance during a run: the work along the flume as a histogram (work[b] in [x0 + b w, x0 + (b + 1) w),
+// summed over every process), and the cuts that share it equally, each on a bin edge. Each cut moves from
+// where it is by at most half the width of either slab beside it, so no particle is more than one slab from
+// its new owner, and none leaves a slab narrower than `min_width` (such a cut stays where it was).
+Slabs rebalanced_slabs(const Slabs& now, const std::vector<double>& work, double x0, double w, double min_width);
+
 // Which neighbours must see a particle of slab r at x as part of their halo: within `width` of the slab's
 // left cut (slab r - 1) and of its right cut (slab r + 1). Slabs are wider than the halo, so no particle is
 // seen further than its next neighbours.

@@ -45,7 +45,8 @@ struct RunResult {
   double particle_steps_per_second = 0.0;
   double dt_min = 0.0, dt_mean = 0.0, dt_max = 0.0;
   std::size_t fluid = 0, boundary = 0;
-  int threads = 1;
+  int threads = 1;                // OpenMP threads of each process
+  int processes = 1;              // MPI processes sharing the run (docs/parallel.md)
   int snapshots = 0;
   int segments = 1;               // runs that made this result (a resumed run counts its earlier ones)
   std::string fingerprint;        // scene_fingerprint() of the scene run

@@ -56,14 +56,15 @@ class Integrator {
   const NeighbourGrid& grid() const { return grid_; }
   // The pair sweep takes vectorised blocks from h / dx = 1.6 on; a test compares both ways.
   void set_pair_blocks(bool on) { prm_.pair_blocks = on; }
+  // In a shared run: collective, the whole flume's state on the first process and empty arrays elsewhere.
   IntegratorState state() const;
   // Continue from another run's state() of the same scene (this integrator just built). Throws
   // std::runtime_error when the arrays do not fit this scene's particles or grid.
   void resume(IntegratorState s);
   // Restore the state saved at the start of the last step (for the last good snapshot).
   void restore_step_start();
-  // Take fluid particles out (indices into the current arrays): they leave every array, the rest keep their
-  // order; the next step re-sorts.
+  // Take fluid particles out (indices into the current arrays; in a shared run this process's own): they
+  // leave every array, the rest keep their order; the next step re-sorts.
   void remove_particles(const std::vector<std::size_t>& indices);
   bool has_paddle() const { return paddle_ != nullptr; }
   const MotionState& paddle_state() const { return paddle_state_; }
@@ -71,8 +72,8 @@ class Integrator {
   const KEpsilonTurbulence* turbulence() const { return turbulence_ ? &*turbulence_ : nullptr; }
   // Step only this process's part of the flume from now on (`domain` outlives the integrator): the whole
   // flume was built, the domain keeps its part and a halo, and every step keeps the halo current. The
-  // viscous stresses, the k-epsilon closure and particle removal are not shared yet (std::invalid_argument),
-  // nor undoing a step (std::logic_error).
+  // viscous stresses and the k-epsilon closure are not shared yet (std::invalid_argument). Each step starts
+  // with the migration across the cuts and the halo's rebuild, and ends with the halo current.
   void share(ParticleDomain& domain);
   // Whether particle i is stepped by this process (always, without a domain).
   bool owns(std::size_t i) const { return domain_ == nullptr || domain_->owns(i); }
@@ -102,6 +103,8 @@ class Integrator {
   // The per-particle arrays beside Particles' own (wall normals, paddle rest positions, k and epsilon).
   std::vector<std::vector<double>*> particle_arrays(bool with_step_start);
   void move_boundaries(double t);
+  IntegratorState gathered_state() const;
+  std::vector<double> pair_candidates() const;
   void clamp_boundary_density();
 
   const FlumeParameters par_;

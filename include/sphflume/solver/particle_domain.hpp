@@ -5,6 +5,7 @@
 // up to date; the integrator tells it when. No MPI here: the solver sees only this interface, and a run in
 // one process has no domain at all.
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "sphflume/sweep/particles.hpp"
@@ -18,7 +19,7 @@ class ParticleDomain {
   // The run's start: every process built the whole flume (the same particles in the same order) and keeps
   // its own part and the halo. Collective.
   virtual void take_own_part(Particles& P, const std::vector<std::vector<double>*>& carried) = 0;
-  // Between two steps: the particles that have left this part go to their new owner with the per-particle
+  // At a step's start: the particles that have left this part go to their new owner with the per-particle
   // arrays in `carried` (same order in every process), arrivals join, and the halo is built anew. Collective.
   virtual void redistribute(Particles& P, const std::vector<std::vector<double>*>& carried) = 0;
   // The per-particle arrays of the domain's own that the cell sort must carry, and the sort's end: the
@@ -29,11 +30,28 @@ class ParticleDomain {
   // (what evolves beside them).
   // Collective.
   virtual void refresh_halo(Particles& P, const std::vector<std::vector<double>*>& fields) = 0;
+  // Owned particles leave the run (one flag per particle, in the current order): the domain drops them
+  // from its own arrays; the neighbours' copies of them go with the next step's rebuild.
+  virtual void erase(const std::vector<char>& drop) = 0;
+  // Load balance: every balance_every() steps (0: never) the integrator gives each particle's share of the
+  // work (its pair candidates; 0 for a halo copy) and the domain moves its cuts before the step's migration.
+  // Collective.
+  virtual long balance_every() const = 0;
+  virtual void balance(const Particles& P, const std::vector<double>& work) = 0;
   // Whether particle i (in the current order) is this part's own, not a halo copy.
   virtual bool owns(std::size_t i) const = 0;
-  // Over every part: the smallest and the largest of each part's value. Collective.
+  // This part's number (0 is the one that writes the run's files), and whether position x lies in its slab
+  // (a probe there sees all its neighbours: the owned particles and the halo).
+  virtual int part() const = 0;
+  virtual bool holds(double x) const = 0;
+  // Over every part, on every part: the smallest and the largest of each part's value, the element-wise sum
+  // of each part's values, the text of the lowest-numbered part whose text is not empty. Collective.
   virtual double min_over_parts(double v) const = 0;
   virtual double max_over_parts(double v) const = 0;
+  virtual void sum_over_parts(std::vector<double>& v) const = 0;
+  virtual std::string first_text_of_parts(const std::string& mine) const = 0;
+  // Every part's values one after another in part order, on part 0 (empty on the others). Collective.
+  virtual std::vector<double> gather_on_first(const std::vector<double>& mine) const = 0;
 };
 
 }  // namespace sphflume
