@@ -209,6 +209,11 @@ int main(int argc, char** argv) {
   }
 
   namespace cmd = sphflume::app;
+  if (sphflume::ProcessGroup::size() > 1 && !*run) {  // the others write their files from every process at once
+    if (sphflume::ProcessGroup::rank() == 0)
+      std::cerr << "error: under mpiexec sphflume shares `run` only; the other commands run in one process\n";
+    return 2;
+  }
   return exit_of([&] {
     if (*check) return cmd::check_command(o.scene_path, o.sets);
     if (*study) return cmd::study_command(o.study);

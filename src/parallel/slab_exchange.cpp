@@ -110,6 +110,20 @@ void SlabExchange::take_own_part(Particles& P, const std::vector<std::vector<dou
 }
 
 void SlabExchange::redistribute(Particles& P, const std::vector<std::vector<double>*>& carried) {
+  // a particle that crossed a whole slab is every process's error, before anything moves (the step that
+  // took it there can still be undone)
+  std::string jump;
+  for (std::size_t i = 0; i < P.size() && jump.empty(); ++i) {
+    const int o = slabs_.owner(P.x[i]);
+    if (halo_slot_[i] < 0.0 && o != rank_ && o != rank_ - 1 && o != rank_ + 1) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "particle id %d at x = %.6g m crossed a whole slab in one step (from process %d to %d)",
+                    P.id[i], P.x[i], rank_, o);
+      jump = buf;
+    }
+  }
+  jump = first_text_of_parts(jump);
+  if (!jump.empty()) throw std::runtime_error(jump);
   std::vector<char> flag(P.size(), 0);
   for (std::size_t i = 0; i < P.size(); ++i) flag[i] = halo_slot_[i] >= 0.0;
   drop(P, carried, flag);
@@ -118,12 +132,6 @@ void SlabExchange::redistribute(Particles& P, const std::vector<std::vector<doub
   for (std::size_t i = 0; i < P.size(); ++i) {
     const int o = slabs_.owner(P.x[i]);
     if (o == rank_) continue;
-    if (o != rank_ - 1 && o != rank_ + 1) {
-      char buf[200];
-      std::snprintf(buf, sizeof buf, "particle id %d at x = %.6g m crossed a whole slab in one step (from rank %d to %d)",
-                    P.id[i], P.x[i], rank_, o);
-      throw std::runtime_error(buf);
-    }
     leaving[o > rank_].push_back(i);
     flag[i] = 1;
   }

@@ -136,9 +136,10 @@ SceneRun::SceneRun(const Scene& scene, const RunOptions& opt)
 
 // A snapshot of the particles, with each fluid particle's eddy viscosity when the run has the k-epsilon closure.
 void SceneRun::write_snapshot(double t) {
-  if (domain_) {  // the closure is not shared: no eddy viscosities
-    const Particles all = gathered_particles(integ_, *domain_);
-    if (writer_) writer_->write(all, eos_, t);
+  if (domain_) {
+    std::vector<double> nu_t;
+    const Particles all = gathered_particles(integ_, *domain_, nu_t);
+    if (writer_) writer_->write(all, eos_, t, nu_t);
     return;
   }
   const Particles& P = integ_.particles();

@@ -15,14 +15,16 @@ std::vector<double> shared_gauge_row(const GaugeRecorder& gauges, const Integrat
   return row;
 }
 
-Particles gathered_particles(const Integrator& integ, const ParticleDomain& d) {
+Particles gathered_particles(const Integrator& integ, const ParticleDomain& d, std::vector<double>& eddy_viscosity) {
   const Particles& P = integ.particles();
-  constexpr std::size_t kFields = 7;
+  const KEpsilonTurbulence* turbulence = integ.turbulence();
+  constexpr std::size_t kFields = 8;
   std::vector<double> mine;
   for (std::size_t i = 0; i < P.size(); ++i)
     if (integ.owns(i))
       mine.insert(mine.end(), {P.x[i], P.z[i], P.u[i], P.w[i], P.rho[i], static_cast<double>(P.kind[i]),
-                               static_cast<double>(P.id[i])});
+                               static_cast<double>(P.id[i]),
+                               turbulence && P.kind[i] == Kind::fluid ? turbulence->eddy_viscosity(i) : 0.0});
   const std::vector<double> all = d.gather_on_first(mine);
   Particles out;
   out.mass = P.mass;
@@ -31,6 +33,7 @@ Particles gathered_particles(const Integrator& integ, const ParticleDomain& d) {
     out.rho.push_back(all[k + 4]);
     out.kind.push_back(static_cast<Kind>(static_cast<int>(all[k + 5])));
     out.id.push_back(static_cast<std::int32_t>(all[k + 6]));
+    if (turbulence) eddy_viscosity.push_back(all[k + 7]);
   }
   return out;
 }

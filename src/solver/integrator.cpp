@@ -121,9 +121,22 @@ double Integrator::time_step_limit() const {
     dtcv = domain_->min_over_parts(dtcv);
   }
   double dt = monaghan_kos_1999_dt(par_.time.cfl, dtf, dtcv);
-  if (stress_) dt = std::min(dt, dt_viscous_diffusion(par_.numerics.h, stress_->largest_viscosity()));
-  if (turbulence_) dt = std::min(dt, dt_viscous_diffusion(par_.numerics.h, turbulence_->largest_viscosity()));
+  if (stress_ || turbulence_) dt = std::min(dt, dt_viscous_diffusion(par_.numerics.h, largest_viscosity()));
   return dt;
+}
+
+// nu_0 plus the largest eddy viscosity of the viscous stresses or the k-epsilon closure: over the owned particles
+// and every process in a shared run (a halo copy's velocity gradient misses its neighbours beyond the halo).
+double Integrator::largest_viscosity() const {
+  if (!domain_)
+    return std::max(stress_ ? stress_->largest_viscosity() : 0.0, turbulence_ ? turbulence_->largest_viscosity() : 0.0);
+  double nu = 0.0;
+  for (std::size_t i = 0; i < P_.size(); ++i) {
+    if (!owns(i) || P_.kind[i] != Kind::fluid) continue;
+    if (stress_) nu = std::max(nu, stress_->eddy_viscosity(P_, i));
+    if (turbulence_) nu = std::max(nu, turbulence_->eddy_viscosity(i));
+  }
+  return par_.numerics.laminar_viscosity + domain_->max_over_parts(nu);
 }
 
 Integrator::TimeStepSetter Integrator::time_step_setter() const {
@@ -136,11 +149,11 @@ Integrator::TimeStepSetter Integrator::time_step_setter() const {
     if (l.courant_viscous < s.limit) s = {"Courant-viscous", i, l.courant_viscous};
   }
   if (stress_) {
-    const double v = dt_viscous_diffusion(par_.numerics.h, stress_->largest_viscosity()) / par_.time.cfl;
+    const double v = dt_viscous_diffusion(par_.numerics.h, largest_viscosity()) / par_.time.cfl;
     if (v < s.limit) s = {"viscous diffusion", s.index, v};
   }
   if (turbulence_) {
-    const double v = dt_viscous_diffusion(par_.numerics.h, turbulence_->largest_viscosity()) / par_.time.cfl;
+    const double v = dt_viscous_diffusion(par_.numerics.h, largest_viscosity()) / par_.time.cfl;
     if (v < s.limit) {
       const std::vector<double> nu_t = turbulence_->eddy_viscosities(P_);
       s = {"eddy viscosity", static_cast<std::size_t>(std::max_element(nu_t.begin(), nu_t.end()) - nu_t.begin()), v};
@@ -184,7 +197,11 @@ IntegratorState Integrator::gathered_state() const {
   s.unshifted_time = unshifted_time_;
   s.paddle = paddle_state_;
   if (paddle_) s.paddle_record = paddle_->restart_record();
-  const std::vector<const std::vector<double>*> carried = {&normal_x_, &normal_z_, &rest_x_, &rest_z_};
+  static const std::vector<double> none;
+  const std::vector<const std::vector<double>*> carried = {&normal_x_, &normal_z_, &rest_x_, &rest_z_,
+                                                           turbulence_ ? &turbulence_->k() : &none,
+                                                           turbulence_ ? &turbulence_->epsilon() : &none};
+  const std::size_t stride = 7 + carried.size();
   std::vector<double> mine;
   for (std::size_t i = 0; i < P_.size(); ++i) {
     if (!owns(i)) continue;
@@ -195,7 +212,7 @@ IntegratorState Integrator::gathered_state() const {
   const std::vector<double> all = domain_->gather_on_first(mine);
   Particles Q;
   std::vector<std::vector<double>> extra(carried.size());
-  for (std::size_t k = 0; k + 11 <= all.size(); k += 11) {
+  for (std::size_t k = 0; k + stride <= all.size(); k += stride) {
     Q.x.push_back(all[k]); Q.z.push_back(all[k + 1]); Q.u.push_back(all[k + 2]); Q.w.push_back(all[k + 3]);
     Q.rho.push_back(all[k + 4]);
     Q.kind.push_back(static_cast<Kind>(static_cast<int>(all[k + 5])));
@@ -212,6 +229,7 @@ IntegratorState Integrator::gathered_state() const {
   s.id = std::move(Q.id);
   if (!normal_x_.empty()) { s.normal_x = std::move(extra[0]); s.normal_z = std::move(extra[1]); }
   if (!rest_x_.empty()) { s.rest_x = std::move(extra[2]); s.rest_z = std::move(extra[3]); }
+  if (turbulence_) { s.turbulence_k = std::move(extra[4]); s.turbulence_epsilon = std::move(extra[5]); }
   s.cell_of = std::move(g.cell_of);
   s.cell_start = std::move(g.cell_start);
   return s;
@@ -314,6 +332,11 @@ std::vector<std::vector<double>*> Integrator::particle_arrays(bool with_step_sta
   return a;
 }
 
+// What a halo copy refreshes beside x, z, u, w, rho: k and epsilon.
+std::vector<std::vector<double>*> Integrator::evolving_arrays() {
+  return turbulence_ ? turbulence_->particle_arrays(false) : std::vector<std::vector<double>*>{};
+}
+
 bool Integrator::sort(bool with_step_start) {
   std::vector<std::vector<double>*> extra = particle_arrays(with_step_start);
   if (!domain_) return grid_.sort(P_, extra);
@@ -324,9 +347,6 @@ bool Integrator::sort(bool with_step_start) {
 }
 
 void Integrator::share(ParticleDomain& domain) {
-  if (stress_ || turbulence_)
-    throw std::invalid_argument("a run shared among processes does not take the viscous stresses or the k-epsilon "
-                                "closure yet");
   domain_ = &domain;
   domain_->take_own_part(P_, particle_arrays(false));
   sort();
@@ -380,7 +400,7 @@ StepReport Integrator::step(double dt_max) {
   // The halo's copies take their owners' half-step state: their own rates miss the neighbours beyond the
   // halo. The corrector needs no refresh before the shift: with the half step's rates right within two
   // supports of a cut, so are the copies' corrected positions, and the shift reads no further.
-  if (domain_) domain_->refresh_halo(P_, {});
+  if (domain_) domain_->refresh_halo(P_, evolving_arrays());
   evaluate(shift_now, true);
 
   if (par_.time.integrator == IntegratorKind::predictor_corrector) {
@@ -432,7 +452,7 @@ StepReport Integrator::step(double dt_max) {
   move_boundaries(t_);
   ++steps_;
   // between steps the halo is current too: the gauges and probes read it
-  if (domain_) domain_->refresh_halo(P_, {});
+  if (domain_) domain_->refresh_halo(P_, evolving_arrays());
   return rep;
 }
 

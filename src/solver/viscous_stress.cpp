@@ -76,6 +76,12 @@ void ViscousStress::compute_sps_stress(const Particles& P, const NeighbourGrid& 
   largest_eddy_viscosity_ = largest;
 }
 
+double ViscousStress::eddy_viscosity(const Particles& P, std::size_t i) const {
+  if (p_.smagorinsky <= 0.0 || P.kind[i] != Kind::fluid) return 0.0;
+  const VelocityGradient& q = grad_[i];
+  return smagorinsky_eddy_viscosity(p_.smagorinsky, p_.dx, strain_rate_magnitude(strain_rate(q.udx, q.udz, q.wdx, q.wdz)));
+}
+
 void ViscousStress::add_to_rates(Particles& P, const NeighbourGrid& g) {
   if (p_.smagorinsky > 0.0) compute_sps_stress(P, g);
   with_kernel(p_.kernel, [&](auto kernel) { sweep_stress<decltype(kernel)>(P, g, p_, tau_over_rho2_.data()); });

@@ -137,6 +137,22 @@ TEST(SharedRun, TheCutsFollowTheWorkAndTheRunStaysTheSame) {
   EXPECT_LT(moved.density, 1e-6);
 }
 
+// The physical viscous stresses (laminar and Smagorinsky's SPS stress) and the k-epsilon closure: their
+// velocity gradients read the halo two supports deep, k and epsilon travel and refresh with the particles,
+// and the viscous time step takes the largest eddy viscosity over the owned particles of every rank.
+TEST(SharedRun, TheViscousStressesAndTheKEpsilonClosureOnSeveralRanksAreTheSingleProcessRun) {
+  const std::vector<std::vector<double>> cuts{{0.09}, {0.075, 0.145}};
+  const Difference sps = shared_against_single(
+      "cases/dam_break.toml", {"particles.dx=0.0073", "viscosity.laminar=1e-6", "viscosity.smagorinsky=0.12"}, 1000, cuts);
+  EXPECT_LT(sps.position, 1e-10);
+  EXPECT_LT(sps.velocity, 1e-8);
+  EXPECT_LT(sps.density, 1e-6);
+  const Difference ke = shared_against_single("cases/examples/dam_break_k_epsilon.toml", {"particles.dx=0.0073"}, 1000, cuts);
+  EXPECT_LT(ke.position, 1e-10);
+  EXPECT_LT(ke.velocity, 1e-8);
+  EXPECT_LT(ke.density, 1e-6);
+}
+
 // The regular-slope preset's numerics (Wendland C2, four wall rows, shifting with its density update) on a
 // still tank, over its whole bed and walls.
 TEST(SharedRun, AShiftedStillTankOnSeveralRanksIsTheSingleProcessRun) {

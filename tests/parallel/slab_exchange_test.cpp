@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cstdlib>
 #include <map>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -139,18 +141,23 @@ TEST(SlabExchange, TheHaloTakesItsOwnersStateAfterASort) {
   }
 }
 
-TEST(SlabExchange, AParticleThatJumpsAWholeSlabIsAnError) {
+// Every rank stops with the same error, naming the particle and the two processes, and nothing has moved.
+TEST(SlabExchange, AParticleThatJumpsAWholeSlabIsEveryRanksError) {
   if (world_size() < 3) GTEST_SKIP() << "needs 3 ranks";
   Row r;
   SlabExchange ex(MPI_COMM_WORLD, r.slabs, kHalo);
   ex.take_own_part(r.P, {&r.tag});
-  bool jumped = false;
   for (std::size_t i = 0; i < r.P.size(); ++i)
-    if (ex.owns(i) && r.P.id[i] == 0) { r.P.x[i] = 2.5; jumped = true; }
-  if (jumped) {
-    EXPECT_THROW(ex.redistribute(r.P, {&r.tag}), std::runtime_error);
+    if (ex.owns(i) && r.P.id[i] == 0) r.P.x[i] = 2.5;
+  const std::size_t before = r.P.size();
+  try {
+    ex.redistribute(r.P, {&r.tag});
+    ADD_FAILURE() << "no error on rank " << ex.rank();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("particle id 0 at x = 2.5 m crossed a whole slab in one step (from process 0 to 2)"),
+              std::string::npos) << e.what();
   }
-  MPI_Barrier(MPI_COMM_WORLD);
+  EXPECT_EQ(r.P.size(), before);
 }
 
 }  // namespace

@@ -14,8 +14,9 @@ namespace sphflume {
 
 // One gauges.csv row: each value from the process whose slab holds its x (dry stays NaN).
 std::vector<double> shared_gauge_row(const GaugeRecorder& gauges, const Integrator& integ, const ParticleDomain& d);
-// Every process's own particles, on process 0 (empty elsewhere): what a snapshot writes.
-Particles gathered_particles(const Integrator& integ, const ParticleDomain& d);
+// Every process's own particles, on process 0 (empty elsewhere): what a snapshot writes; with the k-epsilon
+// closure, each one's eddy viscosity in `eddy_viscosity`.
+Particles gathered_particles(const Integrator& integ, const ParticleDomain& d, std::vector<double>& eddy_viscosity);
 // The owned fluid and wall particles, summed over the processes.
 struct ParticleCounts {
   std::size_t fluid = 0, walls = 0;

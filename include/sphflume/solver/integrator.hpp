@@ -72,8 +72,8 @@ class Integrator {
   const KEpsilonTurbulence* turbulence() const { return turbulence_ ? &*turbulence_ : nullptr; }
   // Step only this process's part of the flume from now on (`domain` outlives the integrator): the whole
   // flume was built, the domain keeps its part and a halo, and every step keeps the halo current. The
-  // viscous stresses and the k-epsilon closure are not shared yet (std::invalid_argument). Each step starts
-  // with the migration across the cuts and the halo's rebuild, and ends with the halo current.
+  // Each step starts with the migration across the cuts and the halo's rebuild, and ends with the halo
+  // current.
   void share(ParticleDomain& domain);
   // Whether particle i is stepped by this process (always, without a domain).
   bool owns(std::size_t i) const { return domain_ == nullptr || domain_->owns(i); }
@@ -105,6 +105,8 @@ class Integrator {
   void move_boundaries(double t);
   IntegratorState gathered_state() const;
   std::vector<double> pair_candidates() const;
+  std::vector<std::vector<double>*> evolving_arrays();
+  double largest_viscosity() const;  // the viscous stresses' or the closure's, for the time step
   void clamp_boundary_density();
 
   const FlumeParameters par_;

@@ -20,15 +20,15 @@ class ParticleDomain {
   // its own part and the halo. Collective.
   virtual void take_own_part(Particles& P, const std::vector<std::vector<double>*>& carried) = 0;
   // At a step's start: the particles that have left this part go to their new owner with the per-particle
-  // arrays in `carried` (same order in every process), arrivals join, and the halo is built anew. Collective.
+  // arrays in `carried` (same order in every process), arrivals join, and the halo is built anew. A particle
+  // that crossed a whole part is every process's std::runtime_error, thrown before anything moves. Collective.
   virtual void redistribute(Particles& P, const std::vector<std::vector<double>*>& carried) = 0;
   // The per-particle arrays of the domain's own that the cell sort must carry, and the sort's end: the
   // domain finds its particles in the new order.
   virtual std::vector<std::vector<double>*> sorted_arrays() = 0;
   virtual void sorted() = 0;
-  // Within a step: the halo copies take their owners' current x, z, u, w, rho and the arrays in `fields`
-  // (what evolves beside them).
-  // Collective.
+  // Within a step and at its end: the halo copies take their owners' current x, z, u, w, rho and the arrays
+  // in `fields` (what evolves beside them). Collective.
   virtual void refresh_halo(Particles& P, const std::vector<std::vector<double>*>& fields) = 0;
   // Owned particles leave the run (one flag per particle, in the current order): the domain drops them
   // from its own arrays; the neighbours' copies of them go with the next step's rebuild.

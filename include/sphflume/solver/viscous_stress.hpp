@@ -32,6 +32,8 @@ class ViscousStress {
   void add_to_rates(Particles& P, const NeighbourGrid& g);
   // nu_0 + the largest eddy viscosity of the last call, for the time step's viscous limit.
   double largest_viscosity() const { return p_.laminar + largest_eddy_viscosity_; }
+  // Particle i's SPS eddy viscosity at the last call (zero for walls and without the SPS stress).
+  double eddy_viscosity(const Particles& P, std::size_t i) const;
   // The SPS stress over density (tau / rho) of particle i, of density rho, at the last call (zero for walls).
   SpsStress stress(std::size_t i, double rho) const {
     const SpsStress& t = tau_over_rho2_[i];
