@@ -13,10 +13,6 @@ namespace sphflume {
 
 #ifdef SPHFLUME_MPI
 namespace {
-// Steps between two moves of the cuts: a wave travels a few particle spacings in 100 steps, and a move costs
-// one histogram of the flume's length (docs/parallel.md).
-constexpr long kBalanceEvery = 100;
-
 bool mpi_running() {
   int up = 0, down = 0;
   MPI_Initialized(&up);
@@ -46,7 +42,7 @@ std::unique_ptr<ParticleDomain> slab_domain(const Particles& P, double support, 
   const double width = halo_width(support, dx);
   return std::make_unique<SlabExchange>(MPI_COMM_WORLD,
                                         balanced_slabs(P.x, std::vector<double>(P.size(), 1.0), n, width), width,
-                                        kBalanceEvery);
+                                        kSlabBalanceEvery);
 }
 #else
 ProcessGroup::ProcessGroup(int&, char**&) {}

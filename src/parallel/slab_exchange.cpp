@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <stdexcept>
 #include <string>
+
+#include "sphflume/sweep/particle_record.hpp"
 
 namespace sphflume {
 
@@ -13,16 +16,6 @@ namespace {
 
 constexpr int kTagCount = 1, kTagData = 2;
 constexpr std::size_t kStateFields = 5;  // x, z, u, w, rho
-
-// The work arrays (step-start copies, rates) follow the particle count; their values are rebuilt by the step.
-void resize_work_arrays(Particles& P) {
-  const std::size_t n = P.size();
-  for (auto* v : {&P.x0, &P.z0, &P.u0, &P.w0, &P.rho0, &P.ax, &P.az, &P.drho, &P.xu, &P.xw, &P.p, &P.pr, &P.c})
-    v->resize(n, 0.0);
-  P.max_mu.resize(n, 0.0f);
-  for (auto* v : {&P.uv, &P.wv})
-    if (!v->empty()) v->resize(n, 0.0);
-}
 
 std::array<double*, kStateFields> state_fields(Particles& P) { return {P.x.data(), P.z.data(), P.u.data(), P.w.data(), P.rho.data()}; }
 
@@ -45,25 +38,8 @@ SlabExchange::SlabExchange(MPI_Comm comm, Slabs slabs, double halo_width, long b
 void SlabExchange::pack(const Particles& P, const std::vector<std::vector<double>*>& carried,
                         const std::vector<std::size_t>& idx, std::vector<double>& out) const {
   out.clear();
-  out.reserve(idx.size() * (kStateFields + 2 + carried.size()));
-  for (std::size_t i : idx) {
-    out.insert(out.end(), {P.x[i], P.z[i], P.u[i], P.w[i], P.rho[i], static_cast<double>(P.kind[i]),
-                           static_cast<double>(P.id[i])});
-    for (const auto* v : carried) out.push_back((*v)[i]);
-  }
-}
-
-std::size_t SlabExchange::unpack(Particles& P, const std::vector<std::vector<double>*>& carried,
-                                 const std::vector<double>& in) const {
-  const std::size_t stride = kStateFields + 2 + carried.size(), n = in.size() / stride;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double* r = &in[k * stride];
-    P.x.push_back(r[0]); P.z.push_back(r[1]); P.u.push_back(r[2]); P.w.push_back(r[3]); P.rho.push_back(r[4]);
-    P.kind.push_back(static_cast<Kind>(static_cast<int>(r[5])));
-    P.id.push_back(static_cast<std::int32_t>(r[6]));
-    for (std::size_t c = 0; c < carried.size(); ++c) carried[c]->push_back(r[kStateFields + 2 + c]);
-  }
-  return n;
+  out.reserve(idx.size() * (kParticleRecordFields + carried.size()));
+  for (std::size_t i : idx) append_particle_record(P, i, carried, out);
 }
 
 void SlabExchange::swap_with_neighbours(const std::array<std::vector<double>, 2>& out,
@@ -110,29 +86,31 @@ void SlabExchange::take_own_part(Particles& P, const std::vector<std::vector<dou
 }
 
 void SlabExchange::redistribute(Particles& P, const std::vector<std::vector<double>*>& carried) {
-  // a particle that crossed a whole slab is every process's error, before anything moves (the step that
-  // took it there can still be undone)
+  // each owned particle's owner now (-1 for a halo copy); one that crossed a whole slab is every process's
+  // error, before anything moves (the step that took it there can still be undone)
+  std::vector<int> owner(P.size(), -1);
   std::string jump;
-  for (std::size_t i = 0; i < P.size() && jump.empty(); ++i) {
-    const int o = slabs_.owner(P.x[i]);
-    if (halo_slot_[i] < 0.0 && o != rank_ && o != rank_ - 1 && o != rank_ + 1) {
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (halo_slot_[i] >= 0.0) continue;
+    owner[i] = slabs_.owner(P.x[i]);
+    if (jump.empty() && std::abs(owner[i] - rank_) > 1) {
       char buf[200];
       std::snprintf(buf, sizeof buf, "particle id %d at x = %.6g m crossed a whole slab in one step (from process %d to %d)",
-                    P.id[i], P.x[i], rank_, o);
+                    P.id[i], P.x[i], rank_, owner[i]);
       jump = buf;
     }
   }
   jump = first_text_of_parts(jump);
   if (!jump.empty()) throw std::runtime_error(jump);
   std::vector<char> flag(P.size(), 0);
-  for (std::size_t i = 0; i < P.size(); ++i) flag[i] = halo_slot_[i] >= 0.0;
+  for (std::size_t i = 0; i < P.size(); ++i) flag[i] = owner[i] < 0;
   drop(P, carried, flag);
+  erase_flagged(owner, flag);
   std::array<std::vector<std::size_t>, 2> leaving;
   flag.assign(P.size(), 0);
   for (std::size_t i = 0; i < P.size(); ++i) {
-    const int o = slabs_.owner(P.x[i]);
-    if (o == rank_) continue;
-    leaving[o > rank_].push_back(i);
+    if (owner[i] == rank_) continue;
+    leaving[owner[i] > rank_].push_back(i);
     flag[i] = 1;
   }
   std::array<std::vector<double>, 2> out, in;
@@ -141,7 +119,7 @@ void SlabExchange::redistribute(Particles& P, const std::vector<std::vector<doub
   drop(P, carried, flag);
   swap_with_neighbours(out, in, 0);
   for (int s = 0; s < 2; ++s) {
-    const std::size_t n = unpack(P, carried, in[s]);
+    const std::size_t n = add_particles_from_records(P, in[s], carried);
     halo_slot_.insert(halo_slot_.end(), n, -1.0);
     origin_.insert(origin_.end(), n, 0.0);
   }
@@ -163,12 +141,12 @@ void SlabExchange::build_halo(Particles& P, const std::vector<std::vector<double
   swap_with_neighbours(out, in, 1);
   double slot = 0.0;
   for (int s = 0; s < 2; ++s) {
-    received_[s] = unpack(P, carried, in[s]);
+    received_[s] = add_particles_from_records(P, in[s], carried);
     for (std::size_t k = 0; k < received_[s]; ++k) halo_slot_.push_back(slot++);
   }
   origin_.resize(P.size());
   for (std::size_t i = 0; i < P.size(); ++i) origin_[i] = static_cast<double>(i);
-  resize_work_arrays(P);
+  P.resize_work_arrays();
   sorted();
 }
 

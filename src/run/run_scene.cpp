@@ -75,7 +75,12 @@ class SceneRun {
  private:
   void start_fresh();
   void share_among_processes();
-  bool checkpoint_due() const;
+  // Between two steps: whether to stop (a signal) and whether to write a checkpoint (checkpoint_every), the
+  // same answers in every process of a shared run (one exchange).
+  struct LoopSignals {
+    bool stop = false, checkpoint = false;
+  };
+  LoopSignals signals() const;
   void resume_from_checkpoint();
   bool step_once();  // false: the run ends (res_ says why)
   std::string time_step_setter_text() const;  // which particle and condition set the step, for the floor's cause
@@ -83,7 +88,6 @@ class SceneRun {
   void take_out_leaked();
   void write_snapshot(double t);
   void sample_gauges(double t);
-  bool stop_requested() const;
   // Process 0 of a shared run, or the only one: the one that writes the run's files and its progress.
   static bool first() { return ProcessGroup::rank() == 0; }
   void finish();
@@ -152,11 +156,6 @@ void SceneRun::sample_gauges(double t) {
   else gauges_->sample(t, integ_.particles(), integ_.grid());
 }
 
-// A stop asked of any process stops them all after the same step.
-bool SceneRun::stop_requested() const {
-  const bool mine = opt_.stop && opt_.stop->load();
-  return domain_ ? domain_->max_over_parts(mine ? 1.0 : 0.0) > 0.0 : mine;
-}
 
 // With more than one process: from the particles as they are (built, or resumed), each process keeps its
 // slab. What a shared run cannot take is bad input, named by the scene.
@@ -169,11 +168,15 @@ void SceneRun::share_among_processes() {
   }
 }
 
-// Every process writes its part of a checkpoint at the same step: the first one's wall clock decides.
-bool SceneRun::checkpoint_due() const {
-  if (checkpoint_path_.empty() || opt_.checkpoint_every <= 0) return false;
-  const bool mine = first() && wall_now() - last_checkpoint_ >= opt_.checkpoint_every;
-  return domain_ ? domain_->max_over_parts(mine ? 1.0 : 0.0) > 0.0 : mine;
+// A stop asked of any process stops them all after the same step; every process writes its part of a
+// checkpoint at the same step, when the first one's wall clock says so.
+SceneRun::LoopSignals SceneRun::signals() const {
+  std::vector<double> v{opt_.stop && opt_.stop->load() ? 1.0 : 0.0,
+                        !checkpoint_path_.empty() && opt_.checkpoint_every > 0 && first() &&
+                                wall_now() - last_checkpoint_ >= opt_.checkpoint_every
+                            ? 1.0 : 0.0};
+  if (domain_) domain_->sum_over_parts(v);
+  return {v[0] > 0.0, v[1] > 0.0};
 }
 
 void SceneRun::resume_from_checkpoint() {
@@ -408,17 +411,18 @@ RunResult SceneRun::run() {
   t0_ = std::chrono::steady_clock::now();
   ProgressLine progress(opt_.progress && first(), integ_.time(), integ_.steps(), scene_.time.end);
   while (integ_.time() < scene_.time.end - 1e-12 * scene_.time.end) {
-    if (stop_requested()) {
+    const LoopSignals sig = signals();
+    if (sig.stop) {
       res_.status = RunStatus::stopped_by_user;
       if (!checkpoint_path_.empty()) save_checkpoint();
       break;
     }
-    if (!step_once()) break;
-    progress.update(integ_.time(), integ_.steps(), last_dt_);
-    if (checkpoint_due()) {
+    if (sig.checkpoint) {
       save_checkpoint();
       last_checkpoint_ = wall_now();
     }
+    if (!step_once()) break;
+    progress.update(integ_.time(), integ_.steps(), last_dt_);
   }
   progress.finish();
   finish();

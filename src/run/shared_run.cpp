@@ -4,6 +4,8 @@
 #include <limits>
 #include <string>
 
+#include "sphflume/sweep/particle_record.hpp"
+
 namespace sphflume {
 
 std::vector<double> shared_gauge_row(const GaugeRecorder& gauges, const Integrator& integ, const ParticleDomain& d) {
@@ -18,23 +20,16 @@ std::vector<double> shared_gauge_row(const GaugeRecorder& gauges, const Integrat
 Particles gathered_particles(const Integrator& integ, const ParticleDomain& d, std::vector<double>& eddy_viscosity) {
   const Particles& P = integ.particles();
   const KEpsilonTurbulence* turbulence = integ.turbulence();
-  constexpr std::size_t kFields = 8;
+  const std::vector<double> nu_t = turbulence ? turbulence->eddy_viscosities(P) : std::vector<double>{};
+  std::vector<const std::vector<double>*> from;
+  std::vector<std::vector<double>*> to;
+  if (turbulence) { from.push_back(&nu_t); to.push_back(&eddy_viscosity); }
   std::vector<double> mine;
   for (std::size_t i = 0; i < P.size(); ++i)
-    if (integ.owns(i))
-      mine.insert(mine.end(), {P.x[i], P.z[i], P.u[i], P.w[i], P.rho[i], static_cast<double>(P.kind[i]),
-                               static_cast<double>(P.id[i]),
-                               turbulence && P.kind[i] == Kind::fluid ? turbulence->eddy_viscosity(i) : 0.0});
-  const std::vector<double> all = d.gather_on_first(mine);
+    if (integ.owns(i)) append_particle_record(P, i, from, mine);
   Particles out;
   out.mass = P.mass;
-  for (std::size_t k = 0; k + kFields <= all.size(); k += kFields) {
-    out.x.push_back(all[k]); out.z.push_back(all[k + 1]); out.u.push_back(all[k + 2]); out.w.push_back(all[k + 3]);
-    out.rho.push_back(all[k + 4]);
-    out.kind.push_back(static_cast<Kind>(static_cast<int>(all[k + 5])));
-    out.id.push_back(static_cast<std::int32_t>(all[k + 6]));
-    if (turbulence) eddy_viscosity.push_back(all[k + 7]);
-  }
+  add_particles_from_records(out, d.gather_on_first(mine), to);
   return out;
 }
 

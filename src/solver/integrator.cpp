@@ -8,6 +8,7 @@
 
 #include "sphflume/kern/timestep.hpp"
 #include "sphflume/solver/boundary_models.hpp"
+#include "sphflume/sweep/particle_record.hpp"
 
 namespace sphflume {
 
@@ -197,39 +198,30 @@ IntegratorState Integrator::gathered_state() const {
   s.unshifted_time = unshifted_time_;
   s.paddle = paddle_state_;
   if (paddle_) s.paddle_record = paddle_->restart_record();
-  static const std::vector<double> none;
-  const std::vector<const std::vector<double>*> carried = {&normal_x_, &normal_z_, &rest_x_, &rest_z_,
-                                                           turbulence_ ? &turbulence_->k() : &none,
-                                                           turbulence_ ? &turbulence_->epsilon() : &none};
-  const std::size_t stride = 7 + carried.size();
+  // the per-particle arrays this scene has, each with the state's array it goes to
+  std::vector<const std::vector<double>*> from;
+  std::vector<std::vector<double>*> to;
+  auto carry = [&](const std::vector<double>& a, std::vector<double>& b) {
+    if (!a.empty()) { from.push_back(&a); to.push_back(&b); }
+  };
+  carry(normal_x_, s.normal_x);
+  carry(normal_z_, s.normal_z);
+  carry(rest_x_, s.rest_x);
+  carry(rest_z_, s.rest_z);
+  if (turbulence_) {
+    carry(turbulence_->k(), s.turbulence_k);
+    carry(turbulence_->epsilon(), s.turbulence_epsilon);
+  }
   std::vector<double> mine;
-  for (std::size_t i = 0; i < P_.size(); ++i) {
-    if (!owns(i)) continue;
-    mine.insert(mine.end(), {P_.x[i], P_.z[i], P_.u[i], P_.w[i], P_.rho[i], static_cast<double>(P_.kind[i]),
-                             static_cast<double>(P_.id[i])});
-    for (const auto* v : carried) mine.push_back(v->empty() ? 0.0 : (*v)[i]);
-  }
-  const std::vector<double> all = domain_->gather_on_first(mine);
+  for (std::size_t i = 0; i < P_.size(); ++i)
+    if (owns(i)) append_particle_record(P_, i, from, mine);
   Particles Q;
-  std::vector<std::vector<double>> extra(carried.size());
-  for (std::size_t k = 0; k + stride <= all.size(); k += stride) {
-    Q.x.push_back(all[k]); Q.z.push_back(all[k + 1]); Q.u.push_back(all[k + 2]); Q.w.push_back(all[k + 3]);
-    Q.rho.push_back(all[k + 4]);
-    Q.kind.push_back(static_cast<Kind>(static_cast<int>(all[k + 5])));
-    Q.id.push_back(static_cast<std::int32_t>(all[k + 6]));
-    for (std::size_t c = 0; c < carried.size(); ++c) extra[c].push_back(all[k + 7 + c]);
-  }
-  std::vector<std::vector<double>*> sorted_extra;
-  for (std::size_t c = 0; c < carried.size(); ++c)
-    if (!carried[c]->empty()) sorted_extra.push_back(&extra[c]);
+  add_particles_from_records(Q, domain_->gather_on_first(mine), to);
   NeighbourGrid g = grid_;
-  if (!Q.x.empty()) g.sort(Q, sorted_extra);
+  if (!Q.x.empty()) g.sort(Q, to);
   s.x = std::move(Q.x); s.z = std::move(Q.z); s.u = std::move(Q.u); s.w = std::move(Q.w); s.rho = std::move(Q.rho);
   s.kind = std::move(Q.kind);
   s.id = std::move(Q.id);
-  if (!normal_x_.empty()) { s.normal_x = std::move(extra[0]); s.normal_z = std::move(extra[1]); }
-  if (!rest_x_.empty()) { s.rest_x = std::move(extra[2]); s.rest_z = std::move(extra[3]); }
-  if (turbulence_) { s.turbulence_k = std::move(extra[4]); s.turbulence_epsilon = std::move(extra[5]); }
   s.cell_of = std::move(g.cell_of);
   s.cell_start = std::move(g.cell_start);
   return s;
@@ -350,8 +342,6 @@ void Integrator::share(ParticleDomain& domain) {
   domain_ = &domain;
   domain_->take_own_part(P_, particle_arrays(false));
   sort();
-  prm_.normal_x = normal_x_.empty() ? nullptr : normal_x_.data();
-  prm_.normal_z = normal_z_.empty() ? nullptr : normal_z_.data();
 }
 
 // phi = phi(step start) + tau * rate for the fluid, and the density of dynamic boundary particles.

@@ -19,6 +19,10 @@ class ProcessGroup {
   static int size();
 };
 
+// Steps between two moves of the cuts in a run (SlabExchange's load balance): a wave travels a few particle
+// spacings in 100 steps, and a move costs one histogram of the flume's length (docs/parallel.md).
+constexpr long kSlabBalanceEvery = 100;
+
 // With more than one process: this process's slab of the flume whose particles (every process built the
 // same) are P, cut into equal particle counts with a halo of halo_width(support, dx); nullptr with one.
 // Throws std::invalid_argument when the slabs would be narrower than the halo (parallel/slabs.hpp).

@@ -55,10 +55,9 @@ class SlabExchange final : public ParticleDomain {
   double bytes_sent() const { return bytes_sent_; }
 
  private:
-  // Pack the particles `idx` (x, z, u, w, rho, kind, id, then `carried`) / unpack them at the end of P.
+  // The particles `idx` as records (sweep/particle_record.hpp) with `carried`.
   void pack(const Particles& P, const std::vector<std::vector<double>*>& carried, const std::vector<std::size_t>& idx,
             std::vector<double>& out) const;
-  std::size_t unpack(Particles& P, const std::vector<std::vector<double>*>& carried, const std::vector<double>& in) const;
   // Send `out[side]` to the left (0) and right (1) neighbour and receive theirs into `in[side]`.
   void swap_with_neighbours(const std::array<std::vector<double>, 2>& out, std::array<std::vector<double>, 2>& in,
                             int tag) const;

@@ -1,6 +1,7 @@
 #pragma once
 // Particle storage: structure of arrays, kept in cell-sorted order by the neighbour grid.
 #include <cstdint>
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -47,11 +48,22 @@ struct Particles {
     x.push_back(xi); z.push_back(zi); u.push_back(0.0); w.push_back(0.0); rho.push_back(rhoi);
     kind.push_back(k); id.push_back(static_cast<std::int32_t>(id.size()));
   }
+  // The step-start copies and the rates: what the next step rebuilds.
+  std::array<std::vector<double>*, 13> work_arrays() { return {&x0, &z0, &u0, &w0, &rho0, &ax, &az, &drho, &xu, &xw, &p, &pr, &c}; }
   // Size the work arrays after the last add().
   void finalise() {
     const std::size_t n = size();
-    for (auto* v : {&x0, &z0, &u0, &w0, &rho0, &ax, &az, &drho, &xu, &xw, &p, &pr, &c}) v->assign(n, 0.0);
+    for (auto* v : work_arrays()) v->assign(n, 0.0);
     max_mu.assign(n, 0.0f);
+  }
+  // Follow a particle count that changed (arrivals and departures in a run shared among processes): the
+  // work arrays (and the wall model's uv, wv where it has them) take the new size, values left to the step.
+  void resize_work_arrays() {
+    const std::size_t n = size();
+    for (auto* v : work_arrays()) v->resize(n, 0.0);
+    max_mu.resize(n, 0.0f);
+    for (auto* v : {&uv, &wv})
+      if (!v->empty()) v->resize(n, 0.0);
   }
   // Drop the particles flagged in `drop` (one flag per particle) from every array, keeping the others' order.
   void erase(const std::vector<char>& drop) {
