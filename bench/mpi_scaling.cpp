@@ -3,8 +3,11 @@
 // number of steps by every rank of this mpiexec, each on OMP_NUM_THREADS threads, the cuts balanced as in
 // a run. Prints one JSON line from rank 0: ranks, threads, particles, steps, wall seconds,
 // particle-steps/s, and per rank the owned and halo particles, the seconds spent in the exchange and the
-// bytes sent. bench/mpi_scaling.sh runs it as 1 x 1, 1 x 2 and 2 x 1 and prints the efficiencies.
-// Usage: mpiexec -n N mpi_scaling [dx] [steps]
+// bytes sent, and the share of the owned particles whose pairs are evaluated while the half step's halo
+// refresh travels (0 with `overlap` 0: the refresh waited for first). bench/mpi_scaling.sh runs it as 1 x 1,
+// 1 x 2 and 2 x 1 (with and without the overlap) and prints the efficiencies.
+// Usage: mpiexec -n N mpi_scaling [dx] [steps] [overlap: 1 or 0]
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -39,6 +42,7 @@ int main(int argc, char** argv) {
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   const std::string dx = argc > 1 ? argv[1] : "0.006";  // about 190,000 particles
   const long steps = argc > 2 ? std::stol(argv[2]) : 100;
+  const bool overlap = argc > 3 ? std::string(argv[3]) != "0" : true;
   const auto ls = sphflume::load_flume_scene(std::string(SPHFLUME_SOURCE_DIR) + "/cases/regular_slope.toml",
                                              {"particles.dx=" + dx});
   const sphflume::Scene& s = ls.scene;
@@ -50,6 +54,7 @@ int main(int argc, char** argv) {
                             sphflume::balanced_slabs(P.x, std::vector<double>(P.size(), 1.0), ranks, width), width,
                             sphflume::kSlabBalanceEvery);
   if (ranks > 1) it.share(ex);
+  it.set_halo_overlap(overlap);
   for (int k = 0; k < 20; ++k) it.step();  // warm-up: sorted, caches hot
   const double ex0 = ex.exchange_seconds(), bytes0 = ex.bytes_sent();
   MPI_Barrier(MPI_COMM_WORLD);
@@ -61,13 +66,23 @@ int main(int argc, char** argv) {
   const auto halo = gathered(ranks > 1 ? static_cast<double>(ex.halo()) : 0.0, ranks);
   const auto exchange = gathered(ex.exchange_seconds() - ex0, ranks);
   const auto bytes = gathered((ex.bytes_sent() - bytes0) / static_cast<double>(steps), ranks);
+  double in_interior = 0.0;
+  const sphflume::EvaluationPart inner = it.overlapped_columns();
+  if (ranks > 1 && overlap && inner.which == sphflume::EvaluationPart::interior) {
+    const auto& g = it.grid();
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      const int cx = static_cast<int>(g.cell_of[i]) / g.ncz;
+      in_interior += it.owns(i) && cx >= inner.first && cx < inner.last;
+    }
+  }
+  const auto overlapped = gathered(in_interior / std::max(1.0, static_cast<double>(ex.owned())), ranks);
   if (rank == 0)
     std::printf("{\"ranks\": %d, \"threads\": %d, \"dx\": %s, \"particles\": %.0f, \"steps\": %ld, \"wall_seconds\": %.3f, "
                 "\"particle_steps_per_second\": %.4e, \"owned\": %s, \"halo\": %s, \"exchange_seconds\": %s, "
-                "\"bytes_sent_per_step\": %s}\n",
+                "\"bytes_sent_per_step\": %s, \"overlap\": %s, \"overlapped_share\": %s}\n",
                 ranks, omp_get_max_threads(), dx.c_str(), total, steps, wall, total * steps / wall,
                 json_list(owned).c_str(), json_list(halo).c_str(), json_list(exchange).c_str(),
-                json_list(bytes).c_str());
+                json_list(bytes).c_str(), overlap ? "true" : "false", json_list(overlapped).c_str());
   MPI_Finalize();
   return 0;
 }

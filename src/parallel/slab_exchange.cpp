@@ -15,6 +15,7 @@ namespace sphflume {
 namespace {
 
 constexpr int kTagCount = 1, kTagData = 2;
+constexpr int kTagRefresh = 4 * 2 + kTagData;  // swap_with_neighbours' tag scheme, tag 2
 constexpr std::size_t kStateFields = 5;  // x, z, u, w, rho
 
 std::array<double*, kStateFields> state_fields(Particles& P) { return {P.x.data(), P.z.data(), P.u.data(), P.w.data(), P.rho.data()}; }
@@ -177,32 +178,72 @@ void SlabExchange::sorted() {
   for (std::size_t j = 0; j < n; ++j) origin_[j] = static_cast<double>(j);
 }
 
-void SlabExchange::refresh_halo(Particles& P, const std::vector<std::vector<double>*>& fields) {
+SlabExchange::~SlabExchange() {
+  int finalized = 0;
+  MPI_Finalized(&finalized);
+  if (!finalized) complete_refresh_sends();
+}
+
+void SlabExchange::complete_refresh_sends() {
+  const double t0 = MPI_Wtime();
+  MPI_Waitall(2, refresh_send_.data(), MPI_STATUSES_IGNORE);
+  exchange_seconds_ += MPI_Wtime() - t0;
+}
+
+// The refresh's sizes are the rebuild's: one message each way per neighbour, no counts first.
+void SlabExchange::begin_halo_refresh(const Particles& P, const std::vector<std::vector<double>*>& fields) {
   if (stale_) throw std::logic_error("halo refresh on rank " + std::to_string(rank_) + " after particles left the run");
+  if (refresh_begun_) throw std::logic_error("halo refresh begun twice on rank " + std::to_string(rank_));
+  complete_refresh_sends();
+  const double t0 = MPI_Wtime();
+  refresh_begun_ = true;
+  const std::size_t stride = kStateFields + fields.size();
+  const std::array<const double*, kStateFields> state{P.x.data(), P.z.data(), P.u.data(), P.w.data(), P.rho.data()};
+  const int nb[2] = {rank_ - 1, rank_ + 1};
+  for (int s = 0; s < 2; ++s) {
+    if (nb[s] < 0 || nb[s] >= ranks_) continue;
+    auto& out = refresh_out_[s];
+    out.clear();
+    out.reserve(send_[s].size() * stride);
+    for (std::size_t i : send_[s]) {
+      for (const double* f : state) out.push_back(f[i]);
+      for (const auto* v : fields) out.push_back((*v)[i]);
+    }
+    // one more than expected: a longer message arrives whole and is reported below, not cut off by MPI
+    refresh_in_[s].resize(received_[s] * stride + 1);
+    MPI_Irecv(refresh_in_[s].data(), static_cast<int>(refresh_in_[s].size()), MPI_DOUBLE, nb[s], kTagRefresh, comm_,
+              &refresh_receive_[s]);
+    MPI_Isend(out.data(), static_cast<int>(out.size()), MPI_DOUBLE, nb[s], kTagRefresh, comm_, &refresh_send_[s]);
+    bytes_sent_ += static_cast<double>(out.size() * sizeof(double));
+  }
+  exchange_seconds_ += MPI_Wtime() - t0;
+}
+
+void SlabExchange::finish_halo_refresh(Particles& P, const std::vector<std::vector<double>*>& fields) {
+  if (!refresh_begun_) throw std::logic_error("halo refresh finished on rank " + std::to_string(rank_) + " before it began");
+  const double t0 = MPI_Wtime();
+  const bool neighbour[2] = {rank_ > 0, rank_ + 1 < ranks_};
+  std::array<MPI_Status, 2> status;
+  MPI_Waitall(2, refresh_receive_.data(), status.data());
+  refresh_begun_ = false;
   const std::size_t stride = kStateFields + fields.size();
   const auto state = state_fields(P);
-  std::array<std::vector<double>, 2> out, in;
-  for (int s = 0; s < 2; ++s) {
-    out[s].clear();
-    out[s].reserve(send_[s].size() * stride);
-    for (std::size_t i : send_[s]) {
-      for (const double* f : state) out[s].push_back(f[i]);
-      for (const auto* v : fields) out[s].push_back((*v)[i]);
-    }
-  }
-  swap_with_neighbours(out, in, 2);
   std::size_t slot = 0;
   for (int s = 0; s < 2; ++s) {
-    if (in[s].size() != received_[s] * stride)
-      throw std::logic_error("halo refresh: rank " + std::to_string(rank_) + " expected " +
-                             std::to_string(received_[s]) + " copies, got " + std::to_string(in[s].size() / stride));
+    if (!neighbour[s]) continue;
+    int got = 0;
+    MPI_Get_count(&status[static_cast<std::size_t>(s)], MPI_DOUBLE, &got);
+    if (static_cast<std::size_t>(got) != received_[s] * stride)
+      throw std::logic_error("halo refresh: rank " + std::to_string(rank_) + " expected " + std::to_string(received_[s]) +
+                             " copies, got " + std::to_string(static_cast<double>(got) / static_cast<double>(stride)));
     for (std::size_t k = 0; k < received_[s]; ++k, ++slot) {
       const std::size_t j = slot_index_[slot];
-      const double* r = &in[s][k * stride];
-      for (std::size_t f = 0; f < kStateFields; ++f) state[f][j] = r[f];
-      for (std::size_t f = 0; f < fields.size(); ++f) (*fields[f])[j] = r[kStateFields + f];
+      const double* rec = &refresh_in_[s][k * stride];
+      for (std::size_t f = 0; f < kStateFields; ++f) state[f][j] = rec[f];
+      for (std::size_t f = 0; f < fields.size(); ++f) (*fields[f])[j] = rec[kStateFields + f];
     }
   }
+  exchange_seconds_ += MPI_Wtime() - t0;
 }
 
 void SlabExchange::balance(const Particles& P, const std::vector<double>& work) {

@@ -88,12 +88,23 @@ void Integrator::clamp_boundary_density() {
     if (P_.kind[i] != Kind::fluid && P_.rho[i] < rho0) P_.rho[i] = rho0;
 }
 
-void Integrator::evaluate(bool with_shift_sums, bool with_sources) {
+void Integrator::evaluate(bool with_shift_sums, bool with_sources, bool refresh_halo) {
   prm_.normal_x = normal_x_.empty() ? nullptr : normal_x_.data();
   prm_.normal_z = normal_z_.empty() ? nullptr : normal_z_.data();
   prm_.paddle_ax = paddle_state_.ax;
   prm_.paddle_az = paddle_state_.az;
-  (with_shift_sums ? rates_with_shift_sums_ : rates_)(P_, grid_, prm_);
+  const RatesFn rates = with_shift_sums ? rates_with_shift_sums_ : rates_;
+  if (refresh_halo && domain_) {
+    // the halo's copies take their owners' state while the pairs of the owned interior, which read none of
+    // them, are evaluated
+    const bool overlap = halo_overlap_ && interior_.which == EvaluationPart::interior;
+    domain_->begin_halo_refresh(P_, evolving_arrays());
+    if (overlap) rates(P_, grid_, prm_, interior_);
+    domain_->finish_halo_refresh(P_, evolving_arrays());
+    rates(P_, grid_, prm_, overlap ? EvaluationPart{EvaluationPart::rest, interior_.first, interior_.last} : EvaluationPart{});
+  } else {
+    rates(P_, grid_, prm_, EvaluationPart{});
+  }
   if (stress_) stress_->add_to_rates(P_, grid_);
   if (turbulence_) turbulence_->add_to_rates(P_, grid_, with_sources);
 }
@@ -335,6 +346,9 @@ bool Integrator::sort(bool with_step_start) {
   for (auto* v : domain_->sorted_arrays()) extra.push_back(v);
   const bool moved = grid_.sort(P_, extra);
   domain_->sorted();
+  std::vector<char> owned(P_.size());
+  for (std::size_t i = 0; i < P_.size(); ++i) owned[i] = domain_->owns(i);
+  interior_ = interior_columns(grid_, owned);
   return moved;
 }
 
@@ -390,8 +404,7 @@ StepReport Integrator::step(double dt_max) {
   // The halo's copies take their owners' half-step state: their own rates miss the neighbours beyond the
   // halo. The corrector needs no refresh before the shift: with the half step's rates right within two
   // supports of a cut, so are the copies' corrected positions, and the shift reads no further.
-  if (domain_) domain_->refresh_halo(P_, evolving_arrays());
-  evaluate(shift_now, true);
+  evaluate(shift_now, true, true);
 
   if (par_.time.integrator == IntegratorKind::predictor_corrector) {
     // corrector and extrapolation phi^{n+1} = 2 phi^{n+1/2} - phi^n, i.e. phi^n + dt * rate(n+1/2)

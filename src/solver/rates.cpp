@@ -16,6 +16,16 @@
 namespace sphflume {
 namespace {
 
+// The particles of the cell columns [first, last) (clipped to the grid): one index range, the particles being
+// sorted column-major.
+struct IndexRange {
+  std::size_t begin, end;
+};
+IndexRange particles_of_columns(const NeighbourGrid& g, int first, int last) {
+  const auto at = [&](int cx) { return g.cell_start[static_cast<std::size_t>(std::clamp(cx, 0, g.ncx)) * g.ncz]; };
+  return {at(first), std::max(at(first), at(last))};
+}
+
 // Wall particles of the extrapolated model, and the kernel-completion particles of the repulsive wall (those
 // without a force-row normal): pressure extrapolated from their fluid neighbours,
 // P_b = sum_f (P_f + rho_f (g - a_b).(r_b - r_f)) W_bf / sum_f W_bf (Adami, Hu & Adams 2012, eq. 27), none
@@ -23,7 +33,7 @@ namespace {
 // for fixed walls. A particle with no fluid neighbour rests at rho0. With BM::adami_wall_pairs the same sums
 // give the wall's mirrored velocity for the viscous term (eq. 23); a fluid particle's is its own.
 template <class K, class BM>
-void extrapolate_wall_pressure(Particles& P, const NeighbourGrid& g, const RateParams& prm) {
+void extrapolate_wall_pressure(Particles& P, const NeighbourGrid& g, const RateParams& prm, IndexRange r) {
   const std::size_t n = P.size();
   const double h = prm.h, support2 = K::support * K::support * h * h;
   const TaitEos eos = prm.eos;
@@ -32,7 +42,7 @@ void extrapolate_wall_pressure(Particles& P, const NeighbourGrid& g, const RateP
     P.wv.resize(n);
   }
 #pragma omp parallel for schedule(dynamic, 256)
-  for (std::size_t b = 0; b < n; ++b) {
+  for (std::size_t b = r.begin; b < r.end; ++b) {
     if (P.kind[b] == Kind::fluid) {
       if constexpr (BM::adami_wall_pairs) { P.uv[b] = P.u[b]; P.wv[b] = P.w[b]; }
       continue;
@@ -65,11 +75,10 @@ void extrapolate_wall_pressure(Particles& P, const NeighbourGrid& g, const RateP
 
 // Pressure, p / rho^2 and sound speed of every particle from its density (Tait), and its sums cleared.
 template <bool SH>
-void start_evaluation(Particles& P, const RateParams& prm) {
-  const std::size_t n = P.size();
+void start_evaluation(Particles& P, const RateParams& prm, IndexRange r) {
   const TaitEos eos = prm.eos;
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = r.begin; i < r.end; ++i) {
     const double p = tait_pressure(eos, P.rho[i]);
     P.p[i] = p;
     P.pr[i] = p / (P.rho[i] * P.rho[i]);
@@ -100,12 +109,39 @@ void finish_evaluation(Particles& P, const RateParams& prm) {
   }
 }
 
+// The interior part prepares (equation of state, sums cleared, wall pressure) only what its pairs read, and
+// the rest prepares everything else before its pairs: each particle once, as in the whole evaluation.
 template <class K, class BM, DiffusionKind DD, bool SH, bool XS>
-void rates_impl(Particles& P, const NeighbourGrid& g, const RateParams& prm) {
-  start_evaluation<SH>(P, prm);
-  if constexpr (BM::pressure_from_fluid) extrapolate_wall_pressure<K, BM>(P, g, prm);
-  PairLoop<K, BM, DD, SH, XS> loop(P, prm);
-  sweep_pairs(P, g, K::support * K::support * prm.h * prm.h, loop, prm.pair_blocks);
+void rates_impl(Particles& P, const NeighbourGrid& g, const RateParams& prm, const EvaluationPart& part) {
+  const double support2 = K::support * K::support * prm.h * prm.h;
+  const std::size_t n = P.size();
+  // the loop takes the arrays' addresses: after the wall pressure, which sizes the mirrored velocities
+  const auto sweep = [&](int first, int last) {
+    sweep_pairs(P, g, support2, PairLoop<K, BM, DD, SH, XS>(P, prm), prm.pair_blocks, first, last);
+  };
+  if (part.which == EvaluationPart::whole) {
+    start_evaluation<SH>(P, prm, {0, n});
+    if constexpr (BM::pressure_from_fluid) extrapolate_wall_pressure<K, BM>(P, g, prm, {0, n});
+    sweep(0, g.ncx);
+    finish_evaluation<BM>(P, prm);
+    return;
+  }
+  const IndexRange read = particles_of_columns(g, part.first - 1, part.last + 2);
+  const IndexRange walls = particles_of_columns(g, part.first, part.last + 1);
+  if (part.which == EvaluationPart::interior) {
+    start_evaluation<SH>(P, prm, read);
+    if constexpr (BM::pressure_from_fluid) extrapolate_wall_pressure<K, BM>(P, g, prm, walls);
+    sweep(part.first, part.last);
+    return;
+  }
+  start_evaluation<SH>(P, prm, {0, read.begin});
+  start_evaluation<SH>(P, prm, {read.end, n});
+  if constexpr (BM::pressure_from_fluid) {
+    extrapolate_wall_pressure<K, BM>(P, g, prm, {0, walls.begin});
+    extrapolate_wall_pressure<K, BM>(P, g, prm, {walls.end, n});
+  }
+  sweep(0, part.first);
+  sweep(part.last, g.ncx);
   finish_evaluation<BM>(P, prm);
 }
 
@@ -129,6 +165,27 @@ RatesFn pick_shifting(DiffusionKind d, bool shifting) {
 }
 
 }  // namespace
+
+EvaluationPart interior_columns(const NeighbourGrid& g, const std::vector<char>& current) {
+  // the run [c0, c1) of columns whose particles are all current that holds the most particles (not the most
+  // columns: a shared run's grid spans the whole flume, and the columns beyond its halo are empty)
+  int best0 = 0, best1 = 0, c0 = 0;
+  const auto held = [&](int a, int b) { const IndexRange r = particles_of_columns(g, a, b); return r.end - r.begin; };
+  for (int cx = 0; cx <= g.ncx; ++cx) {
+    bool all = cx < g.ncx;
+    if (all) {
+      const IndexRange r = particles_of_columns(g, cx, cx + 1);
+      for (std::size_t i = r.begin; i < r.end && all; ++i) all = current[i] != 0;
+    }
+    if (all) continue;
+    if (held(c0, cx) > held(best0, best1)) { best0 = c0; best1 = cx; }
+    c0 = cx + 1;
+  }
+  // the interior reads one column before its first and two after its last; none beyond the grid's ends
+  const int first = best0 == 0 ? 0 : best0 + 1, last = best1 == g.ncx ? g.ncx : best1 - 2;
+  if (last <= first) return {};
+  return {EvaluationPart::interior, first, last};
+}
 
 RatesFn select_rates(KernelKind k, BoundaryModelKind b, DiffusionKind d, bool shifting, bool xsph) {
   return with_kernel(k, [&](auto kernel) {

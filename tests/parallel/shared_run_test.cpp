@@ -27,6 +27,7 @@ struct Difference {
   int fluid_moved = 0;                                   // fluid particles owned by another rank than at the start
   double imbalance = 0.0;  // the largest rank's pair candidates over the mean rank's, at the end
   bool cuts_moved = false;
+  double overlapped = 0.0;  // the share of the owned particles whose pairs are evaluated while the halo travels
 };
 
 // The cuts: at `cuts` (one list for each rank count, from 2 ranks on), or equal particle counts when empty
@@ -77,6 +78,16 @@ Difference shared_against_single(const std::string& case_file, const std::vector
     g.stencil(static_cast<int>(g.cell_of[i]) / g.ncz, static_cast<int>(g.cell_of[i]) % g.ncz, r);
     for (const auto& q : r) work += q.end - q.begin;
   }
+  const EvaluationPart inner = shared.overlapped_columns();
+  std::vector<double> counts{0.0, 0.0};
+  for (std::size_t i = 0; i < B.size(); ++i) {
+    if (!shared.owns(i)) continue;
+    counts[1] += 1.0;
+    const int cx = static_cast<int>(g.cell_of[i]) / g.ncz;
+    counts[0] += inner.which == EvaluationPart::interior && cx >= inner.first && cx < inner.last;
+  }
+  ex.sum_over_parts(counts);
+  d.overlapped = counts[0] / counts[1];
   const double most = ex.max_over_parts(work);
   std::vector<double> total{work};
   ex.sum_over_parts(total);
@@ -87,19 +98,23 @@ Difference shared_against_single(const std::string& case_file, const std::vector
   EXPECT_EQ(d.owned, static_cast<int>(A.size())) << "every particle has one owner";
   if (ex.rank() == 0)
     std::printf("%d ranks, %d steps to t = %.4f s: largest difference %.3g m, %.3g m/s, %.3g kg/m^3; %d fluid "
-                "particles changed owner; the largest rank's work %.3f of the mean\n", ranks, steps, shared.time(), d.position,
-                d.velocity, d.density, d.fluid_moved, d.imbalance);
+                "particles changed owner; the largest rank's work %.3f of the mean; %.3f of the owned particles overlapped "
+                "with the halo's refresh\n", ranks, steps, shared.time(), d.position, d.velocity, d.density, d.fluid_moved,
+                d.imbalance, d.overlapped);
   return d;
 }
 
 // The dam break's column (0.146 m wide) collapses across cuts inside it and at its toe, 0.07 m apart:
 // migration, the halo and the dynamic walls' densities on each rank. 1500 steps: 0.15 s, the front past the
 // toe. The halo is the narrowest these rates allow, one support and dx: its copies' own rates are then
-// wrong everywhere, and only the refresh before the half step keeps them right.
+// wrong everywhere, and only the refresh before the half step keeps them right. Half (3 ranks) to three
+// quarters (2) of the owned particles have their pairs evaluated while that refresh travels (the narrow
+// column has few cell columns per slab).
 TEST(SharedRun, TheDamBreakOnSeveralRanksIsTheSingleProcessRun) {
   const Difference d = shared_against_single("cases/dam_break.toml", {"particles.dx=0.0073"}, 1500,
                                              {{0.09}, {0.075, 0.145}}, 1.0);
   EXPECT_GT(d.fluid_moved, 0) << "no fluid particle crossed a cut: the test would not see migration";
+  EXPECT_GT(d.overlapped, 0.4) << "the test would not see the interior's pairs evaluated while the halo travels";
   EXPECT_LT(d.position, 1e-10);  // [m], against a dx of 7.3e-3 m
   EXPECT_LT(d.velocity, 1e-8);   // [m/s]
   EXPECT_LT(d.density, 1e-6);    // [kg/m^3]

@@ -28,7 +28,7 @@ RateParams params(double alpha = 0.0) {
 }
 
 void rates(Block& b, const RateParams& prm) {
-  select_rates(KernelKind::wendland_c2, BoundaryModelKind::dynamic, DiffusionKind::none, false, false)(b.p, b.g, prm);
+  select_rates(KernelKind::wendland_c2, BoundaryModelKind::dynamic, DiffusionKind::none, false, false)(b.p, b.g, prm, {});
 }
 
 TEST(RatesAgainstAnalyticFields, ContinuityGivesMinusRhoDivUOfALinearVelocityField) {

@@ -89,6 +89,84 @@ TEST(Rates, PairBlocksMatchPairByPair) {
   }
 }
 
+// A shared run evaluates its interior while the halo's state travels (EvaluationPart): the interior part
+// followed by the rest gives the whole evaluation's rates, wall pressures and shifting sums to round-off,
+// and the interior reads none of the particles outside its columns. Those hold NaN in velocity, density and
+// position during the interior part (as a halo copy holds a stale state), and their true state after it;
+// every particle's pressure and sums start as NaN, so that one read before its part has set it shows.
+// The dynamic wall and the extrapolated wall (pressure and mirrored velocity from the fluid), with and
+// without the shifting sums, pair by pair and in blocks, on a jittered tank in shear flow.
+TEST(Rates, AnInteriorPartAndTheRestAreTheWholeEvaluation) {
+  const double nan = std::nan("");
+  for (const std::string model : {"dynamic", "extrapolated"})
+    for (const bool shift : {false, true})
+      for (const bool blocks : {false, true}) {
+        const Scene s = tank(model, 3, {"sph.kernel=\"wendland_c2\"", "sph.h_over_dx=1.3", "particles.jitter=0.3"});
+        Integrator it(s, build_flume(s));
+        it.step(1e-8);  // sorts the particles into the grid
+        Particles P = it.particles();
+        for (std::size_t i = 0; i < P.size(); ++i)
+          if (P.kind[i] == Kind::fluid) {
+            P.u[i] = 0.3 * P.z[i];
+            P.w[i] = 0.1 * std::sin(20.0 * P.x[i]);
+          }
+        std::vector<char> current(P.size());
+        for (std::size_t i = 0; i < P.size(); ++i) current[i] = P.x[i] > 0.06 && P.x[i] < 0.5;
+        const EvaluationPart inner = interior_columns(it.grid(), current);
+        ASSERT_EQ(inner.which, EvaluationPart::interior);
+        ASSERT_GT(inner.last - inner.first, 2);
+        RateParams prm;
+        prm.h = s.numerics.h;
+        prm.alpha = 0.05;
+        prm.xsph_epsilon = 0.5;
+        prm.eos = TaitEos{1000.0, 20.0, 7.0};
+        prm.pair_blocks = blocks;
+        const BoundaryModelKind bm = model == "dynamic" ? BoundaryModelKind::dynamic : BoundaryModelKind::extrapolated;
+        const RatesFn rates = select_rates(KernelKind::wendland_c2, bm, DiffusionKind::molteni_colagrossi_2009, shift);
+        std::vector<std::vector<float>> sums(2, std::vector<float>(9 * P.size()));
+        const auto shift_sums = [&](int k) {
+          float* f = sums[k].data();
+          const std::size_t n = P.size();
+          return ShiftSumArrays{f, f + n, f + 2 * n, f + 3 * n, f + 4 * n, f + 5 * n, f + 6 * n, f + 7 * n, f + 8 * n, 1.0};
+        };
+        Particles whole = P, parts = P;
+        prm.shift = shift_sums(0);
+        rates(whole, it.grid(), prm, {});
+        prm.shift = shift_sums(1);
+        for (std::size_t i = 0; i < P.size(); ++i) {
+          parts.p[i] = parts.pr[i] = parts.c[i] = parts.ax[i] = parts.drho[i] = parts.xu[i] = nan;  // each part's own to set
+          if (!current[i]) parts.u[i] = parts.w[i] = parts.rho[i] = parts.x[i] = parts.z[i] = nan;
+        }
+        rates(parts, it.grid(), prm, inner);
+        for (std::size_t i = 0; i < P.size(); ++i)
+          if (!current[i]) { parts.u[i] = P.u[i]; parts.w[i] = P.w[i]; parts.rho[i] = P.rho[i]; parts.x[i] = P.x[i]; parts.z[i] = P.z[i]; }
+        rates(parts, it.grid(), prm, {EvaluationPart::rest, inner.first, inner.last});
+        const auto worse = [](double& w, double d) { if (!(d <= w)) w = std::isnan(w) ? w : d; };  // NaN stays
+        double da = 0.0, ddrho = 0.0, dxu = 0.0, dp = 0.0, dsum = 0.0;
+        for (std::size_t i = 0; i < P.size(); ++i) {
+          worse(da, std::hypot(whole.ax[i] - parts.ax[i], whole.az[i] - parts.az[i]));
+          worse(ddrho, std::abs(whole.drho[i] - parts.drho[i]));
+          worse(dxu, std::hypot(whole.xu[i] - parts.xu[i], whole.xw[i] - parts.xw[i]));
+          worse(dp, std::abs(whole.p[i] - parts.p[i]) + std::abs(whole.rho[i] - parts.rho[i]) + std::abs(whole.c[i] - parts.c[i]));
+        }
+        // each sum relative to the largest of its field
+        for (std::size_t f = 0; f < 9; ++f) {
+          double big = 0.0, diff = 0.0;
+          for (std::size_t i = f * P.size(); i < (f + 1) * P.size(); ++i) {
+            big = std::max(big, double(std::abs(sums[0][i])));
+            worse(diff, double(std::abs(sums[0][i] - sums[1][i])));
+          }
+          worse(dsum, diff / std::max(big, 1e-30));
+        }
+        const std::string what = model + (shift ? " shifting" : "") + (blocks ? " blocks" : "");
+        EXPECT_LT(da, 1e-9) << what;  // accelerations of order g
+        EXPECT_LT(ddrho, 1e-9) << what;
+        EXPECT_LT(dxu, 1e-12) << what;
+        EXPECT_LT(dp, 1e-9) << what;
+        EXPECT_LT(dsum, 1e-5) << what;  // float sums
+      }
+}
+
 // A scene with xsph_epsilon = 0 takes the pair loop without the XSPH sums: the same accelerations and density
 // rates as the loop with them, and the particles move with their own velocity. Both pair paths (blocks and
 // pair by pair), on a jittered tank in shear flow, where the XSPH sums are not zero.
@@ -111,7 +189,7 @@ TEST(Rates, WithoutXsphTheSameRatesAndTheParticlesMoveWithU) {
     Particles with = P, without = P, smoothed = P;
     const auto rates = [&](bool xsph, double epsilon, Particles& Q) {
       prm.xsph_epsilon = epsilon;
-      select_rates(KernelKind::wendland_c2, BoundaryModelKind::dynamic, DiffusionKind::none, false, xsph)(Q, it.grid(), prm);
+      select_rates(KernelKind::wendland_c2, BoundaryModelKind::dynamic, DiffusionKind::none, false, xsph)(Q, it.grid(), prm, {});
     };
     rates(true, 0.0, with);
     rates(false, 0.0, without);

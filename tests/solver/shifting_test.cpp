@@ -49,7 +49,7 @@ struct Block {
     prm.h = 1.5 * dx;
     prm.eos = TaitEos{1000.0, 20.0, 7.0};
     prm.shift = s.sums(p.size());
-    select_rates(KernelKind::wendland_c2, BoundaryModelKind::dynamic, DiffusionKind::none, true)(p, g, prm);
+    select_rates(KernelKind::wendland_c2, BoundaryModelKind::dynamic, DiffusionKind::none, true)(p, g, prm, {});
     s.apply(p, g, dt);
   }
   // Spread of the kernel sum sum_j V_j W_ij over the interior fluid particles: 0 on a perfect lattice.

@@ -21,6 +21,9 @@ class SlabExchange final : public ParticleDomain {
   // `comm` is used, not owned; every rank passes the same slabs, width and balance interval (steps; 0: the
   // cuts never move).
   SlabExchange(MPI_Comm comm, Slabs slabs, double halo_width, long balance_every = 0);
+  ~SlabExchange() override;
+  SlabExchange(const SlabExchange&) = delete;
+  SlabExchange& operator=(const SlabExchange&) = delete;
 
   int rank() const { return rank_; }
   int ranks() const { return ranks_; }
@@ -30,7 +33,8 @@ class SlabExchange final : public ParticleDomain {
   void redistribute(Particles& P, const std::vector<std::vector<double>*>& carried) override;
   std::vector<std::vector<double>*> sorted_arrays() override { return {&halo_slot_, &origin_}; }
   void sorted() override;
-  void refresh_halo(Particles& P, const std::vector<std::vector<double>*>& fields) override;
+  void begin_halo_refresh(const Particles& P, const std::vector<std::vector<double>*>& fields) override;
+  void finish_halo_refresh(Particles& P, const std::vector<std::vector<double>*>& fields) override;
   void erase(const std::vector<char>& drop) override;
   long balance_every() const override { return balance_every_; }
   // The work summed in bins of a third of the halo's width along the whole flume, and the cuts moved towards
@@ -49,8 +53,9 @@ class SlabExchange final : public ParticleDomain {
   std::size_t owned() const { return owned_; }
   std::size_t halo() const { return halo_slot_.size() - owned_; }
   std::size_t migrated_out() const { return migrated_out_; }
-  // Wall seconds this rank has spent in the exchanges' messages (waiting for its neighbours included), and
-  // the bytes it has sent: the figures the scaling model takes (docs/parallel.md).
+  // Wall seconds this rank has spent in the exchanges' messages (waiting for its neighbours included; not the
+  // work done while a halo refresh travels), and the bytes it has sent: the figures the scaling model takes
+  // (docs/parallel.md).
   double exchange_seconds() const { return exchange_seconds_; }
   double bytes_sent() const { return bytes_sent_; }
 
@@ -77,6 +82,15 @@ class SlabExchange final : public ParticleDomain {
   std::array<std::size_t, 2> received_{0, 0};
   std::size_t owned_ = 0, migrated_out_ = 0;
   bool stale_ = false;  // particles left since the halo's rebuild: no refresh until the next one
+  // A halo refresh on its way (begin_halo_refresh to finish_halo_refresh): its messages' buffers and requests
+  // to the left (0) and right (1) neighbour. finish waits for the receives only: a send completes when the
+  // neighbour takes it, which it may do only once its own interior is evaluated, so the sends are waited for
+  // at the next refresh's begin (their buffers are then refilled) or at the end.
+  std::array<std::vector<double>, 2> refresh_out_, refresh_in_;
+  std::array<MPI_Request, 2> refresh_send_{MPI_REQUEST_NULL, MPI_REQUEST_NULL};
+  std::array<MPI_Request, 2> refresh_receive_{MPI_REQUEST_NULL, MPI_REQUEST_NULL};
+  bool refresh_begun_ = false;
+  void complete_refresh_sends();
   mutable double exchange_seconds_ = 0.0, bytes_sent_ = 0.0;
 };
 

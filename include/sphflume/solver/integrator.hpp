@@ -54,8 +54,13 @@ class Integrator {
   const Particles& particles() const { return P_; }
   Particles& particles() { return P_; }
   const NeighbourGrid& grid() const { return grid_; }
+  // A shared run's cell columns whose pairs are evaluated while the halo's refresh travels (solver/rates.hpp),
+  // from the last sort: whole when there are none.
+  const EvaluationPart& overlapped_columns() const { return interior_; }
   // The pair sweep takes vectorised blocks from h / dx = 1.6 on; a test compares both ways.
   void set_pair_blocks(bool on) { prm_.pair_blocks = on; }
+  // A shared run overlaps the half step's halo refresh with its interior's pairs; the benchmark compares both.
+  void set_halo_overlap(bool on) { halo_overlap_ = on; }
   // In a shared run: collective, the whole flume's state on the first process and empty arrays elsewhere.
   IntegratorState state() const;
   // Continue from another run's state() of the same scene (this integrator just built). Throws
@@ -95,8 +100,10 @@ class Integrator {
     double force, courant_viscous;  // [s], before the CFL factor
   };
   ParticleStepLimits step_limits(std::size_t i) const;
-  // The rates at the current state; `with_sources`: also the sources that advance the turbulence over the step.
-  void evaluate(bool with_shift_sums, bool with_sources);
+  // The rates at the current state; `with_sources`: also the sources that advance the turbulence over the step;
+  // `refresh_halo`: a shared run's halo copies take their owners' state first (while the interior's pairs are
+  // evaluated).
+  void evaluate(bool with_shift_sums, bool with_sources, bool refresh_halo = false);
   void advance_from_step_start(double tau);
   // Cell-sort the particles and their per-particle wall data (and the step-start copies when asked).
   bool sort(bool with_step_start = false);
@@ -124,6 +131,8 @@ class Integrator {
   std::optional<ViscousStress> stress_;  // with viscosity.laminar or viscosity.smagorinsky
   std::optional<KEpsilonTurbulence> turbulence_;  // with [turbulence]
   ParticleDomain* domain_ = nullptr;              // a run shared among processes
+  EvaluationPart interior_;  // its cell columns that hold owned particles only, from the last sort
+  bool halo_overlap_ = true;
   double unshifted_time_ = 0.0;  // simulated time since the last shift: its amount
   double t_ = 0.0, t_start_ = 0.0;
   long steps_ = 0;

@@ -28,8 +28,15 @@ class ParticleDomain {
   virtual std::vector<std::vector<double>*> sorted_arrays() = 0;
   virtual void sorted() = 0;
   // Within a step and at its end: the halo copies take their owners' current x, z, u, w, rho and the arrays
-  // in `fields` (what evolves beside them). Collective.
-  virtual void refresh_halo(Particles& P, const std::vector<std::vector<double>*>& fields) = 0;
+  // in `fields` (what evolves beside them). Collective. In two halves, so that work that reads no halo copy
+  // can go on while the messages travel: begin sends the owned particles' state (which must not change
+  // until finish), finish waits for the neighbours' and writes it into the copies.
+  virtual void begin_halo_refresh(const Particles& P, const std::vector<std::vector<double>*>& fields) = 0;
+  virtual void finish_halo_refresh(Particles& P, const std::vector<std::vector<double>*>& fields) = 0;
+  void refresh_halo(Particles& P, const std::vector<std::vector<double>*>& fields) {
+    begin_halo_refresh(P, fields);
+    finish_halo_refresh(P, fields);
+  }
   // Owned particles leave the run (one flag per particle, in the current order): the domain drops them
   // from its own arrays; the neighbours' copies of them go with the next step's rebuild.
   virtual void erase(const std::vector<char>& drop) = 0;

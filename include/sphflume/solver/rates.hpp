@@ -3,6 +3,8 @@
 // force), XSPH velocity, optional density diffusion, and the per-particle terms of the time-step limit.
 // The pair loop is specialised at compile time on kernel, boundary model and density diffusion; the
 // scene's choice picks one instantiation once, outside the particle loop.
+#include <vector>
+
 #include "sphflume/kern/eos.hpp"
 #include "sphflume/kern/shifting.hpp"
 #include "sphflume/sweep/neighbour_grid.hpp"
@@ -53,7 +55,21 @@ struct RateParams {
   bool pair_blocks = false;
 };
 
-using RatesFn = void (*)(Particles&, const NeighbourGrid&, const RateParams&);
+// One evaluation in two parts, so that a shared run can evaluate its interior while the halo's refresh is on
+// its way (solver/integrator.cpp). `interior` takes the pairs of the cell columns [first, last) (each column
+// with the next, as the pair sweep does) and reads only the particles of the columns [first - 1, last + 2);
+// `rest` completes the same evaluation after it. `whole` is both at once, the one-process evaluation.
+struct EvaluationPart {
+  enum Which { whole, interior, rest } which = whole;
+  int first = 0, last = 0;
+};
+
+// The interior part of an evaluation over the run of cell columns holding only particles with `current[i]`
+// (a shared run's own particles, whose state needs no message) that holds the most particles; whole when no
+// run is long enough.
+EvaluationPart interior_columns(const NeighbourGrid& g, const std::vector<char>& current);
+
+using RatesFn = void (*)(Particles&, const NeighbourGrid&, const RateParams&, const EvaluationPart&);
 
 // With `shifting` the pass also fills RateParams::shift (wall-particle boundaries only; nullptr for repulsive).
 // Without `xsph` (a scene with xsph_epsilon = 0) it leaves out the XSPH sums: the particles then move with u.

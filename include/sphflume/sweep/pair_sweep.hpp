@@ -17,18 +17,20 @@
 
 namespace sphflume {
 
-// Column blocks with about equal particle counts: 2 per thread, so that each colour has one per thread.
-inline std::vector<int> column_blocks(const NeighbourGrid& g, int threads) {
-  const int nb = std::min(2 * threads, g.ncx);
-  std::vector<int> edges{0};
-  if (nb <= 1) { edges.push_back(g.ncx); return edges; }
-  const double total = g.cell_start.back();
-  for (int cx = 1; cx < g.ncx && static_cast<int>(edges.size()) < nb; ++cx) {
-    const double before = g.cell_start[static_cast<std::size_t>(cx) * g.ncz];
+// Column blocks of the columns [first, last) with about equal particle counts: 2 per thread, so that each
+// colour has one per thread.
+inline std::vector<int> column_blocks(const NeighbourGrid& g, int threads, int first, int last) {
+  const int nb = std::min(2 * threads, last - first);
+  std::vector<int> edges{first};
+  if (nb <= 1) { edges.push_back(last); return edges; }
+  const double start = g.cell_start[static_cast<std::size_t>(first) * g.ncz];
+  const double total = g.cell_start[static_cast<std::size_t>(last) * g.ncz] - start;
+  for (int cx = first + 1; cx < last && static_cast<int>(edges.size()) < nb; ++cx) {
+    const double before = g.cell_start[static_cast<std::size_t>(cx) * g.ncz] - start;
     if (before >= total * static_cast<double>(edges.size()) / nb) edges.push_back(cx);
   }
-  edges.push_back(g.ncx);
-  if ((edges.size() - 1) % 2) edges.insert(edges.end() - 1, g.ncx);  // an even count; the extra block is empty
+  edges.push_back(last);
+  if ((edges.size() - 1) % 2) edges.insert(edges.end() - 1, last);  // an even count; the extra block is empty
   return edges;
 }
 
@@ -58,14 +60,15 @@ template <bool kInBlocks, class Visitor, class Acc>
 // The visitor keeps i's sums in `a` (registers) and writes j's directly; j never equals i within a run.
 // Each thread works on its own copy of the visitor: the copy's constants are locals the compiler can keep
 // in registers, since no array store can alias them. With `blocks` a visitor that has kBlocks gets i's pairs
-// as blocks (v.pair_block) instead.
+// as blocks (v.pair_block) instead. The sweep may cover the pairs of the cell columns [first, last) only (last
+// < 0: to the grid's end); the pairs of column cx are those of its particles with the next column's too.
 template <class Visitor>
 void sweep_pairs(const Particles& P, const NeighbourGrid& g, double support2, const Visitor& prototype,
-                 bool blocks = false) {
+                 bool blocks = false, int first = 0, int last = -1) {
   const double* const px = P.x.data();
   const double* const pz = P.z.data();
   const Kind* const kind = P.kind.data();
-  const std::vector<int> edges = column_blocks(g, omp_get_max_threads());
+  const std::vector<int> edges = column_blocks(g, omp_get_max_threads(), first, last < 0 ? g.ncx : last);
   const int nblocks = static_cast<int>(edges.size()) - 1;
   const int ncz = g.ncz;
 #pragma omp parallel
