@@ -211,3 +211,15 @@ add_test(NAME app.gauge_plot_tool
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gauge_plot_tool -DSETS=particles.dx=0.04
           -DPLOT_TOOL=${CMAKE_SOURCE_DIR}/tools/gauge_plot.py -P ${CMAKE_CURRENT_SOURCE_DIR}/gauge_plot.cmake)
 set_tests_properties(app.gauge_plot_tool PROPERTIES LABELS integration)
+
+# ---- tools/wave_decay.py: a flat-bed run's height loss as a decay rate and an equivalent viscosity ------------
+# Gauges whose heights fall as exp(-0.015 x) at T = 1.2 s in 0.4 m of water (L = 1.936 m, c_g = 1.121 m/s from
+# the dispersion relation): kappa 0.0150 /m and nu_eq = kappa c_g / (2 k^2) = 7.98e-4 m^2/s (Lamb 1932, 348).
+include(${CMAKE_CURRENT_SOURCE_DIR}/python.cmake)
+add_test(NAME app.wave_decay_tool_recovers_a_known_decay
+  COMMAND ${python} ${CMAKE_SOURCE_DIR}/tools/wave_decay.py --period 1.2 --depth 0.4 ${CMAKE_CURRENT_SOURCE_DIR}/data/wave_decay_run)
+set_tests_properties(app.wave_decay_tool_recovers_a_known_decay PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "L = 1.936 m, c_g = 1.121 m/s.*\\| 13 \\| 0.0800 / 0.0672 \\| 0.0150 \\+- 0.0000 \\| 2.86% \\| 7.98e-04 \\|")
+add_test(NAME app.wave_decay_tool_refuses_too_few_gauges
+  COMMAND ${python} ${CMAKE_SOURCE_DIR}/tools/wave_decay.py --period 1.2 --depth 0.4 --from 5 --to 6 ${CMAKE_CURRENT_SOURCE_DIR}/data/wave_decay_run)
+set_tests_properties(app.wave_decay_tool_refuses_too_few_gauges PROPERTIES LABELS unit WILL_FAIL TRUE)
