@@ -23,22 +23,7 @@ import sys
 
 import numpy as np
 
-
-def wavenumber(period, depth, g=9.81):
-    """k of omega^2 = g k tanh(k d), by Newton from the deep-water guess."""
-    w = 2.0 * math.pi / period
-    k = w * w / g
-    for _ in range(50):
-        f = g * k * math.tanh(k * depth) - w * w
-        df = g * math.tanh(k * depth) + g * k * depth / math.cosh(k * depth) ** 2
-        k -= f / df
-    return k
-
-
-def group_velocity(period, depth, g=9.81):
-    k = wavenumber(period, depth, g)
-    c = 2.0 * math.pi / period / k
-    return c * 0.5 * (1.0 + 2.0 * k * depth / math.sinh(2.0 * k * depth))
+from shoaling_report import group_speed, wavenumber
 
 
 def decay(run_dir, period, depth, x_from, x_to):
@@ -55,8 +40,8 @@ def decay(run_dir, period, depth, x_from, x_to):
     kappa = -coef[1]
     resid = lnh - A @ coef
     se = math.sqrt(float(resid @ resid) / (len(x) - 2) / float(((x - x.mean()) ** 2).sum()))
-    k = wavenumber(period, depth)
-    cg = group_velocity(period, depth)
+    k = wavenumber(2.0 * math.pi / period, depth)
+    cg = group_speed(period, depth)
     L = 2.0 * math.pi / k
     return {"run": run_dir, "gauges": len(pts), "H_first": pts[0][1], "H_last": pts[-1][1],
             "kappa_per_m": kappa, "kappa_standard_error": se, "loss_per_wavelength": 1.0 - math.exp(-kappa * L),

@@ -44,6 +44,19 @@ double largest_start_acceleration(Integrator& it, double level, double dx) {
   return a;
 }
 
+// The integrator's particles sorted into its grid (one tiny step), given a shear flow in which every term of
+// the pair acts.
+Particles sorted_in_shear_flow(Integrator& it) {
+  it.step(1e-8);
+  Particles P = it.particles();
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.kind[i] == Kind::fluid) {
+      P.u[i] = 0.3 * P.z[i];
+      P.w[i] = 0.1 * std::sin(20.0 * P.x[i]);
+    }
+  return P;
+}
+
 // The pair sweep's vectorised blocks (solver/pair_loop.hpp pair_block) and its pair-by-pair loop call one formula:
 // three steps of a jittered, moving tank give the same state either way to round-off, with each wall
 // model that takes blocks and each density diffusion, with the shifting sums, and at a c0 low enough that the Fourtakas series is
@@ -103,13 +116,7 @@ TEST(Rates, AnInteriorPartAndTheRestAreTheWholeEvaluation) {
       for (const bool blocks : {false, true}) {
         const Scene s = tank(model, 3, {"sph.kernel=\"wendland_c2\"", "sph.h_over_dx=1.3", "particles.jitter=0.3"});
         Integrator it(s, build_flume(s));
-        it.step(1e-8);  // sorts the particles into the grid
-        Particles P = it.particles();
-        for (std::size_t i = 0; i < P.size(); ++i)
-          if (P.kind[i] == Kind::fluid) {
-            P.u[i] = 0.3 * P.z[i];
-            P.w[i] = 0.1 * std::sin(20.0 * P.x[i]);
-          }
+        const Particles P = sorted_in_shear_flow(it);
         std::vector<char> current(P.size());
         for (std::size_t i = 0; i < P.size(); ++i) current[i] = P.x[i] > 0.06 && P.x[i] < 0.5;
         const EvaluationPart inner = interior_columns(it.grid(), current);
@@ -174,13 +181,7 @@ TEST(Rates, WithoutXsphTheSameRatesAndTheParticlesMoveWithU) {
   for (const bool blocks : {false, true}) {
     const Scene s = tank("dynamic", 4, {"sph.kernel=\"wendland_c2\"", "sph.h_over_dx=1.75", "particles.jitter=0.3"});
     Integrator it(s, build_flume(s));
-    it.step(1e-8);  // sorts the particles into the grid
-    Particles P = it.particles();
-    for (std::size_t i = 0; i < P.size(); ++i)
-      if (P.kind[i] == Kind::fluid) {
-        P.u[i] = 0.3 * P.z[i];
-        P.w[i] = 0.1 * std::sin(20.0 * P.x[i]);
-      }
+    const Particles P = sorted_in_shear_flow(it);
     RateParams prm;
     prm.h = s.numerics.h;
     prm.alpha = 0.05;
