@@ -66,15 +66,7 @@ int main(int argc, char** argv) {
   const auto halo = gathered(ranks > 1 ? static_cast<double>(ex.halo()) : 0.0, ranks);
   const auto exchange = gathered(ex.exchange_seconds() - ex0, ranks);
   const auto bytes = gathered((ex.bytes_sent() - bytes0) / static_cast<double>(steps), ranks);
-  double in_interior = 0.0;
-  const sphflume::EvaluationPart inner = it.overlapped_columns();
-  if (ranks > 1 && overlap && inner.which == sphflume::EvaluationPart::interior) {
-    const auto& g = it.grid();
-    for (std::size_t i = 0; i < P.size(); ++i) {
-      const int cx = static_cast<int>(g.cell_of[i]) / g.ncz;
-      in_interior += it.owns(i) && cx >= inner.first && cx < inner.last;
-    }
-  }
+  const double in_interior = static_cast<double>(it.overlapped_particles());
   const auto overlapped = gathered(in_interior / std::max(1.0, static_cast<double>(ex.owned())), ranks);
   if (rank == 0)
     std::printf("{\"ranks\": %d, \"threads\": %d, \"dx\": %s, \"particles\": %.0f, \"steps\": %ld, \"wall_seconds\": %.3f, "

@@ -18,7 +18,11 @@ constexpr int kTagCount = 1, kTagData = 2;
 constexpr int kTagRefresh = 4 * 2 + kTagData;  // swap_with_neighbours' tag scheme, tag 2
 constexpr std::size_t kStateFields = 5;  // x, z, u, w, rho
 
-std::array<double*, kStateFields> state_fields(Particles& P) { return {P.x.data(), P.z.data(), P.u.data(), P.w.data(), P.rho.data()}; }
+// Const or not: what a refresh sends and what it writes.
+template <class Ps>
+auto state_fields(Ps& P) {
+  return std::array{P.x.data(), P.z.data(), P.u.data(), P.w.data(), P.rho.data()};
+}
 
 }  // namespace
 
@@ -198,7 +202,7 @@ void SlabExchange::begin_halo_refresh(const Particles& P, const std::vector<std:
   const double t0 = MPI_Wtime();
   refresh_begun_ = true;
   const std::size_t stride = kStateFields + fields.size();
-  const std::array<const double*, kStateFields> state{P.x.data(), P.z.data(), P.u.data(), P.w.data(), P.rho.data()};
+  const auto state = state_fields(P);
   const int nb[2] = {rank_ - 1, rank_ + 1};
   for (int s = 0; s < 2; ++s) {
     if (nb[s] < 0 || nb[s] >= ranks_) continue;

@@ -109,6 +109,12 @@ void Integrator::evaluate(bool with_shift_sums, bool with_sources, bool refresh_
   if (turbulence_) turbulence_->add_to_rates(P_, grid_, with_sources);
 }
 
+std::size_t Integrator::overlapped_particles() const {
+  if (!halo_overlap_ || interior_.which != EvaluationPart::interior) return 0;
+  const auto at = [&](int cx) { return grid_.cell_start[static_cast<std::size_t>(cx) * grid_.ncz]; };
+  return at(interior_.last) - at(interior_.first);  // the columns hold owned particles only
+}
+
 // Particle i's force and Courant-viscous limits (Monaghan & Kos 1999) from the last evaluation's rates and
 // sound speeds; infinite where the condition does not apply to it.
 Integrator::ParticleStepLimits Integrator::step_limits(std::size_t i) const {

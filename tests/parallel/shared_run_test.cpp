@@ -78,14 +78,7 @@ Difference shared_against_single(const std::string& case_file, const std::vector
     g.stencil(static_cast<int>(g.cell_of[i]) / g.ncz, static_cast<int>(g.cell_of[i]) % g.ncz, r);
     for (const auto& q : r) work += q.end - q.begin;
   }
-  const EvaluationPart inner = shared.overlapped_columns();
-  std::vector<double> counts{0.0, 0.0};
-  for (std::size_t i = 0; i < B.size(); ++i) {
-    if (!shared.owns(i)) continue;
-    counts[1] += 1.0;
-    const int cx = static_cast<int>(g.cell_of[i]) / g.ncz;
-    counts[0] += inner.which == EvaluationPart::interior && cx >= inner.first && cx < inner.last;
-  }
+  std::vector<double> counts{static_cast<double>(shared.overlapped_particles()), static_cast<double>(ex.owned())};
   ex.sum_over_parts(counts);
   d.overlapped = counts[0] / counts[1];
   const double most = ex.max_over_parts(work);

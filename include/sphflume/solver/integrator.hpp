@@ -54,9 +54,9 @@ class Integrator {
   const Particles& particles() const { return P_; }
   Particles& particles() { return P_; }
   const NeighbourGrid& grid() const { return grid_; }
-  // A shared run's cell columns whose pairs are evaluated while the halo's refresh travels (solver/rates.hpp),
-  // from the last sort: whole when there are none.
-  const EvaluationPart& overlapped_columns() const { return interior_; }
+  // A shared run's owned particles whose half-step pairs are evaluated while the halo's refresh travels (those
+  // of the overlapped cell columns, solver/rates.hpp), from the last sort; 0 without the overlap.
+  std::size_t overlapped_particles() const;
   // The pair sweep takes vectorised blocks from h / dx = 1.6 on; a test compares both ways.
   void set_pair_blocks(bool on) { prm_.pair_blocks = on; }
   // A shared run overlaps the half step's halo refresh with its interior's pairs; the benchmark compares both.
