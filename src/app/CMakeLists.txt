@@ -9,6 +9,7 @@ add_library(sphflume_app STATIC
   scene_commands.cpp
   transfer_command.cpp
   invert_command.cpp
+  synthesise_command.cpp
   loop_command.cpp
   record_agreement.cpp
   run_json.cpp

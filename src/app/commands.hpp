@@ -39,6 +39,15 @@ int spectrum_command(const std::string& file, const std::string& column, std::st
 int run_command(const std::string& scene_path, const std::vector<std::string>& sets, std::string out_dir,
                 const RunFlags& flags, bool plot);
 
+// `sphflume synthesise SCENE --x X --duration T`: the record a gauge at X would show of the scene's wave input.
+struct SynthesiseRequest {
+  std::string scene, out_file, column = "eta";
+  std::vector<std::string> sets;
+  double x = 0.0, duration = 0.0, dt = 0.02;  // [m], [s], [s]
+  int order = 0;                              // 1 or 2; 0: the scene's paddle.wave.order
+};
+int synthesise_command(const SynthesiseRequest& request);
+
 // `sphflume invert RECORD.csv --depth d --distance D ...`: the options, in SI units.
 struct InvertRequest {
   std::string record, out_dir = "out/invert";

@@ -1,6 +1,7 @@
 // sphflume: the command-line program. `check` validates and prints a scene; `run` runs it; `paddle` computes
 // the scene's paddle motion without SPH; `spectrum` analyses a record; `transfer` measures the paddle's
-// transfer function in SPH; `invert` turns a gauge record into the paddle motion; `keys` prints the scene key
+// transfer function in SPH; `invert` turns a gauge record into the paddle motion; `synthesise` makes
+// a gauge record of a wave input; `keys` prints the scene key
 // table; `errors` judges a finished run against the scene's references; `study` runs every combination of
 // varied keys. The commands are app/commands.hpp.
 // Exit codes: 0 ok, 1 unexpected failure, 2 bad input (scene, option, record file), 3 a run that went
@@ -32,6 +33,7 @@ struct Options {
   sphflume::app::InvertRequest invert;
   sphflume::app::LoopRequest loop;
   sphflume::app::StudyRequest study;
+  sphflume::app::SynthesiseRequest synthesise;
 };
 
 void add_scene(CLI::App* cmd, Options& o, const char* what = "scene file (.toml)") {
@@ -58,6 +60,20 @@ void add_spectrum(CLI::App* spectrum, Options& o) {
       ->check(CLI::PositiveNumber);
   spectrum->add_option("--start", o.start, "skip the record before first time + START [s] (e.g. the ramp)")
       ->check(CLI::NonNegativeNumber);
+}
+
+void add_synthesise(CLI::App* cmd, sphflume::app::SynthesiseRequest& q) {
+  cmd->add_option("scene", q.scene, "scene file (.toml) whose [paddle.wave] is regular, jonswap or pierson_moskowitz")
+      ->required();
+  cmd->add_option("--set", q.sets, "override a scene key: key.path=value (repeatable)");
+  cmd->add_option("--x", q.x, "the gauge's distance from the paddle at rest [m]")->required()->check(CLI::NonNegativeNumber);
+  cmd->add_option("--duration", q.duration, "record length [s]: the record repeats after it")->required()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--dt", q.dt, "sampling interval [s] (default 0.02)")->check(CLI::PositiveNumber);
+  cmd->add_option("--order", q.order, "1 linear, 2 with the bound second-order waves (default paddle.wave.order)")
+      ->check(CLI::Range(1, 2));
+  cmd->add_option("--column", q.column, "the elevation column's name (default eta)");
+  cmd->add_option("--out", q.out_file, "the record file (CSV: t and the elevation)")->required();
 }
 
 void add_transfer(CLI::App* transfer, Options& o) {
@@ -187,6 +203,8 @@ int main(int argc, char** argv) {
   add_transfer(transfer, o);
   auto* invert = app.add_subcommand("invert", "the piston motion that makes a recorded elevation at a gauge: paddle.csv, predicted.csv");
   add_invert(invert, o.invert, o.loop);
+  auto* synthesise = app.add_subcommand("synthesise", "the elevation record a gauge would show of the scene's wave input (order 1 or 2): a CSV for kind = \"record\"");
+  add_synthesise(synthesise, o.synthesise);
   auto* errors = app.add_subcommand("errors", "the scene's [[reference]] comparisons against a finished run: run.json \"errors\"");
   add_scene(errors, o, "the scene file (.toml) the run was made from, with its [[reference]] tables");
   errors->add_option("out", o.out_dir, "the run's output directory (its run.json and gauges.csv)")->required();
@@ -220,6 +238,7 @@ int main(int argc, char** argv) {
     if (*errors) return cmd::errors_command(o.scene_path, o.sets, o.out_dir);
     if (*keys) return cmd::keys_command(o.key_prefix, o.markdown);
     if (*paddle) return cmd::paddle_command(o.scene_path, o.sets, o.out_dir);
+    if (*synthesise) return cmd::synthesise_command(o.synthesise);
     if (*spectrum) return cmd::spectrum_command(o.record_path, o.column, o.out_dir, o.segment, o.start);
     if (*invert && o.loop.iterations > 0) {
       o.loop.scene = o.invert.record;

@@ -62,7 +62,7 @@ add_test(NAME app.sigkill_leaves_whole_outputs_and_resumes
 set_tests_properties(app.sigkill_leaves_whole_outputs_and_resumes PROPERTIES LABELS integration)
 
 # ---- the paddle and spectrum commands ------------------------------------------------------------------
-sphflume_add_gtest(app_unit_tests SOURCES app_commands_test.cpp transfer_study_test.cpp reference_errors_test.cpp study_test.cpp LIBS sphflume_app nlohmann_json::nlohmann_json)
+sphflume_add_gtest(app_unit_tests SOURCES app_commands_test.cpp synthesise_command_test.cpp transfer_study_test.cpp reference_errors_test.cpp study_test.cpp LIBS sphflume_app nlohmann_json::nlohmann_json)
 gtest_discover_tests(app_unit_tests TEST_PREFIX app. PROPERTIES LABELS unit)
 
 set(EXAMPLES ${CMAKE_SOURCE_DIR}/cases/examples)
