@@ -217,6 +217,7 @@ wavegen::MeasuredMotion read_record_file(const FileWaveRequest& q, const wavegen
   spec.ramp = in.ramp_duration;
   spec.depth_at = q.depth_at;
   spec.order = q.order;
+  spec.subharmonic_cut = q.subharmonic_cut;
   wavegen::InvertedMotion inv = wavegen::invert_record(rec, spec);
   for (const wavegen::Issue& i : inv.issues) {
     if (i.is_error) throw FileWaveError(i.key, q.file + ": " + fmt_num(i.value) + ": allowed " + i.allowed);

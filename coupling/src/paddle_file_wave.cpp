@@ -26,6 +26,7 @@ wavegen::MeasuredMotion read_file_wave(SceneReader& r, const toml::table& w, boo
     q.f_hi = r.number(w, kWave, "f_max");
     q.taper = r.number(w, kWave, "taper");
     q.order = static_cast<int>(r.integer(w, kWave, "order"));
+    q.subharmonic_cut = r.number(w, kWave, "subharmonic_cut");
     q.record_period = r.optional_number(w, kWave, "record_period").value_or(0.0);
     if (q.record_period > 0.0) {  // the fit's keys mean nothing for a record played once
       q.harmonics = static_cast<int>(r.integer(w, kWave, "harmonics"));

@@ -76,6 +76,13 @@ std::vector<SceneKey> wave_keys() {
        .meaning = "1: linear; 2: second order, regular (no spurious free second harmonic), spectral (sum and "
                   "difference terms), or a record (its bound second-order part removed before the inversion)",
        .reference = "Madsen 1971; Schaffer 1996; Sharma & Dean 1981"},
+      {.path = "paddle.wave.subharmonic_cut", .value = 0.0, .unit = "Hz", .range = non_negative(),
+       .rule = "read at order 2 by spectra and records",
+       .meaning = "the second-order paddle's difference-frequency terms left out below it (a raised cosine from "
+                  "half of it): their displacement goes as 1 / frequency and, uncut, the paddle drifts back "
+                  "while the waves last and lowers a closed tank's whole water level; the tank's first seiche "
+                  "frequency 1 / (2 integral dx / sqrt(g h)) is the natural cut; 0: all terms (Schaffer's theory)",
+       .reference = "Schaffer 1996"},
       {.path = "paddle.wave.height", .value = 0.1, .unit = "m", .range = positive(),
        .rule = "warned about above the Miche breaking height, beyond the second-order Ursell limit and under 5 particles.dx",
        .meaning = "regular: wave height H"},

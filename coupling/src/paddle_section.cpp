@@ -22,6 +22,7 @@ wavegen::SpectralBand read_band(SceneReader& r, const toml::table& w) {
   b.amplitudes = r.choice(w, kWave, "amplitudes", {wavegen::AmplitudeMode::deterministic, wavegen::AmplitudeMode::rayleigh});
   b.seed = static_cast<std::uint64_t>(r.integer(w, kWave, "seed"));
   b.order = static_cast<int>(r.integer(w, kWave, "order"));
+  b.subharmonic_cut = r.number(w, kWave, "subharmonic_cut");
   return b;
 }
 

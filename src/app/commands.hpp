@@ -54,6 +54,7 @@ struct InvertRequest {
   std::string time_column = "t", column = "eta";
   double depth = 0.0, distance = 0.0, gravity = 9.81, scale = 1.0, taper = 0.2, ramp = 0.0;
   int order = 1;
+  double subharmonic_cut = 0.0;  // [Hz] order 2: the paddle's difference-frequency terms cut below
   std::vector<double> band;  // {f_lo, f_hi} [Hz]; empty: 0.5 fp, 3 fp
   double stroke_limit = 1e300, velocity_limit = 1e300;
   double period = 0.0, duration = 0.0;  // a record of whole periods repeated: T [s], at least `duration` [s]

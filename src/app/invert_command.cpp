@@ -54,6 +54,7 @@ int invert_command(const InvertRequest& q) {
   r.f_hi = q.band.size() == 2 ? q.band[1] : 0.0;
   r.taper = q.taper;
   r.order = q.order;
+  r.subharmonic_cut = q.subharmonic_cut;
   r.record_period = q.period;
   r.harmonics = q.harmonics;
   r.period_search = q.period_search;

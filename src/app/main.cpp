@@ -118,6 +118,8 @@ void add_invert(CLI::App* cmd, sphflume::app::InvertRequest& q, sphflume::app::L
   cmd->add_option("--threads", loop.flags.threads, "closed loop: OpenMP threads (default: all)")->check(CLI::PositiveNumber);
   cmd->add_option("--order", q.order, "1 linear, 2 second order: the record's bound part removed, Schaffer's paddle")
       ->check(CLI::Range(1, 2));
+  cmd->add_option("--subharmonic-cut", q.subharmonic_cut, "order 2: the paddle's difference-frequency terms left "
+                                                          "out below this [Hz] (default 0: all)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--column", q.column, "the elevation column, by name or 1-based number (default eta)");
   cmd->add_option("--time-column", q.time_column, "the time column, by name or 1-based number (default t)");
   cmd->add_option("--band", q.band, "f_lo,f_hi [Hz]: the band made in full (default 0.5 fp, 3 fp)")

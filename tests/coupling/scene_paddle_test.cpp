@@ -397,8 +397,8 @@ TEST(ExampleScenes, ShowEveryPaddleAndGaugeKeyWithAComment) {
                         "paddle.wave.velocity_column", "paddle.wave.gauge_x"})
     EXPECT_TRUE(all_keys.count(k)) << k;
   // 8 [paddle] + 2 servo + 5 awas + 5 common wave + 4 regular (order shared) + 11 spectral + 3 gauge + 3 gauges
-  // + 12 of the file kinds (f_min, f_max shared with the spectra)
-  EXPECT_EQ(all_keys.size(), 53u);
+  // + 12 of the file kinds (f_min, f_max shared with the spectra) + subharmonic_cut (spectra and records)
+  EXPECT_EQ(all_keys.size(), 54u);
 }
 
 }  // namespace

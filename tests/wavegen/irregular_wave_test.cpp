@@ -105,3 +105,13 @@ TEST(IrregularWave, TwoComponentDerivativesIncludeSubharmonic) {
   EXPECT_NEAR((m.evaluate(t + h).X - m.evaluate(t - h).X) / (2 * h), m.evaluate(t).U, 1e-8);
   EXPECT_NEAR((m.evaluate(t + h).U - m.evaluate(t - h).U) / (2 * h), m.evaluate(t).A, 1e-7);
 }
+
+TEST(IrregularWave, TheSubharmonicWeightRisesFromHalfTheCutToTheCut) {
+  EXPECT_EQ(subharmonic_weight(0.01, 0.0), 1.0);
+  EXPECT_EQ(subharmonic_weight(0.0, 0.06), 0.0);
+  EXPECT_EQ(subharmonic_weight(0.03, 0.06), 0.0);
+  EXPECT_NEAR(subharmonic_weight(0.045, 0.06), 0.5, 1e-12);
+  EXPECT_EQ(subharmonic_weight(0.06, 0.06), 1.0);
+  EXPECT_EQ(subharmonic_weight(0.5, 0.06), 1.0);
+  EXPECT_LT(subharmonic_weight(0.04, 0.06), subharmonic_weight(0.05, 0.06));
+}

@@ -241,6 +241,48 @@ TEST(SecondOrderInversion, ASecondOrderRecordReproducesItselfWithinTwoPercentAnd
   RecordProperty("order1_rms_over_std", std::to_string(e1));
 }
 
+namespace {
+// The paddle's mean position while the waves pass, from rest as the SPH paddle integrates U (the inverted X
+// itself has its mean removed over the padded record), over the record's interior.
+double mean_position(const InvertedMotion& inv, double dt) {
+  double x = 0.0, sum = 0.0;
+  int count = 0;
+  const auto from = static_cast<std::size_t>(std::lround((inv.lead + 10.0) / dt));
+  const auto to = inv.motion.U.size() - static_cast<std::size_t>(std::lround((inv.lead + 10.0) / dt));
+  for (std::size_t j = 1; j < inv.motion.U.size(); ++j) {
+    x += 0.5 * (inv.motion.U[j - 1] + inv.motion.U[j]) * dt;
+    if (j >= from && j < to) sum += x, ++count;
+  }
+  return sum / count;
+}
+}  // namespace
+
+TEST(SecondOrderInversion, TheSubharmonicCutKeepsThePaddleAtItsRestPositionWhileTheWavesPass) {
+  // Schaffer's difference-frequency displacement goes as 1 / (f_n - f_m): over a 120 s record the nearest pairs
+  // move the paddle back for as long as the waves last (in a closed tank, water taken out of it). Cut below
+  // 0.06 Hz (about a 16 s tank's first seiche), the paddle oscillates about its rest position, and the record
+  // is still made within 2% away from the lowest frequencies.
+  const double d = 0.5;
+  const UniformRecord rec = second_order_record(6000, 0.02, d);
+  InversionSpec spec;
+  spec.depth = d;
+  spec.distance = 2.0;
+  spec.f_lo = 0.5 / 1.5;
+  spec.f_hi = 3.0 / 1.5;
+  spec.taper = 0.05;
+  spec.ramp = 3.0;
+  spec.order = 2;
+  const InvertedMotion uncut = invert_record(rec, spec);
+  spec.subharmonic_cut = 0.06;
+  const InvertedMotion cut = invert_record(rec, spec);
+  const double drift_uncut = mean_position(uncut, rec.dt), drift_cut = mean_position(cut, rec.dt);
+  RecordProperty("mean_position_uncut", std::to_string(drift_uncut));
+  RecordProperty("mean_position_cut", std::to_string(drift_cut));
+  EXPECT_LT(drift_uncut, -0.01);  // 2 cm back (Hs / d = 0.2; 0.2 m at Hs / d = 0.33)
+  EXPECT_LT(std::abs(drift_cut), 0.25 * std::abs(drift_uncut));
+  EXPECT_LT(round_trip_error(cut, rec), 0.02);  // the prediction keeps the whole bound part: the record
+}
+
 TEST(LinearInversion, ABandPastWhatTheTankOrTheRecordCanCarryIsRefusedNamingTheFrequency) {
   const UniformRecord rec = record_at({{0.02, 1.5, 0.0}}, 0.5, 2.0, 0.02, 60.0);
   InversionSpec spec;

@@ -80,8 +80,14 @@ cd schaffer_subharmonic(const WaveComponent& n, const WaveComponent& m, double d
   return eliminate(w2, k2, B, 0.5 * msum, b, d);
 }
 
+double subharmonic_weight(double f, double f_cut) {
+  if (!(f_cut > 0.0) || f >= f_cut) return 1.0;
+  if (f <= 0.5 * f_cut) return 0.0;
+  return 0.5 * (1.0 - std::cos(2.0 * pi * (f - 0.5 * f_cut) / f_cut));
+}
+
 IrregularPaddleMotion::IrregularPaddleMotion(std::vector<WaveComponent> components, double depth, double g,
-                                             int order, SecondOrderProjection proj)
+                                             int order, SecondOrderProjection proj, double subharmonic_cut)
     : components_(std::move(components)), order_(order) {
   const std::size_t N = components_.size();
   first_.resize(N);
@@ -100,8 +106,10 @@ IrregularPaddleMotion::IrregularPaddleMotion(std::vector<WaveComponent> componen
       const cd Am = std::polar(components_[m].amplitude, components_[m].phase);
       const cd xp = schaffer_superharmonic(components_[n], components_[m], depth, g, proj) * An * Am;
       sup_[idx] = n == m ? 0.5 * xp : xp;  // ordered pairs (n,m) and (m,n) are equal
-      sub_[idx] = n == m ? cd{0.0}
-                         : schaffer_subharmonic(components_[n], components_[m], depth, g, proj) * An * std::conj(Am);
+      const double w = subharmonic_weight(std::abs(components_[n].f - components_[m].f), subharmonic_cut);
+      sub_[idx] = n == m || w == 0.0
+                      ? cd{0.0}
+                      : w * schaffer_subharmonic(components_[n], components_[m], depth, g, proj) * An * std::conj(Am);
     }
   }
 }

@@ -235,7 +235,8 @@ void linear_motion(const std::vector<cd>& a, int n, const InversionSpec& spec, I
 // Second order: the first-order motion of the free components plus the sub- and super-harmonic paddle motion
 // that keeps the paddle from making spurious free second-order waves (Schaffer 1996), in the time domain.
 void second_order_motion(const std::vector<cd>& a, int n, const InversionSpec& spec, InvertedMotion& out) {
-  const IrregularPaddleMotion paddle(components_of(a, n, out.dt, spec.depth, spec.gravity), spec.depth, spec.gravity, 2);
+  const IrregularPaddleMotion paddle(components_of(a, n, out.dt, spec.depth, spec.gravity), spec.depth, spec.gravity, 2,
+                                     SecondOrderProjection::progressive_mode, spec.subharmonic_cut);
   out.motion.X.resize(static_cast<std::size_t>(n));
   out.motion.U.resize(static_cast<std::size_t>(n));
   for (int j = 0; j < n; ++j) {

@@ -55,8 +55,12 @@ WavemakerCommand::WavemakerCommand(const WaveInput& input) : input_(input) {
     return;
   } else {
     is_regular_ = false;
+    const auto* j = std::get_if<JonswapWave>(&input.wave);
+    const auto* pm = std::get_if<PiersonMoskowitzWave>(&input.wave);
+    const double cut = j ? j->band.subharmonic_cut : pm ? pm->band.subharmonic_cut : 0.0;
     irregular_ = std::make_shared<IrregularPaddleMotion>(wave_components(input), input.depth, input.gravity,
-                                                         wave_order(input));
+                                                         wave_order(input), SecondOrderProjection::progressive_mode,
+                                                         cut);
     f_top_ = irregular_->highest_frequency();
   }
   x0_ = raw(0.0).X;

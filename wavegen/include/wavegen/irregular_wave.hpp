@@ -28,10 +28,17 @@ std::complex<double> schaffer_subharmonic(const WaveComponent& n, const WaveComp
 std::complex<double> bound_superharmonic_potential(const WaveComponent& n, const WaveComponent& m, double depth,
                                                    double g);
 
+// The weight of a difference-frequency pair at f = |f_n - f_m| under a low cut f_cut: 0 up to f_cut / 2, a raised
+// cosine to 1 at f_cut, 1 above; 1 everywhere at f_cut = 0. Schaffer's subharmonic displacement grows as 1 / f
+// as f -> 0 (its velocity stays finite): uncut, the nearest pairs of a long record move the paddle back while
+// the large groups pass, which in a closed tank lowers the whole still-water level (docs/coupling.md).
+double subharmonic_weight(double f, double f_cut);
+
 class IrregularPaddleMotion {
  public:
+  // subharmonic_cut [Hz]: the difference-frequency terms weighted by subharmonic_weight (0: all of them).
   IrregularPaddleMotion(std::vector<WaveComponent> components, double depth, double g, int order,
-                        SecondOrderProjection p = SecondOrderProjection::progressive_mode);
+                        SecondOrderProjection p = SecondOrderProjection::progressive_mode, double subharmonic_cut = 0.0);
   Kinematics evaluate(double t) const;
   double highest_frequency() const;  // [Hz], 2 f_max with second order
   const std::vector<WaveComponent>& components() const { return components_; }

@@ -26,6 +26,8 @@ struct InversionSpec {
   double taper = 0.2;             // cosine roll-off outside the band, over f_lo (1 - taper) .. f_hi (1 + taper)
   double ramp = 0.0;              // quintic taper of the record's first and last `ramp` seconds [s]; 0 = Tp
   int order = 1;                  // 1 linear; 2 the bound second-order part removed, Schaffer (1996) paddle
+  double subharmonic_cut = 0.0;   // order 2: the paddle's difference-frequency terms cut below this [Hz]
+                                  // (subharmonic_weight, irregular_wave.hpp); 0: all of them
   double gravity = default_gravity;
 };
 

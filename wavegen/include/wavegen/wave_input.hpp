@@ -28,6 +28,7 @@ struct SpectralBand {
   AmplitudeMode amplitudes = AmplitudeMode::deterministic;
   std::uint64_t seed = 1;  // of the phases (and Rayleigh amplitudes)
   int order = 1;           // 1 linear, 2 Schaffer (1996)
+  double subharmonic_cut = 0.0;  // [Hz] order 2: difference-frequency paddle terms cut below (irregular_wave.hpp)
 };
 
 struct JonswapWave {

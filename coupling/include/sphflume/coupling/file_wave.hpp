@@ -36,6 +36,7 @@ struct FileWaveRequest {
   double gauge_x = 0.0;                        // [m] in front of the paddle at rest
   double f_lo = 0.0, f_hi = 0.0, taper = 0.2;  // band [Hz] (0 = 0.5 fp, 3 fp) and its roll-off
   int order = 1;                               // 1 linear, 2 second order (record_inversion.hpp)
+  double subharmonic_cut = 0.0;                // [Hz] order 2: the paddle's difference terms cut below
   std::function<double(double)> depth_at;      // still-water depth over [0, gauge_x]; empty: flat
   // A record of whole periods of a regular wave (wavegen/periodic_record.hpp): period > 0 fits `harmonics`
   // harmonics of 1 / period to the samples and plays them over at least `duration` seconds.
