@@ -154,6 +154,18 @@ add_test(NAME app.boers_1c_follows_the_record_offshore_of_the_bar
           -DCOARSE=OFF "-DGAUGE=x0, x = 2.250 m" -DMIN_CORRELATION=0.90 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_boers
           -P ${CMAKE_CURRENT_SOURCE_DIR}/record_run.cmake)
 set_tests_properties(app.boers_1c_follows_the_record_offshore_of_the_bar PROPERTIES LABELS validation TIMEOUT 5400)
+# The paper's irregular test, open loop, against the bar set for it: at SO1 correlation >= 0.90, Hm0 and Tp
+# within 5% of the record over its first 40 s.
+add_test(NAME app.irregular_test_meets_the_open_loop_bar
+  COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/irregular_test.toml
+          -DCOARSE=OFF "-DGAUGE=SO1, x = 0.500 m" -DMIN_CORRELATION=0.90 -DMAX_HM0_ERROR=0.05 -DMAX_TP_ERROR=0.05
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_irregular -P ${CMAKE_CURRENT_SOURCE_DIR}/record_run.cmake)
+set_tests_properties(app.irregular_test_meets_the_open_loop_bar PROPERTIES LABELS validation TIMEOUT 1800)
+# The same after one closed-loop correction: correlation >= 0.95 and a smaller RMS error.
+add_test(NAME app.irregular_test_closed_loop_meets_its_bar
+  COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/irregular_test.toml
+          -DFULL=ON -DOUT=${CMAKE_CURRENT_BINARY_DIR}/loop_irregular -P ${CMAKE_CURRENT_SOURCE_DIR}/loop_run.cmake)
+set_tests_properties(app.irregular_test_closed_loop_meets_its_bar PROPERTIES LABELS validation TIMEOUT 2400)
 add_test(NAME app.closed_loop_correction_brings_the_gauge_closer_to_the_record
   COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/flume_record.toml
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/loop_record -P ${CMAKE_CURRENT_SOURCE_DIR}/loop_run.cmake)

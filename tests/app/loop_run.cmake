@@ -1,9 +1,14 @@
-# `sphflume invert --iterate 1` on a coarse, short cases/flume_record.toml (dx = 0.02, 15 s): one closed-loop
-# correction must bring the SPH gauge closer to the record (measured at this resolution: RMS error / std 0.197
-# -> 0.100, correlation 0.981 -> 0.996); iterations.csv and the corrected motion written.
+# `sphflume invert --iterate 1` on a record-driven scene: one closed-loop correction must bring the SPH gauge
+# closer to the record, to a correlation of at least 0.95; iterations.csv and the corrected motion written.
+# FULL=OFF (default): cases/flume_record.toml coarse and short (dx = 0.02, 15 s; measured RMS error / std 0.197
+# -> 0.100, correlation 0.981 -> 0.996). FULL=ON: the scene as it is (the validation tier).
 file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${SPHFLUME} invert --iterate 1 ${SCENE} --out ${OUT} --set particles.dx=0.02 --set time.end=15
-                --set gauges.analysis_end=15 --set output.particles=false
+if(FULL)
+  set(sets --set output.particles=false)
+else()
+  set(sets --set particles.dx=0.02 --set time.end=15 --set gauges.analysis_end=15 --set output.particles=false)
+endif()
+execute_process(COMMAND ${SPHFLUME} invert --iterate 1 ${SCENE} --out ${OUT} ${sets}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "sphflume invert --iterate exited ${rc}: ${out} ${err}")

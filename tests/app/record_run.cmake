@@ -1,7 +1,7 @@
 # A run of a record-driven scene (cases/flume_record.toml unless SCENE says otherwise): the SPH gauge where the
 # record was measured must follow the record (the inversion's phase and the piston transfer right): correlation
-# at least MIN_CORRELATION (default 0.95) and Hm0 within 10%, the lag under a tenth of a second; record.csv and
-# run.json "record" written. GAUGE: the driving gauge as the record line names it (default the flume's "drive").
+# at least MIN_CORRELATION (default 0.95), Hm0 within MAX_HM0_ERROR (default 10%), Tp within MAX_TP_ERROR
+# (default: not checked), the lag under a tenth of a second; record.csv and run.json "record" written. GAUGE: the driving gauge as the record line names it (default the flume's "drive").
 # COARSE=ON: dx = 0.02, 15 s (the integration tier; measured 0.981 and -6.0%); otherwise the scene as it is (the
 # validation tier; flume_record measured 0.962 and -5.5%).
 if(NOT DEFINED GAUGE)
@@ -9,6 +9,9 @@ if(NOT DEFINED GAUGE)
 endif()
 if(NOT DEFINED MIN_CORRELATION)
   set(MIN_CORRELATION 0.95)
+endif()
+if(NOT DEFINED MAX_HM0_ERROR)
+  set(MAX_HM0_ERROR 0.10)
 endif()
 file(REMOVE_RECURSE ${OUT})
 if(COARSE)
@@ -28,12 +31,16 @@ file(READ ${OUT}/run.json json)
 string(JSON r GET "${json}" record correlation)
 string(JSON hm0 GET "${json}" record Hm0_error)
 string(JSON lag GET "${json}" record lag)
-message(STATUS "correlation ${r}, Hm0 error ${hm0}, lag ${lag} s")
+string(JSON tp GET "${json}" record Tp_error)
+message(STATUS "correlation ${r}, Hm0 error ${hm0}, Tp error ${tp}, lag ${lag} s")
 if(r LESS ${MIN_CORRELATION})
   message(FATAL_ERROR "correlation at the driving gauge ${r} < ${MIN_CORRELATION}")
 endif()
-if(hm0 LESS -0.10 OR hm0 GREATER 0.10)
-  message(FATAL_ERROR "Hm0 error at the driving gauge ${hm0} outside +-10%")
+if(hm0 LESS -${MAX_HM0_ERROR} OR hm0 GREATER ${MAX_HM0_ERROR})
+  message(FATAL_ERROR "Hm0 error at the driving gauge ${hm0} outside +-${MAX_HM0_ERROR}")
+endif()
+if(DEFINED MAX_TP_ERROR AND (tp LESS -${MAX_TP_ERROR} OR tp GREATER ${MAX_TP_ERROR}))
+  message(FATAL_ERROR "Tp error at the driving gauge ${tp} outside +-${MAX_TP_ERROR}")
 endif()
 if(lag LESS -0.1 OR lag GREATER 0.1)
   message(FATAL_ERROR "lag at the driving gauge ${lag} s")
