@@ -199,6 +199,7 @@ wavegen::MeasuredMotion read_record_file(const FileWaveRequest& q, const wavegen
   const Samples s = read_samples(q, fw);
   fw.is_record = true;
   fw.order = q.order;
+  fw.subharmonic_cut = q.subharmonic_cut;
   fw.gauge_x = q.gauge_x;
   const wavegen::UniformRecord rec = q.record_period > 0.0 ? repeated_record(q, s, fw) : uniform_record(s, fw);
   warn_centimetres(fw, rec.eta, in.depth);

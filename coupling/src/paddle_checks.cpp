@@ -131,6 +131,36 @@ void warn_no_driving_gauge(const SceneReader& r, const Scene& s, const PaddleSce
                      ": no [[gauge]] stands there; advised one, so that the run compares the SPH elevation with the record");
 }
 
+// The first seiche frequency of the closed tank, 1 / (2 integral dx / sqrt(g h)) over the wet length from the
+// paddle (Merian's formula for a basin of varying depth, in the shallow-water limit).
+double first_seiche_frequency(const Scene& s) {
+  const double level = s.fluid.level.value_or(s.surface_level());
+  const double step = 0.25 * s.numerics.dx;
+  double travel = 0.0;
+  for (double x = 0.0; x + step <= s.tank.length; x += step) {
+    const double h0 = level - s.tank.bed_z(x), h1 = level - s.tank.bed_z(x + step);
+    if (!(h0 > 0.0 && h1 > 0.0)) break;
+    travel += 0.5 * step * (1.0 / std::sqrt(s.fluid.gravity * h0) + 1.0 / std::sqrt(s.fluid.gravity * h1));
+  }
+  return travel > 0.0 ? 0.5 / travel : 0.0;
+}
+
+// An uncut second-order irregular paddle drifts back while the groups pass and lowers a closed tank's level
+// (docs/coupling.md, "The paddle's slow drift").
+void warn_uncut_subharmonic(const SceneReader& r, const Scene& s, const PaddleScene& ps, std::vector<std::string>& warnings) {
+  double cut = -1.0;
+  // A record of whole periods holds harmonics only: their differences are multiples of 1 / period, no slow pairs.
+  if (ps.from_file && ps.from_file->is_record && ps.from_file->order >= 2 && !(ps.from_file->record_period > 0.0))
+    cut = ps.from_file->subharmonic_cut;
+  if (const auto* j = std::get_if<wavegen::JonswapWave>(&ps.wave.wave); j && j->band.order >= 2) cut = j->band.subharmonic_cut;
+  if (const auto* p = std::get_if<wavegen::PiersonMoskowitzWave>(&ps.wave.wave); p && p->band.order >= 2)
+    cut = p->band.subharmonic_cut;
+  if (cut != 0.0) return;
+  warnings.push_back(r.where(node_at(r.root(), "paddle.wave.order")) + ": key 'paddle.wave.subharmonic_cut' = 0 " +
+                     "(default): advised the tank's first seiche frequency, " + fmt_num(first_seiche_frequency(s)) +
+                     " Hz: uncut, the second-order paddle drifts back while the groups pass and lowers the tank's level");
+}
+
 }  // namespace
 
 void check_paddle(const SceneReader& r, Scene& s, std::vector<std::string>& warnings) {
@@ -142,6 +172,7 @@ void check_paddle(const SceneReader& r, Scene& s, std::vector<std::string>& warn
   report_paddle_issues(r, ps, issues, warnings);
   warn_unresolved_band(r, s, ps, warnings);
   warn_no_driving_gauge(r, s, ps, warnings);
+  warn_uncut_subharmonic(r, s, ps, warnings);
   warn_few_particles_per_height(r, ps.wave, s.numerics.dx, warnings);
   // 20 samples per period of the highest frequency in the signal, and at least 100 a second.
   if (ps.output_interval == 0.0) ps.output_interval = std::min(0.01, 1.0 / (20.0 * highest_frequency(ps.wave)));

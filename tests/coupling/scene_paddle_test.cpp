@@ -80,6 +80,21 @@ TEST(ScenePaddle, AnAbsorptionGaugeInsideTheKernelSupportIsWarnedAbout) {
   EXPECT_FALSE(has(warnings_for("[paddle.awas]\nenabled = false\n"), "gauge_offset"));
 }
 
+// An irregular second-order paddle without a subharmonic cut drifts back while the groups pass: the loader
+// advises the tank's first seiche frequency, here sqrt(g d) / (2 L) = sqrt(9.81 0.5) / 20 = 0.1107 Hz over the
+// flat 10 m tank, and says nothing once a cut is given or at first order.
+TEST(ScenePaddle, AnUncutSecondOrderSpectrumIsAdvisedTheTanksSeicheFrequency) {
+  auto warnings_for = [&](const std::string& keys) {
+    return all(load_flume_scene_text(std::string(kTank) + "[paddle]\n[paddle.wave]\nkind = \"jonswap\"\nHs = 0.05\n"
+                                     "Tp = 1.5\nramp = 3.0\n" + keys, "scene.toml").warnings);
+  };
+  const std::string uncut = warnings_for("order = 2\n");
+  EXPECT_TRUE(has(uncut, "key 'paddle.wave.subharmonic_cut' = 0 (default): advised the tank's first seiche "
+                         "frequency, 0.1107")) << uncut;
+  EXPECT_FALSE(has(warnings_for("order = 2\nsubharmonic_cut = 0.11\n"), "subharmonic_cut"));
+  EXPECT_FALSE(has(warnings_for("order = 1\n"), "subharmonic_cut"));
+}
+
 TEST(ScenePaddle, EveryKeyReachesItsField) {
   const auto ls = load_flume_scene_text(std::string(kTank) + R"([paddle]
 model = "servo"

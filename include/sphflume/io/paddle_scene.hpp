@@ -31,6 +31,7 @@ struct PaddleFileWave {
   double record_peak_period = 0.0;        // [s]
   double variance_outside = 0.0;          // share of the record's variance outside the band
   int order = 1;                          // of the inversion
+  double subharmonic_cut = 0.0;           // [Hz] order 2: the paddle's difference terms cut below
   // A record of whole periods repeated (paddle.wave.record_period):
   double record_period = 0.0;     // [s]; 0: played once as sampled
   int harmonics = 0;              // fitted
