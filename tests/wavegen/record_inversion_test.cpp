@@ -206,6 +206,19 @@ UniformRecord second_order_record(int n, double dt, double depth) {
   return r;
 }
 
+// The inversion of that record 2 m in front of the paddle, second order, the band 0.5-3 fp.
+InversionSpec second_order_spec(double depth) {
+  InversionSpec spec;
+  spec.depth = depth;
+  spec.distance = 2.0;
+  spec.f_lo = 0.5 / 1.5;
+  spec.f_hi = 3.0 / 1.5;
+  spec.taper = 0.05;
+  spec.ramp = 3.0;
+  spec.order = 2;
+  return spec;
+}
+
 // RMS(predicted - record) / std(record) over the record's interior (away from the tapered ends).
 double round_trip_error(const InvertedMotion& inv, const UniformRecord& rec) {
   const auto lead = static_cast<std::size_t>(std::lround(inv.lead / rec.dt));
@@ -223,14 +236,7 @@ TEST(SecondOrderInversion, ASecondOrderRecordReproducesItselfWithinTwoPercentAnd
   // the linear path makes the band-limited record as if it were free, losing the bound long waves and harmonics.
   const double d = 0.5;
   const UniformRecord rec = second_order_record(6000, 0.02, d);
-  InversionSpec spec;
-  spec.depth = d;
-  spec.distance = 2.0;
-  spec.f_lo = 0.5 / 1.5;
-  spec.f_hi = 3.0 / 1.5;
-  spec.taper = 0.05;
-  spec.ramp = 3.0;
-  spec.order = 2;
+  InversionSpec spec = second_order_spec(d);
   const InvertedMotion second = invert_record(rec, spec);
   spec.order = 1;
   const InvertedMotion first = invert_record(rec, spec);
@@ -264,14 +270,7 @@ TEST(SecondOrderInversion, TheSubharmonicCutKeepsThePaddleAtItsRestPositionWhile
   // is still made within 2% away from the lowest frequencies.
   const double d = 0.5;
   const UniformRecord rec = second_order_record(6000, 0.02, d);
-  InversionSpec spec;
-  spec.depth = d;
-  spec.distance = 2.0;
-  spec.f_lo = 0.5 / 1.5;
-  spec.f_hi = 3.0 / 1.5;
-  spec.taper = 0.05;
-  spec.ramp = 3.0;
-  spec.order = 2;
+  InversionSpec spec = second_order_spec(d);
   const InvertedMotion uncut = invert_record(rec, spec);
   spec.subharmonic_cut = 0.06;
   const InvertedMotion cut = invert_record(rec, spec);
