@@ -57,11 +57,8 @@ void warn_few_particles_per_height(const SceneReader& r, const wavegen::WaveInpu
 double highest_frequency(const wavegen::WaveInput& in) {
   if (const auto* rw = std::get_if<wavegen::RegularWave>(&in.wave)) return rw->order / rw->period;
   if (const auto* m = std::get_if<wavegen::MeasuredMotion>(&in.wave)) return m->f_top;
-  const double Tp = wavegen::characteristic_period(in);
-  const wavegen::SpectralBand& b = std::holds_alternative<wavegen::JonswapWave>(in.wave)
-                                       ? std::get<wavegen::JonswapWave>(in.wave).band
-                                       : std::get<wavegen::PiersonMoskowitzWave>(in.wave).band;
-  return b.order * wavegen::resolve_band(b, Tp).f_max;
+  const wavegen::SpectralBand& b = *wavegen::spectral_band(in);
+  return b.order * wavegen::resolve_band(b, wavegen::characteristic_period(in)).f_max;
 }
 
 // A wave made for another tank (depth or gravity given, and unlike the scene's), and an absorption gauge the
@@ -152,9 +149,7 @@ void warn_uncut_subharmonic(const SceneReader& r, const Scene& s, const PaddleSc
   // A record of whole periods holds harmonics only: their differences are multiples of 1 / period, no slow pairs.
   if (ps.from_file && ps.from_file->is_record && ps.from_file->order >= 2 && !(ps.from_file->record_period > 0.0))
     cut = ps.from_file->subharmonic_cut;
-  if (const auto* j = std::get_if<wavegen::JonswapWave>(&ps.wave.wave); j && j->band.order >= 2) cut = j->band.subharmonic_cut;
-  if (const auto* p = std::get_if<wavegen::PiersonMoskowitzWave>(&ps.wave.wave); p && p->band.order >= 2)
-    cut = p->band.subharmonic_cut;
+  if (const wavegen::SpectralBand* b = wavegen::spectral_band(ps.wave); b && b->order >= 2) cut = b->subharmonic_cut;
   if (cut != 0.0) return;
   warnings.push_back(r.where(node_at(r.root(), "paddle.wave.order")) + ": key 'paddle.wave.subharmonic_cut' = 0 " +
                      "(default): advised the tank's first seiche frequency, " + fmt_num(first_seiche_frequency(s)) +

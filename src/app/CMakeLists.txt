@@ -10,6 +10,7 @@ add_library(sphflume_app STATIC
   transfer_command.cpp
   invert_command.cpp
   synthesise_command.cpp
+  atomic_write.cpp
   loop_command.cpp
   record_agreement.cpp
   run_json.cpp

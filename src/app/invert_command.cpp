@@ -9,6 +9,7 @@
 
 #include <wavegen/measured_motion.hpp>
 
+#include "app/atomic_write.hpp"
 #include "app/commands.hpp"
 #include "sphflume/coupling/file_wave.hpp"
 
@@ -28,17 +29,6 @@ void refuse_past_limit(const char* option, const char* what, const Peak& needed,
     throw SceneError(std::string("sphflume invert: ") + option + " = " + std::to_string(allowed) + ": the record needs " +
                      what + " = " + std::to_string(needed.value) + " at t = " + std::to_string(needed.t) +
                      " s; allowed a limit at least that (or a lower band, a smaller record)");
-}
-
-// Written next to its final name, renamed once complete: a stopped write leaves no half file.
-void write_atomically(const std::filesystem::path& p, const std::string& text) {
-  const auto tmp = p.string() + ".part";
-  {
-    std::ofstream o(tmp);
-    o << text;
-    if (!o) throw std::runtime_error(tmp + ": cannot write");
-  }
-  std::filesystem::rename(tmp, p);
 }
 
 }  // namespace

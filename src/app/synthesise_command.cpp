@@ -6,21 +6,18 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <memory>
 #include <set>
+#include <sstream>
 #include <variant>
 
 #include <wavegen/bound_waves.hpp>
 #include <wavegen/spectrum.hpp>
 
+#include "app/atomic_write.hpp"
 #include "app/commands.hpp"
 
 namespace sphflume::app {
 namespace {
-
-struct FileCloser {
-  void operator()(std::FILE* f) const { std::fclose(f); }
-};
 
 // Components moved to the same FFT bin add up there (amplitudes and phases), which changes the sea: the
 // duration should hold a whole number of the components' own repeat periods.
@@ -71,19 +68,22 @@ int synthesise_command(const SynthesiseRequest& q) {
 
   const std::filesystem::path out(q.out_file);
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
-  std::unique_ptr<std::FILE, FileCloser> f(std::fopen(out.string().c_str(), "w"));
-  if (!f) throw SceneError(q.out_file + ": cannot write");
-  std::fprintf(f.get(),
-               "# The elevation record at x = %g m from the paddle of %s (%s, Hs or H %g m, peak period %g s, in %g m "
-               "of water), order %d%s: %d samples at %g s, periodic over %g s (each component moved to the nearest "
-               "bin of that period). Made with `sphflume synthesise`.\n",
-               q.x, s.file.c_str(), kind_name(in.wave), wavegen::characteristic_height(in), period, in.depth, order,
-               order >= 2 ? " (the free linear components and their bound sum and difference waves, Sharma & Dean "
-                            "1981)" : " (linear theory)",
-               n, q.dt, n * q.dt);
-  std::fprintf(f.get(), "t,%s\n", q.column.c_str());
-  for (int j = 0; j < n; ++j) std::fprintf(f.get(), "%.6f,%.9g\n", j * q.dt, eta[j]);
-  if (std::ferror(f.get())) throw SceneError(q.out_file + ": writing failed");
+  std::ostringstream header;  // default formatting: %g
+  header << "# The elevation record at x = " << q.x << " m from the paddle of " << s.file << " (" << kind_name(in.wave)
+         << ", Hs or H " << wavegen::characteristic_height(in) << " m, peak period " << period << " s, in " << in.depth
+         << " m of water), order " << order
+         << (order >= 2 ? " (the free linear components and their bound sum and difference waves, Sharma & Dean 1981)"
+                        : " (linear theory)")
+         << ": " << n << " samples at " << q.dt << " s, periodic over " << n * q.dt
+         << " s (each component moved to the nearest bin of that period). Made with `sphflume synthesise`.\nt,"
+         << q.column << "\n";
+  std::string text = header.str();
+  char row[64];
+  for (int j = 0; j < n; ++j) {
+    std::snprintf(row, sizeof row, "%.6f,%.9g\n", j * q.dt, eta[j]);
+    text += row;
+  }
+  write_atomically(out, text);
   std::printf("%s: %d samples at %g s, order %d, at x = %g m\n", out.string().c_str(), n, q.dt, order, q.x);
   return 0;
 }

@@ -54,6 +54,17 @@ SynthesiseRequest regular_request(const std::filesystem::path& out, int order) {
   return q;
 }
 
+// The refusal's message, or "accepted" when the command wrote its record; a refusal must leave no file.
+std::string refusal_of(const SynthesiseRequest& q) {
+  try {
+    synthesise_command(q);
+  } catch (const SceneError& e) {
+    EXPECT_FALSE(std::filesystem::exists(q.out_file)) << "a refused record was written: " << q.out_file;
+    return e.what();
+  }
+  return "accepted";
+}
+
 TEST(Synthesise, ALinearRegularWaveIsOneHarmonicOfHalfTheHeight) {
   const auto path = scratch() / "rec.csv";
   ASSERT_EQ(synthesise_command(regular_request(path, 1)), 0);
@@ -91,26 +102,16 @@ TEST(Synthesise, RefusesARecordShorterThanThreePeriodsAndWritesNothing) {
   const auto path = scratch() / "rec.csv";
   auto q = regular_request(path, 2);
   q.duration = 4.0;
-  try {
-    synthesise_command(q);
-    FAIL() << "a 4 s record of a 1.5 s wave was accepted";
-  } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("--duration"), std::string::npos) << e.what();
-  }
-  EXPECT_FALSE(std::filesystem::exists(path));
+  const std::string refusal = refusal_of(q);
+  EXPECT_NE(refusal.find("--duration"), std::string::npos) << refusal;
 }
 
 TEST(Synthesise, RefusesASceneDrivenFromAFile) {
   const auto path = scratch() / "rec.csv";
   auto q = regular_request(path, 1);
   q.scene = kRecordScene;
-  try {
-    synthesise_command(q);
-    FAIL() << "a record-driven scene was accepted";
-  } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("paddle.wave.kind"), std::string::npos) << e.what();
-  }
-  EXPECT_FALSE(std::filesystem::exists(path));
+  const std::string refusal = refusal_of(q);
+  EXPECT_NE(refusal.find("paddle.wave.kind"), std::string::npos) << refusal;
 }
 
 TEST(Synthesise, RefusesASamplingThatAliasesTheSumFrequencies) {
@@ -125,13 +126,8 @@ TEST(Synthesise, RefusesASamplingThatAliasesTheSumFrequencies) {
   q.dt = 0.14;
   q.order = 2;
   q.out_file = path.string();
-  try {
-    synthesise_command(q);
-    FAIL() << "dt = 0.14 s at order 2 was accepted";
-  } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("Nyquist"), std::string::npos) << e.what();
-  }
-  EXPECT_FALSE(std::filesystem::exists(path));
+  const std::string refusal = refusal_of(q);
+  EXPECT_NE(refusal.find("Nyquist"), std::string::npos) << refusal;
   q.order = 1;  // the linear record has no sum frequencies
   EXPECT_EQ(synthesise_command(q), 0);
 }

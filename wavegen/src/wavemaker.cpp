@@ -29,6 +29,12 @@ double characteristic_height(const WaveInput& input) {
   return std::get<PiersonMoskowitzWave>(input.wave).Hs;
 }
 
+const SpectralBand* spectral_band(const WaveInput& input) {
+  if (const auto* j = std::get_if<JonswapWave>(&input.wave)) return &j->band;
+  if (const auto* p = std::get_if<PiersonMoskowitzWave>(&input.wave)) return &p->band;
+  return nullptr;
+}
+
 int wave_order(const WaveInput& input) {
   return std::visit(
       [](const auto& w) {
@@ -55,12 +61,9 @@ WavemakerCommand::WavemakerCommand(const WaveInput& input) : input_(input) {
     return;
   } else {
     is_regular_ = false;
-    const auto* j = std::get_if<JonswapWave>(&input.wave);
-    const auto* pm = std::get_if<PiersonMoskowitzWave>(&input.wave);
-    const double cut = j ? j->band.subharmonic_cut : pm ? pm->band.subharmonic_cut : 0.0;
     irregular_ = std::make_shared<IrregularPaddleMotion>(wave_components(input), input.depth, input.gravity,
                                                          wave_order(input), SecondOrderProjection::progressive_mode,
-                                                         cut);
+                                                         spectral_band(input)->subharmonic_cut);
     f_top_ = irregular_->highest_frequency();
   }
   x0_ = raw(0.0).X;

@@ -81,5 +81,7 @@ double characteristic_period(const WaveInput& input);
 double characteristic_height(const WaveInput& input);
 // Wave order of the input (1 or 2).
 int wave_order(const WaveInput& input);
+// The band of a spectrum (JONSWAP or Pierson-Moskowitz); nullptr for a regular wave or a measured motion.
+const SpectralBand* spectral_band(const WaveInput& input);
 
 }  // namespace sphflume::wavegen
