@@ -75,7 +75,7 @@ target_link_libraries(sphflume_io PUBLIC sphflume_solver wavegen tomlplusplus::t
 target_compile_options(sphflume_io PRIVATE ${SPHFLUME_WARNINGS})
 
 # run: the time loop, its outputs and run.json.
-add_library(sphflume_run STATIC run/run_scene.cpp run/shared_run.cpp run/run_summary.cpp run/progress.cpp run/output_room.cpp)
+add_library(sphflume_run STATIC run/run_scene.cpp run/shared_run.cpp run/run_summary.cpp run/breaking_record.cpp run/progress.cpp run/output_room.cpp)
 target_link_libraries(sphflume_run PUBLIC sphflume_io sphflume_parallel PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(sphflume_run PRIVATE ${SPHFLUME_WARNINGS})
 target_compile_definitions(sphflume_run PRIVATE

@@ -28,7 +28,7 @@ if(SPHFLUME_BUILD_CORE)
             solver/k_epsilon_test.cpp solver/breaking_viscosity_test.cpp
             io/scene_loader_test.cpp io/scene_keys_test.cpp io/probes_test.cpp io/gauge_recorder_test.cpp
             io/checkpoint_test.cpp io/break_point_test.cpp io/scene_fingerprint_test.cpp
-            run/output_room_test.cpp parallel/slabs_test.cpp
+            run/output_room_test.cpp run/breaking_record_test.cpp parallel/slabs_test.cpp
     LIBS sphflume_core)
   target_include_directories(core_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   gtest_discover_tests(core_unit_tests PROPERTIES LABELS unit)

@@ -49,6 +49,7 @@ void print_run_summary(const Scene& s, const RunResult& r, const std::string& ou
   for (const auto& g : r.gauges)
     std::printf("gauge %-10s x = %7.3f m: H = %.4f m, T = %.3f s, mean %+.4f m, std %.4f m, skewness %+.3f (%d waves)\n",
                 g.name.c_str(), g.x, g.wave_height, g.wave_period, g.mean, g.std, g.skewness, g.waves);
+  if (r.breaking) std::printf("%s (breaking.csv)\n", breaking_summary_line(*r.breaking).c_str());
   if (r.status == RunStatus::stopped_by_user)
     std::printf("checkpoint: %s/checkpoint.h5 (`sphflume run %s --out %s --resume`, with the same --set options, goes on from it)\n",
                 out_dir.c_str(), scene_path.c_str(), out_dir.c_str());

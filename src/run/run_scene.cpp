@@ -116,6 +116,7 @@ class SceneRun {
   std::unique_ptr<ParticleWriter> writer_;  // on the first process only
   const bool snapshots_;                     // every process takes part in each snapshot
   std::unique_ptr<GaugeRecorder> gauges_;
+  std::optional<BreakingRecord> breaking_record_;  // with [breaking]
   double next_output_ = 0.0, next_gauge_ = 0.0, dt_sum_ = 0.0, wall_before_ = 0.0, last_checkpoint_ = 0.0;
   double last_dt_ = 0.0;
   std::chrono::steady_clock::time_point t0_;
@@ -136,6 +137,8 @@ SceneRun::SceneRun(const Scene& scene, const RunOptions& opt)
   res_.fingerprint = scene_fingerprint(scene);
   res_.dt_min = INFINITY;
   res_.dt_max = 0.0;
+  if (const BreakingViscosity* b = integ_.breaking())
+    breaking_record_.emplace(*b, scene.gauge_settings.analysis_start, scene.gauge_settings.analysis_end);
 }
 
 // A snapshot of the particles, with each fluid particle's eddy viscosity when the run has the k-epsilon closure
@@ -328,6 +331,7 @@ bool SceneRun::step_once() {
   }
   last_dt_ = rep.dt;
   dt_sum_ += rep.dt;
+  if (breaking_record_) breaking_record_->sample(*integ_.breaking(), integ_.time() - rep.dt, rep.dt);
   res_.dt_min = std::min(res_.dt_min, rep.dt);
   res_.dt_max = std::max(res_.dt_max, rep.dt);
   if (opt_.on_step) opt_.on_step(integ_);
@@ -379,6 +383,10 @@ void SceneRun::finish() {
                                                 scene_.gauge_settings.analysis_end, regular ? regular->period : 0.0));
     if (!opt_.out_dir.empty() && gauges_->size() > 0 && first())
       write_stats_csv(opt_.out_dir + "/stats.csv", res_.gauges);
+  }
+  if (breaking_record_ && breaking_record_->sampled()) {
+    res_.breaking = breaking_record_->summary();
+    if (!opt_.out_dir.empty()) write_breaking_csv(opt_.out_dir + "/breaking.csv", *res_.breaking);
   }
   if (snapshots_) {
     double taken = writer_ ? writer_->snapshots() : 0;

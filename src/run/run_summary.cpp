@@ -72,6 +72,14 @@ void write_run_json(const std::string& dir, const Scene& s, const RunResult& r) 
   j["density"] = density_json(r.density, s.stability.density_warning);
   if (!r.removed.empty()) j["removed"] = removed_json(r.removed);
   if (!r.gauges.empty()) add_gauges(j, s, r.gauges);
+  if (const auto& b = r.breaking) {
+    j["breaking"] = {{"window", {b->from, b->to}}, {"onset", b->onset}, {"broke", b->broke},
+                     {"largest_rise_over_celerity", b->largest_rise}, {"largest_rise_x", b->largest_rise_x}};
+    if (b->broke) {
+      j["breaking"]["break_x"] = b->break_x;
+      j["breaking"]["break_still_depth"] = b->break_depth;
+    }
+  }
   std::ofstream out(dir + "/run.json.tmp");
   out << j.dump(2) << "\n";
   out.close();

@@ -43,7 +43,7 @@ struct BreakingPairLoop {
 }  // namespace
 
 BreakingViscosity::BreakingViscosity(const BreakingParams& p, const Tank& tank, double still_level, double min_depth)
-    : p_(p) {
+    : p_(p), min_depth_(min_depth) {
   if (!(p.column_width > 0.0)) throw std::invalid_argument("the breaking model's columns need a positive width");
   const auto n = std::max<std::size_t>(2, static_cast<std::size_t>(std::ceil(tank.length / p.column_width)));
   still_depth_.resize(n);

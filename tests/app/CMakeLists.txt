@@ -123,6 +123,10 @@ add_test(NAME app.run_with_paddle_writes_gauges
   COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${REGULAR}
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_paddle -P ${CMAKE_CURRENT_SOURCE_DIR}/paddle_run.cmake)
 set_tests_properties(app.run_with_paddle_writes_gauges PROPERTIES LABELS integration)
+add_test(NAME app.run_with_breaking_records_where_waves_broke
+  COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/hansen_svendsen_031041.toml
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_breaking -P ${CMAKE_CURRENT_SOURCE_DIR}/breaking_record_run.cmake)
+set_tests_properties(app.run_with_breaking_records_where_waves_broke PROPERTIES LABELS integration)
 add_test(NAME app.invert_writes_the_paddle_and_refuses_bad_input
   COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DRECORD=${EXAMPLES}/data/jonswap_record_x2.csv
           -DSHORT=${CMAKE_CURRENT_SOURCE_DIR}/data/record_two_periods.csv -DOUT=${CMAKE_CURRENT_BINARY_DIR}/invert

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "sphflume/io/gauge_recorder.hpp"
 #include "sphflume/solver/integrator.hpp"
 #include "sphflume/io/scene.hpp"
+#include "sphflume/run/breaking_record.hpp"
 #include "sphflume/run/run_status.hpp"
 
 namespace sphflume {
@@ -53,6 +55,7 @@ struct RunResult {
   std::vector<GaugeStatistics> gauges;  // over the scene's analysis window
   std::vector<RemovedParticle> removed;  // in the order they were taken out
   DensityExtremes density;        // the largest abs(rho - rho0) / rho0 of fluid and walls over the run
+  std::optional<BreakingSummary> breaking;  // with [breaking]: what it did over the analysis window
 };
 
 // Throws std::runtime_error naming the checkpoint when opt.resume finds none, or one of another scene.

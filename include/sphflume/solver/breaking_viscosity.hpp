@@ -9,6 +9,7 @@
 // the eddy viscosity of the columns around it (interpolated linearly between their centres), and one sweep
 // over the fluid pairs adds the viscous term with each particle's own viscosity (Morris et al. 1997); none
 // when no column breaks. Fluid pairs only: the walls slip, as the other viscous stresses leave them.
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <vector>
@@ -49,6 +50,14 @@ class BreakingViscosity {
   const std::vector<double>& depth() const { return depth_; }
   const std::vector<double>& rate_of_rise() const { return eta_t_; }
   const std::vector<double>& viscosity() const { return nu_; }
+  // Column c's still-water depth (at least the swash's min_depth), whether it lies offshore of the still
+  // shoreline, whether it broke at the last update, and its rate of rise over sqrt(g h), the measure the
+  // onset and the continuation are given in.
+  double still_depth(std::size_t c) const { return still_depth_[c]; }
+  bool below_still_water(std::size_t c) const { return still_depth_[c] > min_depth_; }
+  bool breaks(std::size_t c) const { return start_[c] != kNotBreaking; }
+  double rise_over_celerity(std::size_t c) const { return eta_t_[c] / std::sqrt(p_.gravity * still_depth_[c]); }
+  const BreakingConstants& constants() const { return p_.c; }
   // When each column's breaking event began (infinite where the column does not break): the state a
   // resumed run must carry on.
   const std::vector<double>& event_start() const { return start_; }
@@ -58,6 +67,7 @@ class BreakingViscosity {
 
  private:
   BreakingParams p_;
+  double min_depth_;
   std::vector<double> still_depth_, depth_, flux_, eta_t_, nu_, start_;
   std::vector<double> start_before_;  // update()'s copy of the last update's events
   std::vector<double> particle_nu_;   // each particle's, the last add_to_rates'

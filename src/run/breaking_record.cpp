@@ -1,0 +1,86 @@
+// The breaking model's record over the analysis window (run/breaking_record.hpp).
+#include "sphflume/run/breaking_record.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+namespace sphflume {
+
+BreakingRecord::BreakingRecord(const BreakingViscosity& model, double window_start, double window_end)
+    : window_start_(window_start), window_end_(window_end), onset_(model.constants().onset) {
+  const std::size_t n = model.columns();
+  x_.resize(n);
+  still_depth_.resize(n);
+  offshore_.resize(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    x_[c] = model.column_centre(c);
+    still_depth_[c] = model.still_depth(c);
+    offshore_[c] = model.below_still_water(c);
+  }
+  largest_rise_.assign(n, 0.0);
+  seconds_breaking_.assign(n, 0.0);
+}
+
+void BreakingRecord::sample(const BreakingViscosity& model, double t, double dt) {
+  if (t < window_start_ || t > window_end_) return;
+  if (!sampled()) from_ = t;
+  to_ = t + dt;
+  for (std::size_t c = 0; c < x_.size(); ++c) {
+    largest_rise_[c] = std::max(largest_rise_[c], model.rise_over_celerity(c));
+    if (model.breaks(c)) seconds_breaking_[c] += dt;
+  }
+}
+
+BreakingSummary BreakingRecord::summary() const {
+  BreakingSummary s;
+  s.from = from_;
+  s.to = to_;
+  s.onset = onset_;
+  for (std::size_t c = 0; c < x_.size(); ++c) {
+    if (!offshore_[c]) continue;
+    if (!s.broke && seconds_breaking_[c] > 0.0) {
+      s.broke = true;
+      s.break_x = x_[c];
+      s.break_depth = still_depth_[c];
+    }
+    if (largest_rise_[c] > s.largest_rise) {
+      s.largest_rise = largest_rise_[c];
+      s.largest_rise_x = x_[c];
+    }
+  }
+  s.x = x_;
+  s.still_depth = still_depth_;
+  s.column_largest_rise = largest_rise_;
+  s.seconds_breaking = seconds_breaking_;
+  return s;
+}
+
+std::string breaking_summary_line(const BreakingSummary& s) {
+  char buf[400];
+  const int n = s.broke ? std::snprintf(buf, sizeof buf, "waves broke from x = %.2f m (still-water depth %.3f m)", s.break_x, s.break_depth)
+                        : std::snprintf(buf, sizeof buf, "no column broke");
+  std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n),
+                "; the largest eta_t / sqrt(g h) offshore of the still shoreline %.2f at x = %.2f m (onset %.2f)",
+                s.largest_rise, s.largest_rise_x, s.onset);
+  char head[80];
+  std::snprintf(head, sizeof head, "breaking model, t in [%.2f, %.2f] s: ", s.from, s.to);
+  return std::string(head) + buf;
+}
+
+void write_breaking_csv(const std::string& path, const BreakingSummary& s) {
+  std::ofstream out(path + ".tmp");
+  out << "x_m,still_depth_m,largest_rise_over_celerity,seconds_breaking\n";
+  char row[160];
+  for (std::size_t c = 0; c < s.x.size(); ++c) {
+    std::snprintf(row, sizeof row, "%.4f,%.4f,%.4f,%.4f\n", s.x[c], s.still_depth[c], s.column_largest_rise[c],
+                  s.seconds_breaking[c]);
+    out << row;
+  }
+  out.close();
+  if (!out) throw std::runtime_error(path + ".tmp: cannot write (disk full?): the breaking record is not written");
+  std::rename((path + ".tmp").c_str(), path.c_str());
+}
+
+}  // namespace sphflume

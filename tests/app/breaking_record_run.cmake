@@ -1,0 +1,36 @@
+# A short, coarse run of a scene with [breaking] (Hansen & Svendsen 031041 at dx = 0.04 for 1 s, the wave
+# still ramping up): the summary line, run.json's "breaking" over the analysis window and breaking.csv with
+# one row per column of the model.
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${SPHFLUME} run ${SCENE} --out ${OUT} --set particles.dx=0.04 --set time.end=1.0
+                --set output.particles=false --set gauges.analysis_start=0.5 --set gauges.analysis_end=1.0
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "sphflume run exited ${rc}: ${out} ${err}")
+endif()
+if(NOT out MATCHES "breaking model, t in \\[0\\.50, 1\\.00\\] s: no column broke; the largest eta_t / sqrt\\(g h\\) offshore of the still shoreline [0-9.]+ at x = [0-9.]+ m \\(onset 0\\.65\\) \\(breaking.csv\\)")
+  message(FATAL_ERROR "no breaking summary line in: ${out}")
+endif()
+file(READ ${OUT}/run.json json)
+string(JSON from GET "${json}" breaking window 0)
+string(JSON to GET "${json}" breaking window 1)
+string(JSON onset GET "${json}" breaking onset)
+string(JSON broke GET "${json}" breaking broke)
+string(JSON rise GET "${json}" breaking largest_rise_over_celerity)
+if(from LESS 0.5 OR from GREATER 0.51 OR to LESS 0.99 OR NOT onset EQUAL 0.65 OR NOT broke STREQUAL "OFF")
+  message(FATAL_ERROR "run.json breaking: window ${from}-${to}, onset ${onset}, broke ${broke}")
+endif()
+# a wave ramping up in 1 s rises, but far slower than the onset
+if(NOT rise GREATER 0.0 OR NOT rise LESS 0.65)
+  message(FATAL_ERROR "run.json breaking: largest rise over celerity ${rise}")
+endif()
+file(STRINGS ${OUT}/breaking.csv rows)
+list(GET rows 0 header)
+if(NOT header STREQUAL "x_m,still_depth_m,largest_rise_over_celerity,seconds_breaking")
+  message(FATAL_ERROR "breaking.csv header: ${header}")
+endif()
+# columns 2 h = 3.5 dx = 0.14 m wide over the 16 m tank: 115
+list(LENGTH rows n)
+if(NOT n EQUAL 116)
+  message(FATAL_ERROR "breaking.csv has ${n} lines, 116 expected (the header and 115 columns)")
+endif()
