@@ -9,7 +9,9 @@ paddle, so x_data = x_tank - toe. SPH values are interpolated linearly between g
 over whole wave periods (run.json's period_height, or computed from gauges.csv over the analysis window for
 runs that predate it); zero_crossing the mean zero-down-crossing height.
 Prints the RMS error of H and of the mean water level, each normalised by the offshore (first) measured H,
-over the data points the gauges cover, and the largest measured and SPH heights with their positions.
+over the data points the gauges cover, and the largest measured and SPH heights with their positions; for a
+run with [breaking], where its model began to break waves (run.json's "breaking"), or the largest rate of
+rise it saw against its onset when it never did.
 """
 import argparse
 import json
@@ -78,6 +80,12 @@ def main():
     print(f"wave height: {a.height}")
     print(f"RMS(H) / H0 = {rms_h:.3f}   RMS(setup) / H0 = {rms_s:.4f}   (H0 = {h0:.4f} m, measured at x = {xd[0]:.2f} m)")
     print(f"largest H: measured {hd[kb]:.4f} m at x = {xd[kb]:.2f} m; SPH {hs[ks]:.4f} m at x = {xs[ks]:.2f} m")
+    b = j.get("breaking")
+    if b:
+        rise = (f"the largest eta_t / sqrt(g h) {b['largest_rise_over_celerity']:.2f} at x = "
+                f"{b['largest_rise_x'] - a.toe:.2f} m (onset {b['onset']:.2f})")
+        where = f"waves broke from x = {b['break_x'] - a.toe:.2f} m" if b["broke"] else "no column broke"
+        print(f"breaking model, t in [{b['window'][0]:.1f}, {b['window'][1]:.1f}] s: {where}; {rise}")
     print("| x from toe [m] | H data [m] | H SPH [m] | setup data [mm] | setup SPH [mm] |")
     print("|---|---|---|---|---|")
     for x, h, s, hh, mm in zip(xd[inside], hd[inside], sd[inside], h_i, m_i):

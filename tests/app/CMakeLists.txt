@@ -125,6 +125,7 @@ add_test(NAME app.run_with_paddle_writes_gauges
 set_tests_properties(app.run_with_paddle_writes_gauges PROPERTIES LABELS integration)
 add_test(NAME app.run_with_breaking_records_where_waves_broke
   COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/hansen_svendsen_031041.toml
+          -DTOOL=${CMAKE_SOURCE_DIR}/tools/hansen_svendsen_report.py
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_breaking -P ${CMAKE_CURRENT_SOURCE_DIR}/breaking_record_run.cmake)
 set_tests_properties(app.run_with_breaking_records_where_waves_broke PROPERTIES LABELS integration)
 add_test(NAME app.invert_writes_the_paddle_and_refuses_bad_input

@@ -1,9 +1,10 @@
 # A short, coarse run of a scene with [breaking] (Hansen & Svendsen 031041 at dx = 0.04 for 1 s, the wave
-# still ramping up): the summary line, run.json's "breaking" over the analysis window and breaking.csv with
-# one row per column of the model.
+# still ramping up): the summary line, run.json's "breaking" over the analysis window, breaking.csv with
+# one row per column of the model, and tools/hansen_svendsen_report.py's line of it (TOOL).
+include(${CMAKE_CURRENT_LIST_DIR}/python.cmake)
 file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND ${SPHFLUME} run ${SCENE} --out ${OUT} --set particles.dx=0.04 --set time.end=1.0
-                --set output.particles=false --set gauges.analysis_start=0.5 --set gauges.analysis_end=1.0
+                --set output.particles=false --no-plot --set gauges.analysis_start=0.5 --set gauges.analysis_end=1.0
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "sphflume run exited ${rc}: ${out} ${err}")
@@ -33,4 +34,9 @@ endif()
 list(LENGTH rows n)
 if(NOT n EQUAL 116)
   message(FATAL_ERROR "breaking.csv has ${n} lines, 116 expected (the header and 115 columns)")
+endif()
+# the report in the data's x, from the toe 2 m from the paddle
+execute_process(COMMAND ${python} ${TOOL} ${OUT} RESULT_VARIABLE prc OUTPUT_VARIABLE pout ERROR_VARIABLE perr)
+if(NOT prc EQUAL 0 OR NOT pout MATCHES "breaking model, t in \\[0\\.5, 1\\.0\\] s: no column broke; the largest eta_t / sqrt\\(g h\\) [0-9.]+ at x = -?[0-9.]+ m \\(onset 0\\.65\\)")
+  message(FATAL_ERROR "hansen_svendsen_report.py: ${pout} ${perr}")
 endif()
