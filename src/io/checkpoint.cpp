@@ -116,6 +116,7 @@ void write_checkpoint(const std::string& path, const RunCheckpoint& c) {
     for (const DensityExtreme& e : {c.density.fluid, c.density.walls})
       density.insert(density.end(), {e.deviation, e.t, e.x, e.z, static_cast<double>(e.id)});
     h5::write_array(f.id, "density_extremes", density, 5);
+    if (!c.breaking_record.empty()) h5::write_array(f.id, "breaking_record", c.breaking_record);
     h5::write_array(f.id, "gauge_t", c.gauge_t);
     std::vector<double> eta;
     for (const auto& g : c.gauge_eta) {
@@ -202,6 +203,8 @@ RunCheckpoint read_checkpoint(const std::string& path) {
       (k == 0 ? c.density.fluid : c.density.walls) = {d[5 * k], d[5 * k + 1], d[5 * k + 2], d[5 * k + 3],
                                                       as_int(d[5 * k + 4], "density_extremes")};
   }
+  if (H5Lexists(f.id, "breaking_record", H5P_DEFAULT) > 0)
+    c.breaking_record = h5::read_array<double>(f.id, "breaking_record", path);
   c.gauge_t = h5::read_array<double>(f.id, "gauge_t", path);
   const auto eta = h5::read_array<double>(f.id, "gauge_eta", path);
   const auto gauges = h5::read_attribute<std::int32_t>(f.id, "gauges", path);

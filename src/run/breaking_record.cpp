@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -17,7 +18,7 @@ BreakingRecord::BreakingRecord(const BreakingViscosity& model, double window_sta
   for (std::size_t c = 0; c < n; ++c) {
     x_[c] = model.column_centre(c);
     still_depth_[c] = model.still_depth(c);
-    offshore_[c] = model.below_still_water(c);
+    offshore_[c] = model.offshore_of_shoreline(c);
   }
   largest_rise_.assign(n, 0.0);
   seconds_breaking_.assign(n, 0.0);
@@ -58,15 +59,31 @@ BreakingSummary BreakingRecord::summary() const {
 }
 
 std::string breaking_summary_line(const BreakingSummary& s) {
-  char buf[400];
-  const int n = s.broke ? std::snprintf(buf, sizeof buf, "waves broke from x = %.2f m (still-water depth %.3f m)", s.break_x, s.break_depth)
-                        : std::snprintf(buf, sizeof buf, "no column broke");
-  std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n),
-                "; the largest eta_t / sqrt(g h) offshore of the still shoreline %.2f at x = %.2f m (onset %.2f)",
-                s.largest_rise, s.largest_rise_x, s.onset);
-  char head[80];
+  char head[80], where[120], rise[160];
   std::snprintf(head, sizeof head, "breaking model, t in [%.2f, %.2f] s: ", s.from, s.to);
-  return std::string(head) + buf;
+  if (s.broke) std::snprintf(where, sizeof where, "waves broke from x = %.2f m (still-water depth %.3f m)", s.break_x, s.break_depth);
+  else std::snprintf(where, sizeof where, "no column broke");
+  std::snprintf(rise, sizeof rise, "; the largest eta_t / sqrt(g h) offshore of the still shoreline %.2f at x = %.2f m (onset %.2f)",
+                s.largest_rise, s.largest_rise_x, s.onset);
+  return std::string(head) + where + rise;
+}
+
+std::vector<double> BreakingRecord::saved() const {
+  std::vector<double> v{from_, to_};
+  v.insert(v.end(), largest_rise_.begin(), largest_rise_.end());
+  v.insert(v.end(), seconds_breaking_.begin(), seconds_breaking_.end());
+  return v;
+}
+
+void BreakingRecord::restore(const std::vector<double>& saved) {
+  const std::size_t n = x_.size();
+  if (saved.size() != 2 + 2 * n)
+    throw std::runtime_error("the saved breaking record holds " + std::to_string(saved.size()) + " values, " +
+                             std::to_string(2 + 2 * n) + " expected for the scene's " + std::to_string(n) + " columns");
+  from_ = saved[0];
+  to_ = saved[1];
+  std::copy(saved.begin() + 2, saved.begin() + 2 + static_cast<std::ptrdiff_t>(n), largest_rise_.begin());
+  std::copy(saved.begin() + 2 + static_cast<std::ptrdiff_t>(n), saved.end(), seconds_breaking_.begin());
 }
 
 void write_breaking_csv(const std::string& path, const BreakingSummary& s) {
@@ -80,7 +97,7 @@ void write_breaking_csv(const std::string& path, const BreakingSummary& s) {
   }
   out.close();
   if (!out) throw std::runtime_error(path + ".tmp: cannot write (disk full?): the breaking record is not written");
-  std::rename((path + ".tmp").c_str(), path.c_str());
+  std::filesystem::rename(path + ".tmp", path);
 }
 
 }  // namespace sphflume

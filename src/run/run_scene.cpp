@@ -209,6 +209,7 @@ void SceneRun::resume_from_checkpoint() {
                                                 swl_, csv_, c.gauge_t, c.gauge_eta);
     if (first()) res_.removed = std::move(c.removed);  // a shared run gathers them at its end
     res_.density = c.density;
+    if (breaking_record_ && !c.breaking_record.empty()) breaking_record_->restore(c.breaking_record);
     res_.segments = c.segments + 1;
     next_output_ = c.next_output;
     next_gauge_ = c.next_gauge;
@@ -255,6 +256,7 @@ void SceneRun::save_checkpoint() {
   c.build = build_;
   c.removed = domain_ ? shared_removed(res_.removed, *domain_) : res_.removed;
   c.density = domain_ ? shared_density(res_.density, *domain_) : res_.density;
+  if (breaking_record_) c.breaking_record = breaking_record_->saved();
   if (!first()) return;  // the first process writes the whole flume's
   if (gauges_) {
     gauges_->flush();  // gauges.csv holds at least the checkpoint's rows from now on

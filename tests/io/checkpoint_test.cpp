@@ -46,6 +46,7 @@ RunCheckpoint sample_checkpoint() {
   c.removed = {{5, 0.7, 0.3, -0.01, "inside the bed"}, {9, 0.9, 2.0, 0.1, "outside the tank"}};
   c.gauge_t = {0.0, 0.02, 0.04};
   c.gauge_eta = {{0.0, 0.001, std::nan("")}, {0.0, -0.002, 0.003}};
+  c.breaking_record = {24.0, 31.5, 0.1, 0.7, 0.2, 0.0, 1.25, 0.0};  // from, to, 3 columns' rises and seconds
   return c;
 }
 
@@ -80,6 +81,7 @@ TEST(Checkpoint, EveryFieldComesBackBitForBit) {
   expect_same(r.state.turbulence_k, c.state.turbulence_k, "turbulence_k");
   expect_same(r.state.turbulence_epsilon, c.state.turbulence_epsilon, "turbulence_epsilon");
   expect_same(r.state.breaking_event_start, c.state.breaking_event_start, "breaking_event_start");
+  expect_same(r.breaking_record, c.breaking_record, "breaking_record");
   EXPECT_EQ(r.state.cell_of, c.state.cell_of);
   EXPECT_EQ(r.state.cell_start, c.state.cell_start);
   EXPECT_EQ(r.state.paddle.x, c.state.paddle.x);
@@ -112,8 +114,10 @@ TEST(Checkpoint, ARunWithoutGaugesOrRemovalsRoundTrips) {
   c.gauge_t.clear();
   c.gauge_eta.clear();
   c.state.paddle_record.clear();
+  c.breaking_record.clear();  // a scene without [breaking]: no dataset
   write_checkpoint(path, c);
   const RunCheckpoint r = read_checkpoint(path);
+  EXPECT_TRUE(r.breaking_record.empty());
   EXPECT_TRUE(r.removed.empty());
   EXPECT_TRUE(r.gauge_t.empty());
   EXPECT_TRUE(r.gauge_eta.empty());

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -39,9 +40,9 @@ struct ConvergingLayer {
 };
 
 TEST(BreakingRecord, WhereTheOnsetIsPassedAndTheLargestRise) {
-  // peak eta_t = d A / L = 1.0 m/s, 1.01 sqrt(g d); the columns' difference of their fluxes over 2 w (w = 2 h
-  // = 0.07 m) takes (2/3) (w / L)^2 = 3.6% off it, so the onset 0.65 is passed where 0.974 sech^2 > 0.644,
-  // |x - x0| < L acosh(1 / sqrt(0.661)) = 0.197 m
+  // peak eta_t = d A / L = 1.0 m/s, 1.01 sqrt(g d); the columns' shares of the particles (cloud in cell)
+  // and the difference of their fluxes over 2 w (w = 2 h = 0.07 m) take about (1/2) (w / L)^2 = 2.6% off
+  // it, so the onset 0.65 is passed where 0.974 sech^2 > 0.644, |x - x0| < L acosh(1 / sqrt(0.661)) = 0.20 m
   const double x0 = 0.8, A = 3.0, L = 0.3;
   ConvergingLayer layer(x0, A, L, false);
   BreakingViscosity before = layer.model(), b = layer.model();
@@ -59,7 +60,7 @@ TEST(BreakingRecord, WhereTheOnsetIsPassedAndTheLargestRise) {
   const double peak = kDepth * A / L / std::sqrt(kG * kDepth);
   EXPECT_NEAR(sum.largest_rise, peak, 0.05 * peak);
   EXPECT_NEAR(sum.largest_rise_x, x0, kColumn);
-  EXPECT_NEAR(sum.break_x, x0 - 0.197, kColumn);
+  EXPECT_NEAR(sum.break_x, x0 - 0.20, kColumn);
   // exactly the model's own: its largest column and its most offshore breaking column
   double largest = 0.0;
   std::size_t first = b.columns();
@@ -100,11 +101,33 @@ TEST(BreakingRecord, TheSwashAboveTheStillShorelineIsLeftOut) {
   b.update(layer.p, 0.0);
   rec.sample(b, 0.0, 0.01);
   bool swash_broke = false;
-  for (std::size_t c = 0; c < b.columns(); ++c) swash_broke |= b.breaks(c) && !b.below_still_water(c);
+  for (std::size_t c = 0; c < b.columns(); ++c) swash_broke |= b.breaks(c) && !b.offshore_of_shoreline(c);
   EXPECT_TRUE(swash_broke);  // the model breaks there ...
   const BreakingSummary sum = rec.summary();
   EXPECT_FALSE(sum.broke);  // ... but the break point is where waves break offshore of the shoreline
-  EXPECT_LT(sum.largest_rise_x, 1.2 + 0.1 / (0.2 / 0.4));
+  std::size_t last = 0;      // the largest rise offshore grows towards the shore: the last offshore column
+  for (std::size_t c = 0; c < b.columns(); ++c)
+    if (b.offshore_of_shoreline(c)) last = c;
+  EXPECT_DOUBLE_EQ(sum.largest_rise_x, b.column_centre(last));
+}
+
+TEST(BreakingRecord, ASavedRecordRestoredGoesOnAsIfNeverStopped) {
+  ConvergingLayer layer(0.8, 3.0, 0.3, false);
+  BreakingViscosity b = layer.model();
+  b.update(layer.p, 1.0);
+  BreakingRecord whole(b, 1.0, 2.0), first(b, 1.0, 2.0), resumed(b, 1.0, 2.0);
+  for (int s = 0; s < 4; ++s) whole.sample(b, 1.0 + 0.01 * s, 0.01);
+  for (int s = 0; s < 2; ++s) first.sample(b, 1.0 + 0.01 * s, 0.01);
+  resumed.restore(first.saved());
+  for (int s = 2; s < 4; ++s) resumed.sample(b, 1.0 + 0.01 * s, 0.01);
+  EXPECT_EQ(resumed.saved(), whole.saved());
+  EXPECT_DOUBLE_EQ(resumed.summary().from, 1.0);
+  // a record of another scene's columns is refused
+  ConvergingLayer shorter(0.4, 3.0, 0.3, false);
+  shorter.tank.length = 0.8;
+  const BreakingViscosity other = shorter.model();
+  BreakingRecord foreign(other, 1.0, 2.0);
+  EXPECT_THROW(foreign.restore(first.saved()), std::runtime_error);
 }
 
 }  // namespace

@@ -30,6 +30,8 @@ struct RunCheckpoint {
   std::string build;          // version and build type of the program that wrote it
   std::vector<RemovedParticle> removed;
   DensityExtremes density;    // the largest density deviations so far (absent from older files: zero)
+  // the breaking record so far (run/breaking_record.hpp's saved()): empty without [breaking] or in older files
+  std::vector<double> breaking_record;
   // the gauge samples so far (gauges.csv keeps its first gauge_t.size() rows on resume)
   std::vector<double> gauge_t;
   std::vector<std::vector<double>> gauge_eta;  // per gauge, one value per sample

@@ -32,10 +32,14 @@ class BreakingRecord {
   void sample(const BreakingViscosity& model, double t, double dt);
   bool sampled() const { return to_ > from_; }
   BreakingSummary summary() const;
+  // What a checkpoint keeps, so that a resumed run's record covers the whole window: from, to, then each
+  // column's largest rise and seconds breaking. restore() throws std::runtime_error when the columns differ.
+  std::vector<double> saved() const;
+  void restore(const std::vector<double>& saved);
 
  private:
   double window_start_, window_end_, onset_;
-  double from_ = 0.0, to_ = 0.0;
+  double from_ = 0.0, to_ = 0.0;  // to_ > from_ once a step in the window is sampled
   std::vector<double> x_, still_depth_, largest_rise_, seconds_breaking_;
   std::vector<char> offshore_;
 };

@@ -51,10 +51,11 @@ class BreakingViscosity {
   const std::vector<double>& rate_of_rise() const { return eta_t_; }
   const std::vector<double>& viscosity() const { return nu_; }
   // Column c's still-water depth (at least the swash's min_depth), whether it lies offshore of the still
-  // shoreline, whether it broke at the last update, and its rate of rise over sqrt(g h), the measure the
-  // onset and the continuation are given in.
+  // shoreline (its still depth above min_depth: the last min_depth of water before the shoreline counts as
+  // swash), whether it broke at the last update, and its rate of rise over sqrt(g h), the measure the onset
+  // and the continuation are given in.
   double still_depth(std::size_t c) const { return still_depth_[c]; }
-  bool below_still_water(std::size_t c) const { return still_depth_[c] > min_depth_; }
+  bool offshore_of_shoreline(std::size_t c) const { return still_depth_[c] > min_depth_; }
   bool breaks(std::size_t c) const { return start_[c] != kNotBreaking; }
   double rise_over_celerity(std::size_t c) const { return eta_t_[c] / std::sqrt(p_.gravity * still_depth_[c]); }
   const BreakingConstants& constants() const { return p_.c; }
