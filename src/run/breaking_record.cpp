@@ -11,48 +11,39 @@ namespace sphflume {
 
 BreakingRecord::BreakingRecord(const BreakingViscosity& model, double window_start, double window_end)
     : window_start_(window_start), window_end_(window_end), onset_(model.constants().onset) {
-  const std::size_t n = model.columns();
-  x_.resize(n);
-  still_depth_.resize(n);
-  offshore_.resize(n);
-  for (std::size_t c = 0; c < n; ++c) {
-    x_[c] = model.column_centre(c);
-    still_depth_[c] = model.still_depth(c);
-    offshore_[c] = model.offshore_of_shoreline(c);
-  }
-  largest_rise_.assign(n, 0.0);
-  seconds_breaking_.assign(n, 0.0);
+  largest_rise_.assign(model.columns(), 0.0);
+  seconds_breaking_.assign(model.columns(), 0.0);
 }
 
 void BreakingRecord::sample(const BreakingViscosity& model, double t, double dt) {
   if (t < window_start_ || t > window_end_) return;
   if (!sampled()) from_ = t;
   to_ = t + dt;
-  for (std::size_t c = 0; c < x_.size(); ++c) {
+  for (std::size_t c = 0; c < largest_rise_.size(); ++c) {
     largest_rise_[c] = std::max(largest_rise_[c], model.rise_over_celerity(c));
     if (model.breaks(c)) seconds_breaking_[c] += dt;
   }
 }
 
-BreakingSummary BreakingRecord::summary() const {
+BreakingSummary BreakingRecord::summary(const BreakingViscosity& model) const {
   BreakingSummary s;
   s.from = from_;
   s.to = to_;
   s.onset = onset_;
-  for (std::size_t c = 0; c < x_.size(); ++c) {
-    if (!offshore_[c]) continue;
+  for (std::size_t c = 0; c < largest_rise_.size(); ++c) {
+    s.x.push_back(model.column_centre(c));
+    s.still_depth.push_back(model.still_depth(c));
+    if (!model.offshore_of_shoreline(c)) continue;
     if (!s.broke && seconds_breaking_[c] > 0.0) {
       s.broke = true;
-      s.break_x = x_[c];
-      s.break_depth = still_depth_[c];
+      s.break_x = s.x.back();
+      s.break_depth = s.still_depth.back();
     }
     if (largest_rise_[c] > s.largest_rise) {
       s.largest_rise = largest_rise_[c];
-      s.largest_rise_x = x_[c];
+      s.largest_rise_x = s.x.back();
     }
   }
-  s.x = x_;
-  s.still_depth = still_depth_;
   s.column_largest_rise = largest_rise_;
   s.seconds_breaking = seconds_breaking_;
   return s;
@@ -76,7 +67,7 @@ std::vector<double> BreakingRecord::saved() const {
 }
 
 void BreakingRecord::restore(const std::vector<double>& saved) {
-  const std::size_t n = x_.size();
+  const std::size_t n = largest_rise_.size();
   if (saved.size() != 2 + 2 * n)
     throw std::runtime_error("the saved breaking record holds " + std::to_string(saved.size()) + " values, " +
                              std::to_string(2 + 2 * n) + " expected for the scene's " + std::to_string(n) + " columns");

@@ -387,7 +387,7 @@ void SceneRun::finish() {
       write_stats_csv(opt_.out_dir + "/stats.csv", res_.gauges);
   }
   if (breaking_record_ && breaking_record_->sampled()) {
-    res_.breaking = breaking_record_->summary();
+    res_.breaking = breaking_record_->summary(*integ_.breaking());
     if (!opt_.out_dir.empty()) write_breaking_csv(opt_.out_dir + "/breaking.csv", *res_.breaking);
   }
   if (snapshots_) {

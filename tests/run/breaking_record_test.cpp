@@ -52,7 +52,7 @@ TEST(BreakingRecord, WhereTheOnsetIsPassedAndTheLargestRise) {
   EXPECT_FALSE(rec.sampled());
   b.update(layer.p, 1.0);  // three steps of the same state (a new event's threshold is the onset's)
   for (int s = 0; s < 3; ++s) rec.sample(b, 1.0 + 0.01 * s, 0.01);
-  const BreakingSummary sum = rec.summary();
+  const BreakingSummary sum = rec.summary(b);
   EXPECT_DOUBLE_EQ(sum.from, 1.0);
   EXPECT_NEAR(sum.to, 1.03, 1e-12);
   EXPECT_DOUBLE_EQ(sum.onset, 0.65);
@@ -87,7 +87,7 @@ TEST(BreakingRecord, AStreamUnderTheOnsetBreaksNowhere) {
   BreakingRecord rec(b, 0.0, 1.0);
   b.update(layer.p, 0.0);
   rec.sample(b, 0.0, 0.01);
-  const BreakingSummary sum = rec.summary();
+  const BreakingSummary sum = rec.summary(b);
   EXPECT_FALSE(sum.broke);
   EXPECT_NEAR(sum.largest_rise, 0.3, 0.05 * 0.3);
   EXPECT_NE(breaking_summary_line(sum).find("no column broke"), std::string::npos);
@@ -103,7 +103,7 @@ TEST(BreakingRecord, TheSwashAboveTheStillShorelineIsLeftOut) {
   bool swash_broke = false;
   for (std::size_t c = 0; c < b.columns(); ++c) swash_broke |= b.breaks(c) && !b.offshore_of_shoreline(c);
   EXPECT_TRUE(swash_broke);  // the model breaks there ...
-  const BreakingSummary sum = rec.summary();
+  const BreakingSummary sum = rec.summary(b);
   EXPECT_FALSE(sum.broke);  // ... but the break point is where waves break offshore of the shoreline
   std::size_t last = 0;      // the largest rise offshore grows towards the shore: the last offshore column
   for (std::size_t c = 0; c < b.columns(); ++c)
@@ -121,7 +121,7 @@ TEST(BreakingRecord, ASavedRecordRestoredGoesOnAsIfNeverStopped) {
   resumed.restore(first.saved());
   for (int s = 2; s < 4; ++s) resumed.sample(b, 1.0 + 0.01 * s, 0.01);
   EXPECT_EQ(resumed.saved(), whole.saved());
-  EXPECT_DOUBLE_EQ(resumed.summary().from, 1.0);
+  EXPECT_DOUBLE_EQ(resumed.summary(b).from, 1.0);
   // a record of another scene's columns is refused
   ConvergingLayer shorter(0.4, 3.0, 0.3, false);
   shorter.tank.length = 0.8;

@@ -14,7 +14,7 @@
 namespace sphflume {
 
 struct BreakingSummary {
-  double from = 0.0, to = 0.0;  // the time recorded [s]: the window, or its part a resumed run has run
+  double from = 0.0, to = 0.0;  // the first and last step recorded [s] (a resumed run's over all its segments)
   double onset = 0.0;           // the onset's eta_t / sqrt(g h)
   bool broke = false;           // any column offshore of the still shoreline broke within the window
   double break_x = 0.0;         // the most offshore such column's centre [m]
@@ -31,7 +31,8 @@ class BreakingRecord {
   // One step of length dt that began at t, with the model's columns as that step's start left them.
   void sample(const BreakingViscosity& model, double t, double dt);
   bool sampled() const { return to_ > from_; }
-  BreakingSummary summary() const;
+  // The columns' places and depths are the model's (the one sampled).
+  BreakingSummary summary(const BreakingViscosity& model) const;
   // What a checkpoint keeps, so that a resumed run's record covers the whole window: from, to, then each
   // column's largest rise and seconds breaking. restore() throws std::runtime_error when the columns differ.
   std::vector<double> saved() const;
@@ -40,8 +41,7 @@ class BreakingRecord {
  private:
   double window_start_, window_end_, onset_;
   double from_ = 0.0, to_ = 0.0;  // to_ > from_ once a step in the window is sampled
-  std::vector<double> x_, still_depth_, largest_rise_, seconds_breaking_;
-  std::vector<char> offshore_;
+  std::vector<double> largest_rise_, seconds_breaking_;  // per column
 };
 
 // The summary's line: where waves broke, and the largest rise against the onset.
