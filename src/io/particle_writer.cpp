@@ -90,6 +90,7 @@ void ParticleWriter::write(const Particles& p, const TaitEos& eos, double t, con
   const hid_t g = group.id;
   if (g < 0) throw std::runtime_error(h5_path_ + ": cannot create group " + group_name(k));
   h5::write_attribute(g, "time", t);
+  h5::write_attribute(g, "mass", p.mass);  // what a volume sum m / rho needs (tools/strip_volume_level.py)
   h5::write_array(g, "x", gather(p.x));
   h5::write_array(g, "z", gather(p.z));
   h5::write_array(g, "u", gather(p.u));

@@ -153,6 +153,12 @@ std::vector<SceneKey> diffusion_shifting_and_boundary_keys() {
        .reference = "Dalrymple & Knio 2000; Adami, Hu & Adams 2012; Monaghan & Kos 1999"},
       {.path = "boundary.arrangement", .type = T::choice, .options = {"lattice", "staggered"}, .value = "lattice",
        .meaning = "wall rows: (k + 1/2) dx behind the wall, or SPHysics' (k + 1) dx/2, shifted dx/2 along it"},
+      {.path = "boundary.no_suction", .type = T::choice, .options = {"density", "pressure"}, .value = "density",
+       .meaning = "how a dynamic wall is kept from pulling fluid towards it: its density kept at or above rho0, or its "
+                  "density left to the continuity equation and its pressure kept at or above 0 (a wall the water "
+                  "left regains its density as the water returns, where the density floor ratchets it up wave by "
+                  "wave)",
+       .reference = "Crespo, Gomez-Gesteira & Dalrymple 2007"},
       {.path = "boundary.layers", .type = T::integer,
        .derived = "dynamic 2; else ceil(2h/dx - 1), the first fluid row's support (2 at h = 1.3-1.5 dx)",
        .integers = {1, 6, true}, .rule = "[0, 6] for the repulsive model (0: its force-only wall)",

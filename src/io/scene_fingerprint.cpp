@@ -76,6 +76,8 @@ void add_solver_parameters(ValueLines& o, const FlumeParameters& s) {
   o.add("density_diffusion.model", n.diffusion); o.add("density_diffusion.delta", n.delta);
   o.add("boundary.model", n.boundary); o.add("boundary.layers", n.boundary_layers);
   o.add("boundary.arrangement", n.arrangement); o.add("boundary.wall_viscosity", n.wall_viscosity);
+  // only where set: a checkpoint written before the key existed still matches its scene
+  if (n.wall_guard != WallSuctionGuard::density) o.add("boundary.no_suction", n.wall_guard);
   o.add("shifting", n.shifting); o.add("shifting.coefficient", n.shift_coefficient);
   o.add("shifting.surface_threshold", n.shift_surface_threshold); o.add("shifting.every", n.shift_every);
   o.add("shifting.correct_velocity", n.shift_correct_velocity);

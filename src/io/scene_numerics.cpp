@@ -80,6 +80,7 @@ void read_boundary(SceneReader& r, Scene& s) {
   n.boundary = r.choice(bnd, "boundary", "model",
                         {BoundaryModelKind::dynamic, BoundaryModelKind::extrapolated, BoundaryModelKind::repulsive});
   n.arrangement = r.choice(bnd, "boundary", "arrangement", {BoundaryArrangement::lattice, BoundaryArrangement::staggered});
+  n.wall_guard = r.choice(bnd, "boundary", "no_suction", {WallSuctionGuard::density, WallSuctionGuard::pressure});
   // repulsive and extrapolated: enough rows behind the wall to fill the first fluid row's support (2h - dx/2
   // deep); 0 keeps the force-only wall of Monaghan & Kos (1999)
   const bool repulsive = n.boundary == BoundaryModelKind::repulsive;

@@ -38,6 +38,7 @@ Integrator::Integrator(const FlumeParameters& par, Flume flume, std::unique_ptr<
   prm_.gravity = par.fluid.gravity;
   prm_.delta = nm.diffusion == DiffusionKind::none ? 0.0 : nm.delta;
   prm_.eos = flume.eos;
+  prm_.wall_pressure_floor = wall_density_evolves_ && nm.wall_guard == WallSuctionGuard::pressure;
   prm_.wall_spacing = flume.wall_spacing;
   prm_.wall_viscosity = nm.wall_viscosity;
   prm_.still_water_level = par.surface_level();
@@ -84,8 +85,10 @@ void Integrator::move_boundaries(double t) {
 }
 
 // Dynamic boundary densities are kept at or above rho0 so that a wall never pulls fluid towards it
-// (the same guard DualSPHysics applies to its boundary particles).
+// (the same guard DualSPHysics applies to its boundary particles), unless the scene floors the walls'
+// pressure instead (WallSuctionGuard).
 void Integrator::clamp_boundary_density() {
+  if (prm_.wall_pressure_floor) return;  // boundary.no_suction = "pressure": the pressure is floored instead
   const double rho0 = par_.fluid.rho0;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < P_.size(); ++i)

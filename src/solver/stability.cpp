@@ -9,7 +9,15 @@ namespace sphflume {
 StabilityWatch::StabilityWatch(const FlumeParameters& s)
     : par_(s), bed_(s.tank, 0.25 * s.numerics.dx),
       rho_lo_(s.fluid.rho0 * (1.0 - s.stability.density_band)),
-      rho_hi_(s.fluid.rho0 * (1.0 + s.stability.density_band)) {}
+      rho_hi_(s.fluid.rho0 * (1.0 + s.stability.density_band)),
+      free_wall_density_(s.numerics.boundary == BoundaryModelKind::dynamic &&
+                         s.numerics.wall_guard == WallSuctionGuard::pressure) {}
+
+// The wall density that acts: under the pressure floor a wall under rho0 has no pressure, and the density the
+// water left it with (down to about 0.55 rho0 next to the bed) is only what its return will add back to.
+double StabilityWatch::acting_wall_density(double rho) const {
+  return free_wall_density_ ? std::max(rho, par_.fluid.rho0) : rho;
+}
 
 namespace {
 enum Fault : int { none = 0, non_finite, density, wall_density, outside, in_bed };
@@ -31,7 +39,8 @@ int StabilityWatch::fault_of(const Particles& p, std::size_t i) const {
   if (!(std::isfinite(p.x[i]) && std::isfinite(p.z[i]) && std::isfinite(p.u[i]) && std::isfinite(p.w[i]) &&
         std::isfinite(p.rho[i])))
     return non_finite;
-  const bool out_of_band = p.rho[i] < rho_lo_ || p.rho[i] > rho_hi_;
+  const double rho = p.kind[i] == Kind::fluid ? p.rho[i] : acting_wall_density(p.rho[i]);
+  const bool out_of_band = rho < rho_lo_ || rho > rho_hi_;
   if (p.kind[i] != Kind::fluid) return out_of_band ? wall_density : none;
   if (out_of_band) return density;
   if (p.x[i] < left_ - 0.5 * dx || p.x[i] > L + 0.5 * dx || p.z[i] > H) return outside;
@@ -50,10 +59,12 @@ std::vector<Leak> StabilityWatch::leaked(const Particles& p) const {
 
 // Raises e to `value` and the first particle of the kind that has it (looked up only when a maximum is raised,
 // which after the first steps is rare).
-static void raise_extreme(DensityExtreme& e, double value, const Particles& p, bool fluid, double rho0, double t) {
+void StabilityWatch::raise_extreme(DensityExtreme& e, double value, const Particles& p, bool fluid, double t) const {
   if (value <= e.deviation) return;
+  const double rho0 = par_.fluid.rho0;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if ((p.kind[i] == Kind::fluid) == fluid && std::abs(p.rho[i] - rho0) / rho0 == value) {
+    if ((p.kind[i] == Kind::fluid) == fluid &&
+        std::abs((fluid ? p.rho[i] : acting_wall_density(p.rho[i])) - rho0) / rho0 == value) {
       e = {value, t, p.x[i], p.z[i], p.id[i]};
       return;
     }
@@ -75,14 +86,13 @@ std::optional<Instability> StabilityWatch::check(const Particles& p, double dt, 
 #pragma omp parallel for reduction(min : first) reduction(max : fluid, walls) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (fault_of(p, i) != none && i < first) first = i;
-    const double d = std::abs(p.rho[i] - rho0) / rho0;
-    if (p.kind[i] == Kind::fluid) fluid = std::max(fluid, d);
-    else walls = std::max(walls, d);
+    if (p.kind[i] == Kind::fluid) fluid = std::max(fluid, std::abs(p.rho[i] - rho0) / rho0);
+    else walls = std::max(walls, std::abs(acting_wall_density(p.rho[i]) - rho0) / rho0);
   }
   if (first == std::numeric_limits<std::size_t>::max()) {
     if (seen) {
-      raise_extreme(seen->fluid, fluid, p, true, rho0, t);
-      raise_extreme(seen->walls, walls, p, false, rho0, t);
+      raise_extreme(seen->fluid, fluid, p, true, t);
+      raise_extreme(seen->walls, walls, p, false, t);
     }
     return std::nullopt;
   }

@@ -128,6 +128,11 @@ add_test(NAME app.run_with_breaking_records_where_waves_broke
           -DTOOL=${CMAKE_SOURCE_DIR}/tools/hansen_svendsen_report.py
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/run_breaking -P ${CMAKE_CURRENT_SOURCE_DIR}/breaking_record_run.cmake)
 set_tests_properties(app.run_with_breaking_records_where_waves_broke PROPERTIES LABELS integration)
+add_test(NAME app.strip_volume_level_agrees_with_the_gauges_before_breaking
+  COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/hansen_svendsen_031041.toml
+          -DTOOL=${CMAKE_SOURCE_DIR}/tools/strip_volume_level.py
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/strip_volume -P ${CMAKE_CURRENT_SOURCE_DIR}/strip_volume_level_run.cmake)
+set_tests_properties(app.strip_volume_level_agrees_with_the_gauges_before_breaking PROPERTIES LABELS integration)
 add_test(NAME app.invert_writes_the_paddle_and_refuses_bad_input
   COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DRECORD=${EXAMPLES}/data/jonswap_record_x2.csv
           -DSHORT=${CMAKE_CURRENT_SOURCE_DIR}/data/record_two_periods.csv -DOUT=${CMAKE_CURRENT_BINARY_DIR}/invert

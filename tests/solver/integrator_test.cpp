@@ -1,6 +1,7 @@
 #include "sphflume/solver/integrator.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -11,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "sphflume/kern/kernels.hpp"
 #include "sphflume/solver/flume.hpp"
 #include "sphflume/io/scene_loader.hpp"
 
@@ -161,6 +163,62 @@ TEST(Integrator, BothIntegratorsAreSecondOrderOnACollapsingColumn) {
     EXPECT_GT(order, 1.7) << integrator;
     EXPECT_LT(order, 2.5) << integrator;
   }
+}
+
+// A dynamic wall particle a does not move, so its continuity equation d rho_a / dt = sum_b m u_b . grad_b W_ab
+// is the time derivative of its fluid kernel sum where the fluid moves with u (no XSPH): rho_a(t) - rho_a(0) = sum_b m [W_ab(t) - W_ab(0)], which
+// comes back to zero when the water that left the wall returns. The collapsing column leaves the side wall
+// above its falling surface. Under boundary.no_suction = "pressure" every wall keeps that identity (to the
+// integration error); under the density floor the walls the water left are clamped at rho0 instead, and
+// their densities keep what the floor added: the ratchet the pressure floor takes away.
+double largest_kernel_sum_identity_error(const char* no_suction, double* largest_change) {
+  char text[640];
+  std::snprintf(text, sizeof text,
+                "[tank]\nlength = 0.3\nheight = 0.3\n[[fluid.block]]\nx_min = 0.0\nx_max = 0.1\nz_min = 0.0\n"
+                "z_max = 0.1\n[particles]\ndx = 0.01\n[time]\nend = 0.05\ndt = 1e-4\n"
+                "[sph]\nxsph_epsilon = 0.0\n[boundary]\nno_suction = \"%s\"\n",
+                no_suction);
+  const Scene s = load_scene_text(text, "block.toml").scene;
+  Integrator it(s, build_flume(s));
+  auto by_id = [](const Particles& P) {
+    std::map<int, std::size_t> m;
+    for (std::size_t i = 0; i < P.size(); ++i) m[P.id[i]] = i;
+    return m;
+  };
+  const Particles start = it.particles();
+  for (int n = 0; n < 500; ++n) it.step(1e-4);
+  const Particles& P = it.particles();
+  const auto now = by_id(P), then = by_id(start);
+  const double h = s.numerics.h;
+  return with_kernel(s.numerics.kernel, [&](auto K) {
+    double worst = 0.0, change = 0.0;
+    for (const auto& [id, a] : now) {
+      if (P.kind[a] == Kind::fluid) continue;
+      const std::size_t a0 = then.at(id);
+      double sum = 0.0;
+      for (const auto& [jd, b] : now) {
+        if (P.kind[b] != Kind::fluid) continue;
+        const std::size_t b0 = then.at(jd);
+        sum += P.mass * (K.W(std::hypot(P.x[a] - P.x[b], P.z[a] - P.z[b]), h) -
+                         K.W(std::hypot(start.x[a0] - start.x[b0], start.z[a0] - start.z[b0]), h));
+      }
+      worst = std::max(worst, std::abs(P.rho[a] - start.rho[a0] - sum));
+      change = std::max(change, std::abs(sum));
+    }
+    *largest_change = change;
+    return worst;
+  });
+}
+
+TEST(Integrator, UnderThePressureFloorAWallsDensityIsItsFluidKernelSumsChange) {
+  double change_p = 0.0, change_d = 0.0;
+  const double free = largest_kernel_sum_identity_error("pressure", &change_p);
+  const double floored = largest_kernel_sum_identity_error("density", &change_d);
+  std::printf("largest kernel-sum change %.3g / %.3g kg/m^3; identity error: pressure floor %.3g, density floor %.3g\n",
+              change_p, change_d, free, floored);
+  EXPECT_GT(change_p, 50.0);  // the water did leave walls (and reach others)
+  EXPECT_LT(free, 0.01 * change_p);
+  EXPECT_GT(floored, 0.1 * change_d);  // the floor's ratchet: walls keep what the clamp added
 }
 
 // A run of scene s resumed from a's state(), stepped beside a `steps` times: the two runs to compare.

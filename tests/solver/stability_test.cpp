@@ -76,5 +76,31 @@ TEST(StabilityWatch, WatchesTheWallsDensityAndKeepsTheLargestDeviations) {
   EXPECT_NE(bad->cause.find("wall particle density outside the band"), std::string::npos) << bad->cause;
 }
 
+// Under boundary.no_suction = "pressure" a wall the water has left sits under rho0 with no pressure (down to
+// about 0.55 rho0 next to the bed): that is no fault, and its density counts as rho0 in the walls' largest
+// deviation; under the density floor the same wall density stops the run. A wall too dense stops both.
+TEST(StabilityWatch, UnderThePressureFloorADryWallUnderRho0IsNoFault) {
+  FlumeParameters s = tank();
+  s.numerics.wall_guard = WallSuctionGuard::pressure;
+  StabilityWatch w(s);
+  Particles p;
+  p.add(0.5, 0.3, 1004.0, Kind::fluid);
+  p.add(0.5, -0.01, 560.0, Kind::boundary);
+  p.add(0.6, -0.01, 1020.0, Kind::boundary);
+  p.mass = 0.4;
+  p.finalise();
+  DensityExtremes seen;
+  EXPECT_FALSE(w.check(p, 1e-4, 1, 0.25, &seen).has_value());
+  EXPECT_NEAR(seen.walls.deviation, 0.020, 1e-12);
+  EXPECT_EQ(seen.walls.id, p.id[2]);
+  const FlumeParameters floored = tank();
+  StabilityWatch v(floored);
+  const auto bad = v.check(p, 1e-4, 1, 0.25);
+  ASSERT_TRUE(bad.has_value());
+  EXPECT_NE(bad->cause.find("wall particle density outside the band"), std::string::npos) << bad->cause;
+  p.rho[1] = 1400.0;
+  EXPECT_TRUE(w.check(p, 1e-4, 2, 0.5).has_value());
+}
+
 }  // namespace
 }  // namespace sphflume

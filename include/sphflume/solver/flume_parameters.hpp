@@ -26,6 +26,13 @@ constexpr bool extrapolates_wall_pressure(BoundaryModelKind b) { return b != Bou
 // Dynamic boundary rows: `lattice` continues the fluid lattice (rows (k+1/2) dx behind the wall);
 // `staggered` is the SPHysics arrangement (rows (k+1) dx/2 behind the wall, shifted dx/2 along it).
 enum class BoundaryArrangement { lattice, staggered };
+// How a dynamic wall is kept from pulling the fluid towards it. `density`: its density is kept at or above
+// rho0 (DualSPHysics' guard). Where the water leaves a wall and comes back (the swash, the troughs of the
+// surf zone) that guard ratchets: each time the continuity equation would take the wall under rho0 the clamp
+// keeps what the water's return then adds on top, and the wall's density and the gap before it grow wave by
+// wave (docs/validation/surf_zone.md). `pressure`: the density follows the continuity equation freely, so a
+// wall the water left regains its density as the water returns, and the pressure is kept at or above 0.
+enum class WallSuctionGuard { density, pressure };
 enum class IntegratorKind { predictor_corrector, symplectic };
 // Rows of the level fill: `lattice` dz apart at every depth; `hydrostatic` each as thick as its particle's
 // volume at the hydrostatic density (solver/flume.cpp hydrostatic_rows).
@@ -80,6 +87,7 @@ struct Numerics {
   BoundaryModelKind boundary = BoundaryModelKind::dynamic;
   int boundary_layers = 2;
   BoundaryArrangement arrangement = BoundaryArrangement::lattice;
+  WallSuctionGuard wall_guard = WallSuctionGuard::density;  // dynamic walls
   double wall_viscosity = 2e-4;  // repulsive model: kinematic viscosity of the wall friction [m^2/s]
   // [shifting] (present = on): Fickian particle shifting, solver/shifting.hpp
   bool shifting = false;

@@ -17,7 +17,8 @@ struct Instability {
 };
 
 // The largest abs(rho - rho0) / rho0 seen, and where: of the fluid, or of the walls (boundary and paddle
-// particles, whose density the dynamic boundary model evolves like the fluid's).
+// particles, whose density the dynamic boundary model evolves like the fluid's; under boundary.no_suction =
+// "pressure" a wall's density counts as rho0 where it is lower, as its pressure does).
 struct DensityExtreme {
   double deviation = 0.0;
   double t = 0.0, x = 0.0, z = 0.0;
@@ -49,9 +50,12 @@ class StabilityWatch {
 
  private:
   int fault_of(const Particles& p, std::size_t i) const;  // 0: none, else the first fault (stability.cpp)
+  double acting_wall_density(double rho) const;
+  void raise_extreme(DensityExtreme& e, double value, const Particles& p, bool fluid, double t) const;
   const FlumeParameters& par_;
   BedTable bed_;
   double rho_lo_, rho_hi_;
+  bool free_wall_density_;  // boundary.no_suction = "pressure" on dynamic walls
   double left_ = 0.0;
 };
 
