@@ -154,10 +154,10 @@ std::vector<SceneKey> diffusion_shifting_and_boundary_keys() {
       {.path = "boundary.arrangement", .type = T::choice, .options = {"lattice", "staggered"}, .value = "lattice",
        .meaning = "wall rows: (k + 1/2) dx behind the wall, or SPHysics' (k + 1) dx/2, shifted dx/2 along it"},
       {.path = "boundary.no_suction", .type = T::choice, .options = {"density", "pressure"}, .value = "density",
-       .meaning = "how a dynamic wall is kept from pulling fluid towards it: its density kept at or above rho0, or its "
-                  "density left to the continuity equation and its pressure kept at or above 0 (a wall the water "
-                  "left regains its density as the water returns, where the density floor ratchets it up wave by "
-                  "wave)",
+       .meaning = "how a fixed dynamic wall is kept from pulling fluid towards it: its density kept at or above rho0, or "
+                  "its density left to the continuity equation and its pressure kept at or above 0 (a wall the "
+                  "water left regains its density as the water returns, where the density floor ratchets it up "
+                  "wave by wave); the paddle keeps the density floor",
        .reference = "Crespo, Gomez-Gesteira & Dalrymple 2007"},
       {.path = "boundary.layers", .type = T::integer,
        .derived = "dynamic 2; else ceil(2h/dx - 1), the first fluid row's support (2 at h = 1.3-1.5 dx)",

@@ -88,11 +88,12 @@ void Integrator::move_boundaries(double t) {
 // (the same guard DualSPHysics applies to its boundary particles), unless the scene floors the walls'
 // pressure instead (WallSuctionGuard).
 void Integrator::clamp_boundary_density() {
-  if (prm_.wall_pressure_floor) return;  // boundary.no_suction = "pressure": the pressure is floored instead
   const double rho0 = par_.fluid.rho0;
+  // boundary.no_suction = "pressure": the fixed walls' pressure is floored instead, the paddle keeps the floor
+  const Kind free = prm_.wall_pressure_floor ? Kind::boundary : Kind::fluid;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < P_.size(); ++i)
-    if (P_.kind[i] != Kind::fluid && P_.rho[i] < rho0) P_.rho[i] = rho0;
+    if (P_.kind[i] != Kind::fluid && P_.kind[i] != free && P_.rho[i] < rho0) P_.rho[i] = rho0;
 }
 
 void Integrator::evaluate(bool with_shift_sums, bool with_sources, bool refresh_halo) {

@@ -80,7 +80,7 @@ void start_evaluation(Particles& P, const RateParams& prm, IndexRange r) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = r.begin; i < r.end; ++i) {
     const double p_eos = tait_pressure(eos, P.rho[i]);
-    const double p = prm.wall_pressure_floor && P.kind[i] != Kind::fluid ? std::max(0.0, p_eos) : p_eos;
+    const double p = prm.wall_pressure_floor && P.kind[i] == Kind::boundary ? std::max(0.0, p_eos) : p_eos;
     P.p[i] = p;
     P.pr[i] = p / (P.rho[i] * P.rho[i]);
     P.c[i] = tait_sound_speed(eos, P.rho[i]);

@@ -46,10 +46,10 @@ endif()
 # stopped and resumed: the checkpoint keeps the record
 string(JSON whole GET "${json}" breaking)
 file(REMOVE_RECURSE ${OUT}_resumed)
-execute_process(COMMAND timeout -s INT 3 ${SPHFLUME} run ${SCENE} --out ${OUT}_resumed --no-plot --threads 1 ${sets}
+execute_process(COMMAND timeout -s INT 1.5 ${SPHFLUME} run ${SCENE} --out ${OUT}_resumed --no-plot --threads 1 ${sets}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(rc EQUAL 0)
-  message(STATUS "the run ended within 3 s, before Ctrl-C: no resume to check")
+  message(STATUS "the run ended within 1.5 s, before Ctrl-C: no resume to check")
   return()
 endif()
 if(NOT EXISTS ${OUT}_resumed/checkpoint.h5)

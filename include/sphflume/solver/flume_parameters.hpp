@@ -30,8 +30,9 @@ enum class BoundaryArrangement { lattice, staggered };
 // rho0 (DualSPHysics' guard). Where the water leaves a wall and comes back (the swash, the troughs of the
 // surf zone) that guard ratchets: each time the continuity equation would take the wall under rho0 the clamp
 // keeps what the water's return then adds on top, and the wall's density and the gap before it grow wave by
-// wave (docs/validation/surf_zone.md). `pressure`: the density follows the continuity equation freely, so a
-// wall the water left regains its density as the water returns, and the pressure is kept at or above 0.
+// wave (docs/validation/surf_zone.md). `pressure`: a fixed wall's density follows the continuity equation
+// freely, so a wall the water left regains its density as the water returns, and its pressure is kept at or
+// above 0; the paddle keeps the density floor (its strokes uncover and cover its face every period).
 enum class WallSuctionGuard { density, pressure };
 enum class IntegratorKind { predictor_corrector, symplectic };
 // Rows of the level fill: `lattice` dz apart at every depth; `hydrostatic` each as thick as its particle's

@@ -41,7 +41,7 @@ struct RateParams {
   double gravity = 9.81;
   double delta = 0.0;      // density diffusion coefficient
   TaitEos eos;
-  // boundary.no_suction = "pressure": a dynamic wall's pressure is max(0, P(rho)) and its density is free
+  // boundary.no_suction = "pressure": a fixed dynamic wall's pressure is max(0, P(rho)) and its density is free
   bool wall_pressure_floor = false;
   // repulsive boundary model (normal_x/z: the force row's normals, nullptr for the other models)
   const double* normal_x = nullptr;
