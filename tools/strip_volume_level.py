@@ -72,7 +72,7 @@ def main():
         sys.exit(f"{a.run}/particles.h5: snapshots carry no 'mass' attribute (written by sphflume since the "
                  "strip-volume tool; rerun the case)")
     mass = float(h5[snaps[0]].attrs["mass"])
-    dx = np.sqrt(mass / 1000.0)
+    dx = np.sqrt(mass / 1000.0)  # mass = rho0 dx^2; only the default width uses it, so fresh water's rho0 will do
     width = a.width if a.width > 0 else 12 * dx
 
     def fluid_strips(g):

@@ -38,7 +38,7 @@ Integrator::Integrator(const FlumeParameters& par, Flume flume, std::unique_ptr<
   prm_.gravity = par.fluid.gravity;
   prm_.delta = nm.diffusion == DiffusionKind::none ? 0.0 : nm.delta;
   prm_.eos = flume.eos;
-  prm_.wall_pressure_floor = wall_density_evolves_ && nm.wall_guard == WallSuctionGuard::pressure;
+  prm_.wall_pressure_floor = floors_wall_pressure(nm);
   prm_.wall_spacing = flume.wall_spacing;
   prm_.wall_viscosity = nm.wall_viscosity;
   prm_.still_water_level = par.surface_level();
@@ -89,11 +89,13 @@ void Integrator::move_boundaries(double t) {
 // pressure instead (WallSuctionGuard).
 void Integrator::clamp_boundary_density() {
   const double rho0 = par_.fluid.rho0;
-  // boundary.no_suction = "pressure": the fixed walls' pressure is floored instead, the paddle keeps the floor
-  const Kind free = prm_.wall_pressure_floor ? Kind::boundary : Kind::fluid;
+  // boundary.no_suction = "pressure": the fixed walls' pressure is floored instead; the paddle keeps the floor
+  const bool fixed_walls_too = !prm_.wall_pressure_floor;
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < P_.size(); ++i)
-    if (P_.kind[i] != Kind::fluid && P_.kind[i] != free && P_.rho[i] < rho0) P_.rho[i] = rho0;
+  for (std::size_t i = 0; i < P_.size(); ++i) {
+    const bool floored = P_.kind[i] == Kind::paddle || (P_.kind[i] == Kind::boundary && fixed_walls_too);
+    if (floored && P_.rho[i] < rho0) P_.rho[i] = rho0;
+  }
 }
 
 void Integrator::evaluate(bool with_shift_sums, bool with_sources, bool refresh_halo) {

@@ -1,5 +1,6 @@
 #include "sphflume/solver/stability.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -10,13 +11,17 @@ StabilityWatch::StabilityWatch(const FlumeParameters& s)
     : par_(s), bed_(s.tank, 0.25 * s.numerics.dx),
       rho_lo_(s.fluid.rho0 * (1.0 - s.stability.density_band)),
       rho_hi_(s.fluid.rho0 * (1.0 + s.stability.density_band)),
-      free_wall_density_(s.numerics.boundary == BoundaryModelKind::dynamic &&
-                         s.numerics.wall_guard == WallSuctionGuard::pressure) {}
+      free_wall_density_(floors_wall_pressure(s.numerics)) {}
 
-// The wall density that acts: under the pressure floor a wall under rho0 has no pressure, and the density the
-// water left it with (down to about 0.55 rho0 next to the bed) is only what its return will add back to.
-double StabilityWatch::acting_wall_density(double rho) const {
-  return free_wall_density_ ? std::max(rho, par_.fluid.rho0) : rho;
+// The density that acts: the fluid's own; under the pressure floor a wall under rho0 has no pressure, and the
+// density the water left it with (down to about 0.55 rho0 next to the bed) is only what its return will add
+// back to, so it counts as rho0.
+double StabilityWatch::acting_density(const Particles& p, std::size_t i) const {
+  return free_wall_density_ && p.kind[i] != Kind::fluid ? std::max(p.rho[i], par_.fluid.rho0) : p.rho[i];
+}
+
+double StabilityWatch::deviation(const Particles& p, std::size_t i) const {
+  return std::abs(acting_density(p, i) - par_.fluid.rho0) / par_.fluid.rho0;
 }
 
 namespace {
@@ -39,7 +44,7 @@ int StabilityWatch::fault_of(const Particles& p, std::size_t i) const {
   if (!(std::isfinite(p.x[i]) && std::isfinite(p.z[i]) && std::isfinite(p.u[i]) && std::isfinite(p.w[i]) &&
         std::isfinite(p.rho[i])))
     return non_finite;
-  const double rho = p.kind[i] == Kind::fluid ? p.rho[i] : acting_wall_density(p.rho[i]);
+  const double rho = acting_density(p, i);
   const bool out_of_band = rho < rho_lo_ || rho > rho_hi_;
   if (p.kind[i] != Kind::fluid) return out_of_band ? wall_density : none;
   if (out_of_band) return density;
@@ -61,10 +66,8 @@ std::vector<Leak> StabilityWatch::leaked(const Particles& p) const {
 // which after the first steps is rare).
 void StabilityWatch::raise_extreme(DensityExtreme& e, double value, const Particles& p, bool fluid, double t) const {
   if (value <= e.deviation) return;
-  const double rho0 = par_.fluid.rho0;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if ((p.kind[i] == Kind::fluid) == fluid &&
-        std::abs((fluid ? p.rho[i] : acting_wall_density(p.rho[i])) - rho0) / rho0 == value) {
+    if ((p.kind[i] == Kind::fluid) == fluid && deviation(p, i) == value) {
       e = {value, t, p.x[i], p.z[i], p.id[i]};
       return;
     }
@@ -79,15 +82,15 @@ std::optional<Instability> StabilityWatch::check(const Particles& p, double dt, 
     return Instability{buf};
   }
   const std::size_t n = p.size();
-  const double rho0 = par_.fluid.rho0;
   std::size_t first = std::numeric_limits<std::size_t>::max();
   double fluid = 0.0, walls = 0.0;  // the largest abs(rho - rho0) / rho0, in the same pass
   // First offending index in memory order: deterministic whatever the thread count.
 #pragma omp parallel for reduction(min : first) reduction(max : fluid, walls) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (fault_of(p, i) != none && i < first) first = i;
-    if (p.kind[i] == Kind::fluid) fluid = std::max(fluid, std::abs(p.rho[i] - rho0) / rho0);
-    else walls = std::max(walls, std::abs(acting_wall_density(p.rho[i]) - rho0) / rho0);
+    const double d = deviation(p, i);
+    if (p.kind[i] == Kind::fluid) fluid = std::max(fluid, d);
+    else walls = std::max(walls, d);
   }
   if (first == std::numeric_limits<std::size_t>::max()) {
     if (seen) {

@@ -100,6 +100,13 @@ struct Numerics {
   bool shift_along_walls = false;        // next to a wall only the part of the shift along it
 };
 
+// The fixed walls' pressure is floored at 0 and their density left free (boundary.no_suction = "pressure" on
+// dynamic walls, whose density follows the continuity equation): the one place the integrator, the rates and
+// the stability watch take it from.
+inline bool floors_wall_pressure(const Numerics& n) {
+  return n.boundary == BoundaryModelKind::dynamic && n.wall_guard == WallSuctionGuard::pressure;
+}
+
 struct TimeControl {
   double end = 1.0;
   IntegratorKind integrator = IntegratorKind::predictor_corrector;

@@ -50,7 +50,8 @@ class StabilityWatch {
 
  private:
   int fault_of(const Particles& p, std::size_t i) const;  // 0: none, else the first fault (stability.cpp)
-  double acting_wall_density(double rho) const;
+  double acting_density(const Particles& p, std::size_t i) const;
+  double deviation(const Particles& p, std::size_t i) const;  // abs(acting density - rho0) / rho0
   void raise_extreme(DensityExtreme& e, double value, const Particles& p, bool fluid, double t) const;
   const FlumeParameters& par_;
   BedTable bed_;
