@@ -21,6 +21,7 @@ if(SPHFLUME_BUILD_CORE)
             kern/boundary_force_test.cpp kern/density_diffusion_test.cpp kern/damping_test.cpp
             kern/pair_terms_test.cpp kern/shifting_test.cpp kern/xsph_test.cpp kern/laminar_sps_test.cpp
             kern/k_epsilon_test.cpp kern/gradient_correction_test.cpp kern/breaking_viscosity_test.cpp
+            kern/mirrored_wall_density_test.cpp
             sweep/neighbour_grid_test.cpp sweep/support_list_test.cpp
             solver/flume_test.cpp solver/shifting_test.cpp solver/integrator_test.cpp solver/rates_test.cpp
             solver/stability_test.cpp solver/rates_analytic_test.cpp solver/viscous_stress_test.cpp

@@ -147,17 +147,20 @@ std::vector<SceneKey> diffusion_shifting_and_boundary_keys() {
        .meaning = "a particle with wall neighbours shifts only along the wall (normal: its wall neighbours' part of "
                   "grad C), so that the shift does not fill the gap before a wall"},
       {.path = "boundary", .type = T::table, .absent = "every key at its default", .meaning = "the walls and the bed"},
-      {.path = "boundary.model", .type = T::choice, .options = {"dynamic", "extrapolated", "repulsive"},
+      {.path = "boundary.model", .type = T::choice, .options = {"dynamic", "mdbc", "extrapolated", "repulsive"},
        .value = "dynamic",
-       .meaning = "dynamic particles; their rows with the pressure extrapolated from the fluid; or a repulsive force row",
-       .reference = "Dalrymple & Knio 2000; Adami, Hu & Adams 2012; Monaghan & Kos 1999"},
+       .meaning = "dynamic particles, their density integrated; the same rows with their density taken each step "
+                  "from the fluid at a ghost node mirrored through the wall (modified dynamic boundary); their rows "
+                  "with the pressure extrapolated from the fluid; or a repulsive force row",
+       .reference = "Dalrymple & Knio 2000; English et al. 2022; Adami, Hu & Adams 2012; Monaghan & Kos 1999"},
       {.path = "boundary.arrangement", .type = T::choice, .options = {"lattice", "staggered"}, .value = "lattice",
        .meaning = "wall rows: (k + 1/2) dx behind the wall, or SPHysics' (k + 1) dx/2, shifted dx/2 along it"},
       {.path = "boundary.no_suction", .type = T::choice, .options = {"density", "pressure"}, .value = "density",
        .meaning = "how a fixed dynamic wall is kept from pulling fluid towards it: its density kept at or above rho0, or "
                   "its density left to the continuity equation and its pressure kept at or above 0 (a wall the "
                   "water left regains its density as the water returns, where the density floor ratchets it up "
-                  "wave by wave); the paddle keeps the density floor",
+                  "wave by wave); the paddle keeps the density floor. With model = \"mdbc\" the same two guards on "
+                  "the mirrored density, the paddle's too, with no memory either way",
        .reference = "Crespo, Gomez-Gesteira & Dalrymple 2007"},
       {.path = "boundary.layers", .type = T::integer,
        .derived = "dynamic 2; else ceil(2h/dx - 1), the first fluid row's support (2 at h = 1.3-1.5 dx)",

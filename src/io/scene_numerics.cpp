@@ -78,10 +78,11 @@ void read_boundary(SceneReader& r, Scene& s) {
   Numerics& n = s.numerics;
   const toml::table& bnd = r.table(r.root(), "", "boundary");
   n.boundary = r.choice(bnd, "boundary", "model",
-                        {BoundaryModelKind::dynamic, BoundaryModelKind::extrapolated, BoundaryModelKind::repulsive});
+                        {BoundaryModelKind::dynamic, BoundaryModelKind::mdbc, BoundaryModelKind::extrapolated,
+                         BoundaryModelKind::repulsive});
   n.arrangement = r.choice(bnd, "boundary", "arrangement", {BoundaryArrangement::lattice, BoundaryArrangement::staggered});
   n.wall_guard = r.choice(bnd, "boundary", "no_suction", {WallSuctionGuard::density, WallSuctionGuard::pressure});
-  // repulsive and extrapolated: enough rows behind the wall to fill the first fluid row's support (2h - dx/2
+  // repulsive, mdbc and extrapolated: enough rows behind the wall to fill the first fluid row's support (2h - dx/2
   // deep); 0 keeps the force-only wall of Monaghan & Kos (1999)
   const bool repulsive = n.boundary == BoundaryModelKind::repulsive;
   const int completion_rows = std::max(1, static_cast<int>(std::ceil(2.0 * n.h / n.dx - 1.0 - 1e-9)));
@@ -92,7 +93,7 @@ void read_boundary(SceneReader& r, Scene& s) {
   n.alpha_wall = r.number(bnd, "boundary", "alpha", {.def = n.alpha});
   if (n.shifting && !has_wall_rows(n.boundary))
     r.fail(bnd.get("model") ? bnd.get("model") : &bnd, "boundary.model",
-           "= \"repulsive\": [shifting] needs a boundary of wall particles (dynamic or extrapolated), which count in the concentration that it levels");
+           "= \"repulsive\": [shifting] needs a boundary of wall particles (dynamic, mdbc or extrapolated), which count in the concentration that it levels");
 }
 
 }  // namespace

@@ -20,6 +20,7 @@ const char* name(KernelKind k) { return k == KernelKind::wendland_c2 ? WendlandC
 const char* name(BoundaryModelKind b) {
   switch (b) {
     case BoundaryModelKind::dynamic: return "dynamic boundary particles (Dalrymple & Knio 2000)";
+    case BoundaryModelKind::mdbc: return "dynamic boundary particles, density mirrored from the fluid (mDBC, English et al. 2022)";
     case BoundaryModelKind::extrapolated: return "wall particles, pressure extrapolated from the fluid (Adami et al. 2012)";
     default: return "repulsive boundary force (Monaghan & Kos 1999)";
   }

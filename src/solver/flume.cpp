@@ -387,6 +387,36 @@ void add_repulsive_paddle(const FlumeParameters& s, Flume& f) {
   }
 }
 
+// mDBC (English et al. 2022): each wall particle's offset to its ghost node, twice the vector to the nearest
+// point of the wall surface (the tank outline, or the paddle's face at its rest position x = 0), so that the
+// node stands as far inside the water as the particle stands behind the wall. Behind a corner of the outline
+// the nearest point is the corner and the node the particle's reflection through it. The offsets travel in
+// Flume::normal_x, normal_z, zero for the fluid; a paddle particle's moves with it.
+void add_ghost_offsets(const FlumeParameters& s, Flume& f) {
+  const Particles& P = f.particles;
+  const auto outline = tank_outline(s.tank, paddle_back_travel(s));
+  f.normal_x.assign(P.size(), 0.0);
+  f.normal_z.assign(P.size(), 0.0);
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] == Kind::fluid) continue;
+    if (P.kind[i] == Kind::paddle) {
+      f.normal_x[i] = -2.0 * P.x[i];
+      continue;
+    }
+    double best = 1e300;
+    for (const auto& [a, b] : outline) {
+      const double ex = b.x - a.x, ez = b.z - a.z;
+      const double t = std::clamp(((P.x[i] - a.x) * ex + (P.z[i] - a.z) * ez) / (ex * ex + ez * ez), 0.0, 1.0);
+      const double vx = a.x + t * ex - P.x[i], vz = a.z + t * ez - P.z[i];
+      if (vx * vx + vz * vz < best) {
+        best = vx * vx + vz * vz;
+        f.normal_x[i] = 2.0 * vx;
+        f.normal_z[i] = 2.0 * vz;
+      }
+    }
+  }
+}
+
 }  // namespace
 
 Flume build_flume(const FlumeParameters& s) {
@@ -397,6 +427,7 @@ Flume build_flume(const FlumeParameters& s) {
     const bool lattice = s.numerics.arrangement == BoundaryArrangement::lattice;
     add_boundary_rows(s, f.eos, f.particles, s.numerics.boundary_layers, lattice);
     if (s.piston) add_paddle_rows(s, f.eos, f.particles, s.numerics.boundary_layers, lattice);
+    if (s.numerics.boundary == BoundaryModelKind::mdbc) add_ghost_offsets(s, f);
   } else {
     zero_normals_to_end(f);
     add_repulsive_boundary(s, f);

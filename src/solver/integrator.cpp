@@ -282,6 +282,10 @@ void Integrator::share(ParticleDomain& domain) {
   // a column's sums would miss the particles of the other processes
   if (breaking_)
     throw std::invalid_argument("[breaking]: not built for a run shared among processes; run it in one process");
+  // a ghost node up to 2 (layers - 1/2) dx inside the water reads beyond what the evaluation's interior reads
+  if (par_.numerics.boundary == BoundaryModelKind::mdbc)
+    throw std::invalid_argument("boundary.model = \"mdbc\": not built for a run shared among processes; run it in "
+                                "one process");
   domain_ = &domain;
   domain_->take_own_part(P_, particle_arrays(false));
   sort();

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "sphflume/kern/kernels.hpp"
+#include "sphflume/kern/mirrored_wall_density.hpp"
 #include "sphflume/kern/pair_terms.hpp"
 #include "sphflume/kern/xsph.hpp"
 #include "sphflume/solver/boundary_models.hpp"
@@ -73,6 +74,56 @@ void extrapolate_wall_pressure(Particles& P, const NeighbourGrid& g, const RateP
   }
 }
 
+// mDBC wall particles (English et al. 2022, kern/mirrored_wall_density.hpp): each one's pressure from the
+// fluid's density at its ghost node r_g = r_b + (normal_x, normal_z), the wall particle mirrored through the
+// wall surface, carried back to the particle with the wall's normal pressure gradient,
+// p_b = p(rho_g) + rho_g (g - a_b).(r_b - r_g), as Adami, Hu & Adams (2012, eq. 27) carry each fluid
+// neighbour's: at a wall the fluid's normal acceleration is the wall's, so that gradient is the momentum
+// equation's, where the full mDBC's fitted density gradient is a noisy estimate of it, multiplied by up to
+// 2 (layers - 1/2) dx (without density diffusion it drove the still tank unstable at alpha = 0.01), and
+// zero where the node's support is too thin to fit one (a deep row's node above the water of a shallow
+// wedge: its wall then pulled the water into the bed). a_b is the paddle's acceleration for paddle
+// particles. A node with no fluid neighbour leaves its wall at rho0. No suction: the pressure is kept at or
+// above zero, and unless boundary.no_suction = "pressure" the density with it at or above rho0. Neither
+// has a memory: the next evaluation starts again from the fluid.
+template <class K>
+void mirror_wall_density(Particles& P, const NeighbourGrid& g, const RateParams& prm, IndexRange r) {
+  const double h = prm.h, support2 = K::support * K::support * h * h, m = P.mass;
+  const TaitEos eos = prm.eos;
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::size_t b = r.begin; b < r.end; ++b) {
+    if (P.kind[b] == Kind::fluid) continue;
+    const double ox = prm.normal_x[b], oz = prm.normal_z[b];
+    const double xg = P.x[b] + ox, zg = P.z[b] + oz;
+    GhostNodeSums sums;
+    for_each_fluid_neighbour(P, g, g.cell_x(xg), g.cell_z(zg), xg, zg, support2,
+                             [&](std::uint32_t f, double dx, double dz, double r2) {
+                               const double q = std::sqrt(r2);
+                               sums.add(m / P.rho[f], m, K::W(q, h), K::dWdr_over_r(q, h), dx, dz);
+                             });
+    double p = 0.0;
+    if (!sums.empty()) {
+      const bool paddle = P.kind[b] == Kind::paddle;
+      const double gx = paddle ? -prm.paddle_ax : 0.0, gz = -prm.gravity - (paddle ? prm.paddle_az : 0.0);
+      const double rho_g = english_2022_ghost_density(sums, eos.rho0);
+      p = adami_2012_wall_pressure_term(tait_pressure(eos, rho_g), rho_g, gx, gz, -ox, -oz);
+    }
+    const double rho = prm.wall_pressure_floor ? tait_density(eos, p) : tait_density(eos, std::max(p, 0.0));
+    p = std::max(p, 0.0);
+    P.rho[b] = rho;
+    P.p[b] = p;
+    P.pr[b] = p / (rho * rho);
+    P.c[b] = tait_sound_speed(eos, rho);
+  }
+}
+
+// The walls' pressure where the model takes it from the fluid: mirrored (mDBC) or extrapolated (Adami).
+template <class K, class BM>
+void wall_pressure_from_fluid(Particles& P, const NeighbourGrid& g, const RateParams& prm, IndexRange r) {
+  if constexpr (BM::density_from_ghost) mirror_wall_density<K>(P, g, prm, r);
+  else if constexpr (BM::pressure_from_fluid) extrapolate_wall_pressure<K, BM>(P, g, prm, r);
+}
+
 // Pressure, p / rho^2 and sound speed of every particle from its density (Tait), and its sums cleared.
 template <bool SH>
 void start_evaluation(Particles& P, const RateParams& prm, IndexRange r) {
@@ -123,7 +174,7 @@ void rates_impl(Particles& P, const NeighbourGrid& g, const RateParams& prm, con
   };
   if (part.which == EvaluationPart::whole) {
     start_evaluation<SH>(P, prm, {0, n});
-    if constexpr (BM::pressure_from_fluid) extrapolate_wall_pressure<K, BM>(P, g, prm, {0, n});
+    wall_pressure_from_fluid<K, BM>(P, g, prm, {0, n});
     sweep(0, g.ncx);
     finish_evaluation<BM>(P, prm);
     return;
@@ -132,16 +183,14 @@ void rates_impl(Particles& P, const NeighbourGrid& g, const RateParams& prm, con
   const IndexRange walls = particles_of_columns(g, part.first, part.last + 1);
   if (part.which == EvaluationPart::interior) {
     start_evaluation<SH>(P, prm, read);
-    if constexpr (BM::pressure_from_fluid) extrapolate_wall_pressure<K, BM>(P, g, prm, walls);
+    wall_pressure_from_fluid<K, BM>(P, g, prm, walls);
     sweep(part.first, part.last);
     return;
   }
   start_evaluation<SH>(P, prm, {0, read.begin});
   start_evaluation<SH>(P, prm, {read.end, n});
-  if constexpr (BM::pressure_from_fluid) {
-    extrapolate_wall_pressure<K, BM>(P, g, prm, {0, walls.begin});
-    extrapolate_wall_pressure<K, BM>(P, g, prm, {walls.end, n});
-  }
+  wall_pressure_from_fluid<K, BM>(P, g, prm, {0, walls.begin});
+  wall_pressure_from_fluid<K, BM>(P, g, prm, {walls.end, n});
   sweep(0, part.first);
   sweep(part.last, g.ncx);
   finish_evaluation<BM>(P, prm);

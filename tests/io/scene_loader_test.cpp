@@ -123,7 +123,7 @@ TEST(SceneLoader, TheBreakingModelIsOnWhenItsTableIsPresent) {
 TEST(SceneLoader, BadChoiceListsAllowedValues) {
   const std::string e = error_of(std::string(kMinimal) + "[boundary]\nmodel = \"ghost\"\n");
   EXPECT_NE(e.find("scene.toml:12:9"), std::string::npos) << e;
-  EXPECT_NE(e.find("\"dynamic\", \"extrapolated\", \"repulsive\""), std::string::npos) << e;
+  EXPECT_NE(e.find("\"dynamic\", \"mdbc\", \"extrapolated\", \"repulsive\""), std::string::npos) << e;
 }
 
 TEST(SceneLoader, BoundaryLayersDefaultToTheKernelSupportAndZeroOnlyForTheRepulsiveWall) {
@@ -135,6 +135,7 @@ TEST(SceneLoader, BoundaryLayersDefaultToTheKernelSupportAndZeroOnlyForTheRepuls
   EXPECT_EQ(layers({"boundary.model=repulsive", "sph.h_over_dx=2.0"}), 3);   // 3.5 dx behind the wall
   EXPECT_EQ(layers({"boundary.model=repulsive", "boundary.layers=0"}), 0);   // the force-only wall
   EXPECT_EQ(layers({"boundary.model=extrapolated", "sph.h_over_dx=2.0"}), 3);
+  EXPECT_EQ(layers({"boundary.model=mdbc", "sph.h_over_dx=2.0"}), 3);  // the first fluid row's support, as extrapolated
   EXPECT_EQ(layers({"sph.h_over_dx=2.0"}), 2);  // the dynamic model's default is the scene's to change
   const std::string e = error_of(std::string(kMinimal) + "[boundary]\nlayers = 0\n");
   EXPECT_NE(e.find("scene.toml:12:10"), std::string::npos) << e;

@@ -157,6 +157,58 @@ TEST(Flume, DynamicBoundaryRowsLieBehindTheWalls) {
   EXPECT_GT(nb, 200u);
 }
 
+// mDBC: each wall particle's ghost node (the particle plus its offset) is its reflection through the nearest
+// point of the wall surface, inside the tank; the flat bed's row k straight above at (k + 1/2) dx, a
+// corner's particles reflected through the corner. Without a paddle the left wall is a wall like the others.
+TEST(Flume, MirroredWallGhostNodesAreTheWallParticlesReflectedIntoTheTank) {
+  const Scene s = tank_scene("[boundary]\nmodel = \"mdbc\"\nlayers = 3\n");
+  const Flume f = build_flume(s);
+  const Particles& p = f.particles;
+  const double dx = s.numerics.dx;
+  ASSERT_EQ(f.normal_x.size(), p.size());
+  std::size_t flat = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] == Kind::fluid) {
+      EXPECT_EQ(f.normal_x[i], 0.0);
+      EXPECT_EQ(f.normal_z[i], 0.0);
+      continue;
+    }
+    const double xg = p.x[i] + f.normal_x[i], zg = p.z[i] + f.normal_z[i];
+    EXPECT_GE(xg, -1e-9) << p.x[i] << " " << p.z[i];
+    EXPECT_LE(xg, 1.0 + 1e-9) << p.x[i] << " " << p.z[i];
+    EXPECT_GE(zg, s.tank.bed_z(xg) - 1e-9) << p.x[i] << " " << p.z[i];
+    // the offset is twice the way to the nearest wall; the node is no farther from the walls than the particle
+    // (nearer where it lands by another wall, in the corner of the bed and the end wall)
+    const double behind = distance_to_outline(s, p.x[i], p.z[i]);
+    EXPECT_NEAR(std::hypot(f.normal_x[i], f.normal_z[i]), 2.0 * behind, 1e-9) << p.x[i] << " " << p.z[i];
+    EXPECT_LE(distance_to_outline(s, xg, zg), behind + 1e-9) << p.x[i] << " " << p.z[i];
+    EXPECT_GT(behind, 0.45 * dx);  // the first row's node stands dx from it
+    if (p.x[i] > 0.1 && p.x[i] < 0.4) {
+      ++flat;
+      EXPECT_NEAR(f.normal_x[i], 0.0, 1e-12);
+      EXPECT_NEAR(f.normal_z[i], -2.0 * p.z[i], 1e-12);
+    }
+  }
+  EXPECT_EQ(flat, 3u * 15u);  // three rows of the 15 columns between x = 0.1 and 0.4
+}
+
+// With a paddle, its rows mirror through its face at the rest position x = 0.
+TEST(Flume, MirroredPaddleGhostNodesStandInFrontOfItsFace) {
+  Scene s = tank_scene("[boundary]\nmodel = \"mdbc\"\n");
+  s.piston = PistonPaddle{};
+  const Flume f = build_flume(s);
+  const Particles& p = f.particles;
+  std::size_t paddle = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::paddle) continue;
+    ++paddle;
+    EXPECT_LT(p.x[i], 0.0);
+    EXPECT_DOUBLE_EQ(f.normal_x[i], -2.0 * p.x[i]);
+    EXPECT_EQ(f.normal_z[i], 0.0);
+  }
+  EXPECT_GT(paddle, 50u);
+}
+
 // The bed behind the paddle's rest position and the bed in front of it are one lattice, whatever the
 // depth's ratio to dx: at dx = 0.00503 m (depth / dx = 99.5) the two overlapped offset by half a spacing and
 // both were kept, and at dx = 0.00402 m the seam left a 1.38 dx hole; either let a fluid particle through the

@@ -221,6 +221,37 @@ TEST(Integrator, UnderThePressureFloorAWallsDensityIsItsFluidKernelSumsChange) {
   EXPECT_GT(floored, 0.1 * change_d);  // the floor's ratchet: walls keep what the clamp added
 }
 
+// mDBC walls (boundary.model = "mdbc") take their density from the fluid at every evaluation and keep nothing
+// of their own: a collapsing column's run resumed with every wall density wiped to rho0 steps on bit for bit
+// with the run that kept them. The integrated dynamic wall carries its history in its density, so the same
+// wipe changes its next step (the check that the comparison can fail).
+double largest_step_change_after_wiping_wall_densities(const char* model) {
+  char text[512];
+  std::snprintf(text, sizeof text,
+                "[tank]\nlength = 0.3\nheight = 0.3\n[[fluid.block]]\nx_min = 0.0\nx_max = 0.1\nz_min = 0.0\n"
+                "z_max = 0.1\n[particles]\ndx = 0.01\n[time]\nend = 0.05\ndt = 1e-4\n[boundary]\nmodel = \"%s\"\n",
+                model);
+  const Scene s = load_scene_text(text, "block.toml").scene;
+  Integrator a(s, build_flume(s));
+  for (int n = 0; n < 300; ++n) a.step(1e-4);
+  IntegratorState wiped = a.state();
+  for (std::size_t i = 0; i < wiped.rho.size(); ++i)
+    if (wiped.kind[i] != Kind::fluid) wiped.rho[i] = s.fluid.rho0;
+  Integrator b(s, build_flume(s));
+  b.resume(std::move(wiped));
+  a.step(1e-4);
+  b.step(1e-4);
+  double d = 0.0;
+  for (std::size_t i = 0; i < a.particles().size(); ++i)
+    if (a.particles().kind[i] == Kind::fluid) d = std::max(d, std::abs(a.particles().w[i] - b.particles().w[i]));
+  return d;
+}
+
+TEST(Integrator, AMirroredWallsDensityIsTheFluidsAloneAndHoldsNoMemory) {
+  EXPECT_EQ(largest_step_change_after_wiping_wall_densities("mdbc"), 0.0);
+  EXPECT_GT(largest_step_change_after_wiping_wall_densities("dynamic"), 1e-6);
+}
+
 // A run of scene s resumed from a's state(), stepped beside a `steps` times: the two runs to compare.
 std::unique_ptr<Integrator> resumed_beside(const Scene& s, Integrator& a, int steps) {
   auto b = std::make_unique<Integrator>(s, build_flume(s));

@@ -37,8 +37,8 @@ struct PairOperand {
 };
 
 // A fluid particle's P / rho^2 in a pair with a wall when the wall may only push: max(P / rho^2, 0). A fluid
-// particle in tension (P < 0) next to an extrapolated wall, whose pressure is kept at or above zero, would
-// otherwise be pulled into it (Adami et al. 2012 take a background pressure against this; the flume's free
+// particle in tension (P < 0) next to an extrapolated or mirrored wall, whose pressure is kept at or above
+// zero, would otherwise be pulled into it (Adami et al. 2012 take a background pressure against this; the flume's free
 // surface leaves no room for one).
 inline double wall_pair_pressure_term(double pr) { return pr > 0.0 ? pr : 0.0; }
 
@@ -101,9 +101,11 @@ struct PairTerms {
 // The pair terms. fi, fj: 1 for fluid, 0 for a wall particle (not both 0); they select what a wall takes
 // without a branch, so that a block of pairs vectorises (Lanes: the kernel's arithmetic form of max(x, 0)).
 // drho_hydrostatic: rho^H_j - rho^H_i of Fourtakas et al. (2019), taken off the density difference of the
-// diffusion (DD = fourtakas_2019 only). AdamiWall: a fluid-wall pair takes the fluid's pressure no lower than
-// zero (wall_pair_pressure_term) and the viscous term the operands' uv, wv.
-template <class K, DiffusionKind DD, bool Volumes, bool XS, bool Lanes, bool AdamiWall = false>
+// diffusion (DD = fourtakas_2019 only). AdamiWall: the viscous term of a fluid-wall pair takes the operands'
+// uv, wv; ClipWallTension (with AdamiWall unless told): a fluid-wall pair takes the fluid's pressure no lower
+// than zero (wall_pair_pressure_term).
+template <class K, DiffusionKind DD, bool Volumes, bool XS, bool Lanes, bool AdamiWall = false,
+          bool ClipWallTension = AdamiWall>
 [[gnu::always_inline]] inline PairTerms wcsph_pair_terms(const PairConstants& k, const PairOperand& i,
                                                          const PairOperand& j, double fi, double fj, double dx,
                                                          double dz, double r2, double drho_hydrostatic) {
@@ -129,7 +131,7 @@ template <class K, DiffusionKind DD, bool Volumes, bool XS, bool Lanes, bool Ada
   const double pi_ij =
       monaghan_1992_pi_approaching(both * k.alpha + (1.0 - both) * k.alpha_wall, 0.5 * (i.c + j.c), mu, inv_rho_mean);
   double pri = i.pr, prj = j.pr;
-  if constexpr (AdamiWall) {
+  if constexpr (ClipWallTension) {
     pri = both * pri + (1.0 - both) * wall_pair_pressure_term(pri);
     prj = both * prj + (1.0 - both) * wall_pair_pressure_term(prj);
   }

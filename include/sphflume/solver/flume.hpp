@@ -19,8 +19,9 @@ struct BedTable {
 
 struct Flume {
   Particles particles;
-  // Repulsive model only: the inward wall normal of each force-row particle; zero for fluid and for the
-  // kernel-completion rows (empty with the dynamic model).
+  // Repulsive model: the inward wall normal of each force-row particle, zero for fluid and for the
+  // kernel-completion rows. mDBC: each wall particle's offset to its ghost node, twice its vector to the wall
+  // surface, zero for fluid. Empty with the dynamic and extrapolated models.
   std::vector<double> normal_x, normal_z;
   double wall_spacing = 0.0;  // spacing of repulsive wall particles along the wall
   double wall_offset = 0.0;   // how far the repulsive wall row stands behind the bed surface

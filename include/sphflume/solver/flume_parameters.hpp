@@ -16,9 +16,10 @@
 namespace sphflume {
 
 // dynamic: wall particles whose density follows the continuity equation (Dalrymple & Knio 2000);
-// extrapolated: the same particles with the pressure extrapolated from the fluid (Adami, Hu & Adams 2012);
+// mdbc: the same particles, their density from the fluid at a ghost node mirrored through the wall (English
+// et al. 2022); extrapolated: the same particles with the pressure extrapolated from the fluid (Adami, Hu & Adams 2012);
 // repulsive: a force row (Monaghan & Kos 1999) with optional kernel-completion rows.
-enum class BoundaryModelKind { dynamic, extrapolated, repulsive };
+enum class BoundaryModelKind { dynamic, mdbc, extrapolated, repulsive };
 // The wall is rows of particles on the fluid's lattice (built, shifted and time-stepped alike).
 constexpr bool has_wall_rows(BoundaryModelKind b) { return b != BoundaryModelKind::repulsive; }
 // The wall's particles (all, or the repulsive wall's completion rows) take their pressure from the fluid.
@@ -32,7 +33,9 @@ enum class BoundaryArrangement { lattice, staggered };
 // keeps what the water's return then adds on top, and the wall's density and the gap before it grow wave by
 // wave (docs/validation/surf_zone.md). `pressure`: a fixed wall's density follows the continuity equation
 // freely, so a wall the water left regains its density as the water returns, and its pressure is kept at or
-// above 0; the paddle keeps the density floor (its strokes uncover and cover its face every period).
+// above 0; the paddle keeps the density floor (its strokes uncover and cover its face every period). mDBC
+// walls, whose density is taken afresh from the fluid each evaluation, apply either guard to all their
+// particles, the paddle's too, without a memory.
 enum class WallSuctionGuard { density, pressure };
 enum class IntegratorKind { predictor_corrector, symplectic };
 // Rows of the level fill: `lattice` dz apart at every depth; `hydrostatic` each as thick as its particle's
@@ -100,11 +103,12 @@ struct Numerics {
   bool shift_along_walls = false;        // next to a wall only the part of the shift along it
 };
 
-// The fixed walls' pressure is floored at 0 and their density left free (boundary.no_suction = "pressure" on
-// dynamic walls, whose density follows the continuity equation): the one place the integrator, the rates and
-// the stability watch take it from.
+// The walls' pressure is floored at 0 and their density left free (boundary.no_suction = "pressure" on
+// dynamic walls, whose density follows the continuity equation, or on mDBC walls): the one place the
+// integrator, the rates and the stability watch take it from.
 inline bool floors_wall_pressure(const Numerics& n) {
-  return n.boundary == BoundaryModelKind::dynamic && n.wall_guard == WallSuctionGuard::pressure;
+  return (n.boundary == BoundaryModelKind::dynamic || n.boundary == BoundaryModelKind::mdbc) &&
+         n.wall_guard == WallSuctionGuard::pressure;
 }
 
 struct TimeControl {

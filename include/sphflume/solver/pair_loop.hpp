@@ -116,7 +116,7 @@ struct PairLoop {
                                           branchless_min(mu, 0.0), inv_rho_mean);
     if constexpr (SH) shifting_pair(a, j, fj, W, F, duij, dwij, dx, dz, r2);
     double pri = a.op.pr, prj = pr[j];
-    if constexpr (BM::adami_wall_pairs) {
+    if constexpr (BM::clips_fluid_tension) {
       if (!fi) prj = wall_pair_pressure_term(prj);
       if (!fj) pri = wall_pair_pressure_term(pri);
     }
@@ -219,7 +219,8 @@ struct PairLoop {
   [[gnu::always_inline]] PairTerms terms(const PairOperand& oi, double fi, std::uint32_t j, double fj, double dx,
                                          double dz, double r2) const {
     const double hydro = DD == DiffusionKind::fourtakas_2019 ? hydrostatic.series(dz) : 0.0;
-    return wcsph_pair_terms<K, DD, DD != DiffusionKind::none || SH, XS, true, BM::adami_wall_pairs>(
+    return wcsph_pair_terms<K, DD, DD != DiffusionKind::none || SH, XS, true, BM::adami_wall_pairs,
+                            BM::clips_fluid_tension>(
         k, oi, operand(j), fi, fj, dx, dz, r2, hydro);
   }
 
