@@ -1,14 +1,13 @@
-# tools/strip_volume_level.py (TOOL) on a short, coarse run of Hansen & Svendsen 031041 (dx = 0.04, 2 s,
-# snapshots every 0.25 s): the wave has not broken and the particles stand as their densities say, so the
-# gauges' level and their strips' level by volume agree within a millimetre on average offshore, and at each
-# gauge within 10 mm (one particle crossing a strip's edge is dx^2 / w = 3.3 mm here; a strip summed over
+# tools/strip_volume_level.py (TOOL) on a short run of Hansen & Svendsen 031041 (its dx = 0.02, 2 s, snapshots
+# every 0.25 s): the wave has not broken and the particles stand as their densities say, so the gauges' level
+# and their strips' level by volume agree within a millimetre on average offshore, and at each gauge within
+# 10 mm (one particle crossing a strip's edge is dx^2 / w = 1.7 mm here; a strip summed over
 # the wrong particles, a wrong mass or width, or a still volume not taken from the first snapshot put them
 # centimetres apart); the snapshots carry the particles' mass the tool reads.
 include(${CMAKE_CURRENT_LIST_DIR}/python.cmake)
 file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${SPHFLUME} run ${SCENE} --out ${OUT} --no-plot --threads 1 --set particles.dx=0.04
-                        --set time.end=2.0 --set output.interval=0.25 --set gauges.analysis_start=0.5
-                        --set gauges.analysis_end=2.0
+execute_process(COMMAND ${SPHFLUME} run ${SCENE} --out ${OUT} --no-plot --threads 1 --set time.end=2.0
+                        --set output.interval=0.25 --set gauges.analysis_start=0.5 --set gauges.analysis_end=2.0
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "sphflume run exited ${rc}: ${out} ${err}")
@@ -19,7 +18,7 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "strip_volume_level.py exited ${rc}: ${out} ${err}")
 endif()
 message(STATUS "${out}")
-if(NOT out MATCHES "window \\[0\\.5, 2\\] s, strip 0\\.480 m wide \\(12\\.0 spacings\\)")
+if(NOT out MATCHES "window \\[0\\.5, 2\\] s, strip 0\\.240 m wide \\(12\\.0 spacings\\)")
   message(FATAL_ERROR "no header with the window and the strip: ${out}")
 endif()
 # every gauge row: | name | x | snapshots | gauge mean | gauge - volume (+- s.e.) | mean by volume |
