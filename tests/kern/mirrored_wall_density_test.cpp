@@ -75,8 +75,8 @@ TEST(MirroredWallDensity, AOneSidedFitIsKeptWithinItsNeighboursDensities) {
       s.add(kMass / rho, kMass, WendlandC2::W(r, kH), WendlandC2::dWdr_over_r(r, kH), rx, rz);
     }
   ASSERT_GT(std::abs(ghost_node_determinant(s)), kGhostDeterminantLimit);
-  EXPECT_EQ(s.rho_max, 1008.0);
-  EXPECT_EQ(english_2022_ghost_density(s, 1000.0), 1008.0);
+  EXPECT_DOUBLE_EQ(s.rho_max, 1008.0);
+  EXPECT_DOUBLE_EQ(english_2022_ghost_density(s, 1000.0), 1008.0);
 }
 
 }  // namespace

@@ -37,8 +37,8 @@ struct PairOperand {
 };
 
 // A fluid particle's P / rho^2 in a pair with a wall when the wall may only push: max(P / rho^2, 0). A fluid
-// particle in tension (P < 0) next to an extrapolated or mirrored wall, whose pressure is kept at or above
-// zero, would otherwise be pulled into it (Adami et al. 2012 take a background pressure against this; the flume's free
+// particle in tension (P < 0) next to an extrapolated wall, whose pressure is kept at or above zero, would
+// otherwise be pulled into it (Adami et al. 2012 take a background pressure against this; the flume's free
 // surface leaves no room for one).
 inline double wall_pair_pressure_term(double pr) { return pr > 0.0 ? pr : 0.0; }
 

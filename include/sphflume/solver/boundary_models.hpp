@@ -23,10 +23,9 @@ struct DynamicBoundary {
 
 // English et al. (2022), Comput. Part. Mech. 9, 1 (mDBC): the dynamic boundary's particles, their density
 // taken every evaluation from the fluid at a ghost node mirrored through the wall surface
-// (kern/mirrored_wall_density.hpp) instead of integrated. Its fluid-wall pairs take the fluid's pressure no
-// lower than zero (clips_fluid_tension), as Adami's: the wall's pressure is kept at or above zero, so a
-// fluid particle in tension in the thin water of a swash would otherwise be drawn into the bed (measured on
-// Hansen & Svendsen's slope, 0.5 dx into it within 5 s).
+// (kern/mirrored_wall_density.hpp) instead of integrated. Its fluid-wall pairs are the dynamic wall's: the
+// fluid's tension counts in them (no clips_fluid_tension). Clipped as Adami's, the thin water of Hansen &
+// Svendsen's swash lost the wall's pull and pulled itself apart (a fluid density of 698 kg/m^3 within 0.5 s).
 struct MirroredBoundary {
   static constexpr BoundaryModelKind kind = BoundaryModelKind::mdbc;
   static constexpr bool wall_density_evolves = false;
@@ -39,9 +38,9 @@ struct MirroredBoundary {
 
 // Adami, Hu & Adams (2012), J. Comput. Phys. 231, 7057: the same wall particles, their pressure extrapolated
 // from the fluid next to them every evaluation (kern/pair_terms.hpp adami_2012_wall_pressure_term). In its
-// fluid-wall pairs (adami_wall_pairs) the fluid's pressure counts no lower than zero, so that the wall only
-// pushes, and the viscous term takes the fluid's velocity mirrored through the wall
-// (adami_2012_mirrored_wall_velocity): without them fluid in tension at a dam-break front is drawn into the
+// fluid-wall pairs the fluid's pressure counts no lower than zero (clips_fluid_tension), so that the wall only
+// pushes, and the viscous term takes the fluid's velocity mirrored through the wall (adami_wall_pairs,
+// adami_2012_mirrored_wall_velocity): without them fluid in tension at a dam-break front is drawn into the
 // bed (docs/validation/dam_break.md).
 struct ExtrapolatedBoundary {
   static constexpr BoundaryModelKind kind = BoundaryModelKind::extrapolated;

@@ -19,7 +19,7 @@ namespace sphflume {
 // mdbc: the same particles, their density from the fluid at a ghost node mirrored through the wall (English
 // et al. 2022); extrapolated: the same particles with the pressure extrapolated from the fluid (Adami, Hu & Adams 2012);
 // repulsive: a force row (Monaghan & Kos 1999) with optional kernel-completion rows.
-enum class BoundaryModelKind { dynamic, mdbc, extrapolated, repulsive };
+enum class BoundaryModelKind { dynamic, extrapolated, repulsive, mdbc };  // mdbc last: fingerprints keep the others' numbers
 // The wall is rows of particles on the fluid's lattice (built, shifted and time-stepped alike).
 constexpr bool has_wall_rows(BoundaryModelKind b) { return b != BoundaryModelKind::repulsive; }
 // The wall's particles (all, or the repulsive wall's completion rows) take their pressure from the fluid.
