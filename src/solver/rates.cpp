@@ -27,12 +27,22 @@ IndexRange particles_of_columns(const NeighbourGrid& g, int first, int last) {
   return {at(first), std::max(at(first), at(last))};
 }
 
+// g - a_b, the body force a wall particle's pressure is carried along (Adami, Hu & Adams 2012, eq. 27): a_b
+// the paddle's acceleration for paddle particles, zero for fixed walls.
+struct WallBodyForce {
+  double gx, gz;
+};
+WallBodyForce wall_body_force(const RateParams& prm, Kind k) {
+  const bool paddle = k == Kind::paddle;
+  return {paddle ? -prm.paddle_ax : 0.0, -prm.gravity - (paddle ? prm.paddle_az : 0.0)};
+}
+
 // Wall particles of the extrapolated model, and the kernel-completion particles of the repulsive wall (those
 // without a force-row normal): pressure extrapolated from their fluid neighbours,
 // P_b = sum_f (P_f + rho_f (g - a_b).(r_b - r_f)) W_bf / sum_f W_bf (Adami, Hu & Adams 2012, eq. 27), none
-// below zero, and the density of that pressure. a_b is the paddle's acceleration for paddle particles, zero
-// for fixed walls. A particle with no fluid neighbour rests at rho0. With BM::adami_wall_pairs the same sums
-// give the wall's mirrored velocity for the viscous term (eq. 23); a fluid particle's is its own.
+// below zero, and the density of that pressure (g - a_b: wall_body_force). A particle with no fluid neighbour
+// rests at rho0. With BM::adami_wall_pairs the same sums give the wall's mirrored velocity for the viscous
+// term (eq. 23); a fluid particle's is its own.
 template <class K, class BM>
 void extrapolate_wall_pressure(Particles& P, const NeighbourGrid& g, const RateParams& prm, IndexRange r) {
   const std::size_t n = P.size();
@@ -49,8 +59,7 @@ void extrapolate_wall_pressure(Particles& P, const NeighbourGrid& g, const RateP
       continue;
     }
     if (prm.normal_x && (prm.normal_x[b] != 0.0 || prm.normal_z[b] != 0.0)) continue;
-    const bool paddle = P.kind[b] == Kind::paddle;
-    const double gx = paddle ? -prm.paddle_ax : 0.0, gz = -prm.gravity - (paddle ? prm.paddle_az : 0.0);
+    const auto [gx, gz] = wall_body_force(prm, P.kind[b]);
     double sw = 0.0, spw = 0.0, suw = 0.0, sww = 0.0, snx = 0.0, snz = 0.0;
     for_each_fluid_neighbour_of(P, g, b, support2, [&](std::uint32_t f, double dx, double dz, double r2) {
       const double W = K::W(std::sqrt(r2), h);
@@ -82,10 +91,10 @@ void extrapolate_wall_pressure(Particles& P, const NeighbourGrid& g, const RateP
 // equation's, where the full mDBC's fitted density gradient is a noisy estimate of it, multiplied by up to
 // 2 (layers - 1/2) dx (without density diffusion it drove the still tank unstable at alpha = 0.01), and
 // zero where the node's support is too thin to fit one (a deep row's node above the water of a shallow
-// wedge: its wall then pulled the water into the bed). a_b is the paddle's acceleration for paddle
-// particles. A node with no fluid neighbour leaves its wall at rho0. No suction: the pressure is kept at or
-// above zero, and unless boundary.no_suction = "pressure" the density with it at or above rho0. Neither
-// has a memory: the next evaluation starts again from the fluid.
+// wedge: its wall then pulled the water into the bed); g - a_b is wall_body_force's. A node with no fluid
+// neighbour leaves its wall at rho0. No suction: the pressure is kept at or above zero, and unless
+// boundary.no_suction = "pressure" the density with it at or above rho0. Neither has a memory: the next
+// evaluation starts again from the fluid.
 template <class K>
 void mirror_wall_density(Particles& P, const NeighbourGrid& g, const RateParams& prm, IndexRange r) {
   const double h = prm.h, support2 = K::support * K::support * h * h, m = P.mass;
@@ -99,12 +108,11 @@ void mirror_wall_density(Particles& P, const NeighbourGrid& g, const RateParams&
     for_each_fluid_neighbour(P, g, g.cell_x(xg), g.cell_z(zg), xg, zg, support2,
                              [&](std::uint32_t f, double dx, double dz, double r2) {
                                const double q = std::sqrt(r2);
-                               sums.add(m / P.rho[f], m, K::W(q, h), K::dWdr_over_r(q, h), dx, dz);
+                               sums.add(m, P.rho[f], K::W(q, h), K::dWdr_over_r(q, h), dx, dz);
                              });
     double p = 0.0;
     if (!sums.empty()) {
-      const bool paddle = P.kind[b] == Kind::paddle;
-      const double gx = paddle ? -prm.paddle_ax : 0.0, gz = -prm.gravity - (paddle ? prm.paddle_az : 0.0);
+      const auto [gx, gz] = wall_body_force(prm, P.kind[b]);
       const double rho_g = english_2022_ghost_density(sums, eos.rho0);
       p = adami_2012_wall_pressure_term(tait_pressure(eos, rho_g), rho_g, gx, gz, -ox, -oz);
     }

@@ -29,7 +29,7 @@ GhostNodeSums sums_over_fluid(double xg, double zg, double z_lo, double z_hi, do
       const double rx = xg - x, rz = zg - z, r = std::hypot(rx, rz);
       if (r >= WendlandC2::support * kH) continue;
       const double rho = linear_rho(x, z);
-      s.add(kMass / rho, kMass, WendlandC2::W(r, kH), WendlandC2::dWdr_over_r(r, kH), rx, rz);
+      s.add(kMass, rho, WendlandC2::W(r, kH), WendlandC2::dWdr_over_r(r, kH), rx, rz);
     }
   return s;
 }
@@ -57,7 +57,7 @@ TEST(MirroredWallDensity, AThinSupportFallsBackToTheShepardMean) {
   EXPECT_NEAR(english_2022_ghost_density(half, 1000.0), linear_rho(0.0, 8.0 * kDx), 1e-9 * 1000.0);
 
   GhostNodeSums one;
-  one.add(kMass / 1003.0, kMass, WendlandC2::W(0.5 * kDx, kH), WendlandC2::dWdr_over_r(0.5 * kDx, kH), 0.0, 0.5 * kDx);
+  one.add(kMass, 1003.0, WendlandC2::W(0.5 * kDx, kH), WendlandC2::dWdr_over_r(0.5 * kDx, kH), 0.0, 0.5 * kDx);
   EXPECT_EQ(ghost_node_determinant(one), 0.0);
   EXPECT_NEAR(english_2022_ghost_density(one, 1000.0), 1003.0, 1e-9);
   EXPECT_EQ(english_2022_ghost_density(GhostNodeSums{}, 1000.0), 1000.0);  // no fluid: rest
@@ -72,7 +72,7 @@ TEST(MirroredWallDensity, AOneSidedFitIsKeptWithinItsNeighboursDensities) {
     for (const auto& [z, rho] : {std::pair{0.8 * kDx, 1008.0}, std::pair{1.4 * kDx, 1000.0}}) {
       const double rx = -i * kDx, rz = -z, r = std::hypot(rx, rz);
       if (r >= WendlandC2::support * kH) continue;
-      s.add(kMass / rho, kMass, WendlandC2::W(r, kH), WendlandC2::dWdr_over_r(r, kH), rx, rz);
+      s.add(kMass, rho, WendlandC2::W(r, kH), WendlandC2::dWdr_over_r(r, kH), rx, rz);
     }
   ASSERT_GT(std::abs(ghost_node_determinant(s)), kGhostDeterminantLimit);
   EXPECT_DOUBLE_EQ(s.rho_max, 1008.0);

@@ -21,16 +21,16 @@ struct GhostNodeSums {
   double b[3] = {};
   double rho_max = -1e300;  // the neighbours' largest density bounds the interpolation
 
-  // One fluid neighbour: its volume V = m / rho_f, its mass m, the kernel W and F = W'(r) / r at r, and
-  // r = r_g - r_f.
-  void add(double V, double m, double W, double F, double rx, double rz) {
+  // One fluid neighbour: its mass m and density rho_f, the kernel W and F = W'(r) / r at r, and r = r_g - r_f.
+  void add(double m, double rho_f, double W, double F, double rx, double rz) {
+    const double V = m / rho_f;
     const double row[3] = {W, F * rx, F * rz};
     const double col[3] = {1.0, rx, rz};
     for (int i = 0; i < 3; ++i) {
       for (int j = 0; j < 3; ++j) a[i][j] += V * row[i] * col[j];
       b[i] += m * row[i];
     }
-    rho_max = std::max(rho_max, m / V);
+    rho_max = std::max(rho_max, rho_f);
   }
   bool empty() const { return !(a[0][0] > 0.0); }
 };

@@ -22,8 +22,6 @@ namespace sphflume {
 enum class BoundaryModelKind { dynamic, extrapolated, repulsive, mdbc };  // mdbc last: fingerprints keep the others' numbers
 // The wall is rows of particles on the fluid's lattice (built, shifted and time-stepped alike).
 constexpr bool has_wall_rows(BoundaryModelKind b) { return b != BoundaryModelKind::repulsive; }
-// The wall's particles (all, or the repulsive wall's completion rows) take their pressure from the fluid.
-constexpr bool extrapolates_wall_pressure(BoundaryModelKind b) { return b != BoundaryModelKind::dynamic; }
 // Dynamic boundary rows: `lattice` continues the fluid lattice (rows (k+1/2) dx behind the wall);
 // `staggered` is the SPHysics arrangement (rows (k+1) dx/2 behind the wall, shifted dx/2 along it).
 enum class BoundaryArrangement { lattice, staggered };
