@@ -23,7 +23,8 @@ add_library(wavegen STATIC
   src/bound_waves.cpp
   src/closed_loop.cpp
   src/periodic_record.cpp
-  src/reflection_analysis.cpp)
+  src/reflection_analysis.cpp
+  src/shoaling.cpp)
 add_library(sphflume::wavegen ALIAS wavegen)
 target_include_directories(wavegen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(wavegen PUBLIC cxx_std_20)

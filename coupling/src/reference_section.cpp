@@ -26,10 +26,12 @@ std::vector<SceneKey> all_reference_keys() {
        .meaning = "what a gauge or pressure sensor is compared with after the run; the error metrics go to run.json "
                   "\"errors\" beside the wall time (docs/references.md)"},
       {.path = "reference[].kind", .type = T::choice,
-       .options = {"record", "linear_elevation", "linear_shoaling", "hydrostatic", "points", "reflection", "arrival"},
+       .options = {"record", "linear_elevation", "linear_shoaling", "nonlinear_shoaling", "hydrostatic", "points",
+                   "reflection", "arrival"},
        .meaning = "record: a time series from a file at a gauge or sensor; linear_elevation: the paddle's wave by "
                   "linear theory over a flat bed at a gauge; linear_shoaling: the paddle's regular wave height "
-                  "shoaled to a gauge's depth; hydrostatic: rho0 g (level - z) at a sensor; points: measured heights "
+                  "shoaled to a gauge's depth by linear theory; nonlinear_shoaling: the same by Shuto's (1974) laws, "
+                  "which follow a wave past Ursell number 30 as it steepens toward breaking; hydrostatic: rho0 g (level - z) at a sensor; points: measured heights "
                   "or mean levels along the flume against the gauges'; reflection: a row of gauges split into "
                   "incident and reflected waves (Mansard & Funke 1980); arrival: the first time a gauge's elevation "
                   "or a sensor's pressure passes a threshold, against a measured time (a surge front, an impact)"},
@@ -37,7 +39,7 @@ std::vector<SceneKey> all_reference_keys() {
        .derived = "<gauge or sensor>_<kind>; points: <quantity>_points; reflection: reflection_<first gauge>",
        .rule = "unique among the references", .meaning = "its key under run.json \"errors\""},
       {.path = "reference[].gauge", .type = T::string,
-       .rule = "a [[gauge]]'s name; a record or an arrival takes gauge or sensor", .meaning = "record, linear_elevation, linear_shoaling, arrival: the gauge judged"},
+       .rule = "a [[gauge]]'s name; a record or an arrival takes gauge or sensor", .meaning = "record, linear_elevation, linear_shoaling, nonlinear_shoaling, arrival: the gauge judged"},
       {.path = "reference[].sensor", .type = T::string,
        .rule = "a [[pressure_sensor]]'s name; a record or an arrival takes gauge or sensor", .meaning = "record, hydrostatic, arrival: the pressure sensor judged"},
       {.path = "reference[].file", .type = T::string,
@@ -201,10 +203,11 @@ ReferenceScene read_reference(SceneReader& r, const Entry& e, const Scene& s) {
   ReferenceScene ref;
   ref.kind = r.choice(e.t, e.at, "kind",
                       {ReferenceKind::record, ReferenceKind::linear_elevation, ReferenceKind::linear_shoaling,
-                       ReferenceKind::hydrostatic, ReferenceKind::points, ReferenceKind::reflection,
+                       ReferenceKind::nonlinear_shoaling, ReferenceKind::hydrostatic, ReferenceKind::points, ReferenceKind::reflection,
                        ReferenceKind::arrival});
   const bool either = ref.kind == ReferenceKind::record || ref.kind == ReferenceKind::arrival;
   const bool by_gauge = ref.kind == ReferenceKind::linear_elevation || ref.kind == ReferenceKind::linear_shoaling ||
+                        ref.kind == ReferenceKind::nonlinear_shoaling ||
                         (either && r.has(e.t, "gauge"));
   const bool by_sensor = ref.kind == ReferenceKind::hydrostatic || (either && !by_gauge);
   if (either && r.has(e.t, "gauge") && r.has(e.t, "sensor"))
@@ -225,6 +228,7 @@ ReferenceScene read_reference(SceneReader& r, const Entry& e, const Scene& s) {
     }
     case ReferenceKind::linear_elevation: kind_word = "linear_elevation"; read_window(r, e, s, ref); break;
     case ReferenceKind::linear_shoaling: kind_word = "linear_shoaling"; break;
+    case ReferenceKind::nonlinear_shoaling: kind_word = "nonlinear_shoaling"; break;
     case ReferenceKind::hydrostatic: kind_word = "hydrostatic"; read_window(r, e, s, ref); break;
     case ReferenceKind::reflection: kind_word = "reflection"; read_reflection(r, e, s, ref); break;
     case ReferenceKind::arrival:
@@ -304,12 +308,13 @@ void check_references(const SceneReader& r, Scene& s, std::vector<std::string>& 
     const std::string at = "reference[" + std::to_string(i) + "]";
     if (ref.end > 0.0) clip_window(r, s, i, ref, warnings);
     const toml::node* kind = entry_node(r, i, "kind");
-    const bool linear = ref.kind == ReferenceKind::linear_elevation || ref.kind == ReferenceKind::linear_shoaling;
+    const bool shoaling = ref.kind == ReferenceKind::linear_shoaling || ref.kind == ReferenceKind::nonlinear_shoaling;
+    const bool linear = ref.kind == ReferenceKind::linear_elevation || shoaling;
     if (linear && (!s.paddle || s.paddle->from_file))
       r.fail(kind, at + ".kind", "= " + node_text(*kind) + ": needs a paddle whose [paddle.wave] is generated "
                                                           "(regular, jonswap or pierson_moskowitz), not read from a file");
-    if (ref.kind == ReferenceKind::linear_shoaling && !std::holds_alternative<wavegen::RegularWave>(s.paddle->wave.wave))
-      r.fail(kind, at + ".kind", "= \"linear_shoaling\": needs [paddle.wave] kind = \"regular\"");
+    if (shoaling && !std::holds_alternative<wavegen::RegularWave>(s.paddle->wave.wave))
+      r.fail(kind, at + ".kind", "= " + node_text(*kind) + ": needs [paddle.wave] kind = \"regular\"");
     // Linear theory and the reflection analysis need water under the gauge at rest (a wavenumber).
     const std::vector<std::string> need_water = linear ? std::vector<std::string>{ref.gauge} : ref.gauges;
     for (const auto& name : need_water) {
@@ -331,6 +336,20 @@ void check_references(const SceneReader& r, Scene& s, std::vector<std::string>& 
           r.fail(kind, at + ".kind", "= \"linear_elevation\": the bed between the paddle and gauge " + ref.gauge +
                                          " (x = " + fmt_num(g.x) + " m) is not flat (z = " + fmt_num(s.tank.bed_z(x)) +
                                          " at x = " + fmt_num(x) + " m): allowed a flat bed there (linear_shoaling takes a slope)");
+    }
+    // Shuto's laws carry the height as the depth falls: a bed that deepens on the way (a bar's lee) is outside them.
+    if (ref.kind == ReferenceKind::nonlinear_shoaling) {
+      const GaugeScene& g = gauge_named(s, ref.gauge);
+      double highest = s.tank.bed_z(0.0);
+      for (const auto& b : s.tank.bed) {
+        if (!(b.x > 0.0 && b.x < g.x)) continue;
+        if (s.tank.bed_z(b.x) < highest - 1e-9)
+          r.fail(kind, at + ".kind", "= \"nonlinear_shoaling\": the bed between the paddle and gauge " + ref.gauge +
+                                         " (x = " + fmt_num(g.x) + " m) deepens at x = " + fmt_num(b.x) +
+                                         " m (z = " + fmt_num(s.tank.bed_z(b.x)) +
+                                         "): allowed a bed that does not fall from the paddle to the gauge");
+        highest = std::max(highest, s.tank.bed_z(b.x));
+      }
     }
     if (ref.kind == ReferenceKind::points) {
       double lo = INFINITY, hi = -INFINITY;

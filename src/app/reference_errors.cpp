@@ -13,10 +13,10 @@
 #include <memory>
 #include <variant>
 
-#include <wavegen/dispersion.hpp>
 #include <wavegen/record_comparison.hpp>
 #include <wavegen/record_statistics.hpp>
 #include <wavegen/reflection_analysis.hpp>
+#include <wavegen/shoaling.hpp>
 #include <wavegen/target_elevation.hpp>
 
 #include "app/run_json.hpp"
@@ -27,10 +27,6 @@ namespace sphflume::app {
 double gauge_height(const nlohmann::ordered_json& g) {
   const double p = g.value("period_height", 0.0);
   return p > 0.0 ? p : g.value("wave_height", 0.0);
-}
-
-double linear_shoaling_height(double H0, double period, double d0, double d, double g) {
-  return H0 * std::sqrt(wavegen::group_speed(period, d0, g) / wavegen::group_speed(period, d, g));
 }
 
 namespace {
@@ -133,14 +129,19 @@ ReferenceError shoaled_height(const Scene& s, const ReferenceScene& ref, const J
   const auto& w = std::get<wavegen::RegularWave>(s.paddle->wave.wave);
   const double x = g->value("x", kNoValue), level = s.surface_level();
   const double d0 = level - s.tank.bed_z(0.0), d = level - s.tank.bed_z(x);
-  const double H = gauge_height(*g), Href = linear_shoaling_height(w.height, w.period, d0, d, s.fluid.gravity);
+  const bool shuto = ref.kind == ReferenceKind::nonlinear_shoaling;
+  const double gr = s.fluid.gravity, H = gauge_height(*g);
+  const double Href = shuto ? wavegen::shuto_1974_shoaled_height(w.height, w.period, d0, d, gr)
+                            : wavegen::linear_shoaled_height(w.height, w.period, d0, d, gr);
   const double mean = g->value("mean", kNoValue);
   Json j{{"compared", true}, {"x", x}, {"depth", d}, {"shoaling_coefficient", Href / w.height},
          {"height_sph", H}, {"height_reference", Href}, {"height_error", H / Href - 1.0}, {"mean_level", mean}};
+  if (shuto) j["ursell_number"] = wavegen::shuto_ursell_number(Href, w.period, d, gr);
   char line[240];
   std::snprintf(line, sizeof line,
-                "reference %s: height %.4f m against linear shoaling's %.4f m (%+.1f%%; depth %.3f m), mean level %+.1f mm",
-                ref.name.c_str(), H, Href, 100.0 * (H / Href - 1.0), d, 1000.0 * mean);
+                "reference %s: height %.4f m against %.4f m by %s shoaling (%+.1f%%; depth %.3f m), mean level %+.1f mm",
+                ref.name.c_str(), H, Href, shuto ? "Shuto's nonlinear" : "linear", 100.0 * (H / Href - 1.0), d,
+                1000.0 * mean);
   return {ref.name, line, j};
 }
 
@@ -292,7 +293,8 @@ std::vector<ReferenceError> evaluate_references(const Scene& s, const std::strin
   if (s.paddle && !s.paddle->from_file) target = std::make_unique<wavegen::TargetElevation>(s.paddle->wave);
   for (const ReferenceScene& ref : s.references) {
     // all but the two that read run.json's gauge statistics read gauges.csv
-    const bool series = ref.kind != ReferenceKind::linear_shoaling && ref.kind != ReferenceKind::points;
+    const bool series = ref.kind != ReferenceKind::linear_shoaling && ref.kind != ReferenceKind::nonlinear_shoaling &&
+                        ref.kind != ReferenceKind::points;
     if (series && csv.rows() == 0) {
       out.push_back(not_compared(ref, "the run left no gauges.csv"));
       continue;
@@ -311,7 +313,8 @@ std::vector<ReferenceError> evaluate_references(const Scene& s, const std::strin
         out.push_back(compare_series(ref, p, dt, true));
         break;
       }
-      case ReferenceKind::linear_shoaling: out.push_back(shoaled_height(s, ref, run)); break;
+      case ReferenceKind::linear_shoaling:
+      case ReferenceKind::nonlinear_shoaling: out.push_back(shoaled_height(s, ref, run)); break;
       case ReferenceKind::hydrostatic: out.push_back(hydrostatic(s, ref, csv)); break;
       case ReferenceKind::points: out.push_back(points(ref, run)); break;
       case ReferenceKind::reflection: out.push_back(reflection(s, ref, csv, out_dir)); break;

@@ -26,8 +26,4 @@ std::vector<ReferenceError> evaluate_references(const Scene& s, const std::strin
 // lowered by the secondary crests a broken or cnoidal wave has), else the mean zero-crossing height.
 double gauge_height(const nlohmann::ordered_json& gauge_stats);
 
-// Linear shoaling (Green's law's dispersive form, a^2 cg constant; Burnside 1915): the height of a wave of
-// period T and height H0 at depth d0 when it reaches depth d, H0 sqrt(cg(d0) / cg(d)).
-double linear_shoaling_height(double H0, double period, double d0, double d, double g);
-
 }  // namespace sphflume::app

@@ -1,6 +1,6 @@
 // The reference errors of a run, on a run folder whose gauges.csv and run.json the test writes with known
 // answers: a record shifted by a known lag, a pressure a known fraction above hydrostatic, measured points
-// between gauges; and linear shoaling against its textbook values.
+// between gauges; a shoaled height against linear theory and Shuto's laws.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <wavegen/dispersion.hpp>
+#include <wavegen/shoaling.hpp>
 
 #include "app/reference_errors.hpp"
 #include "app/run_json.hpp"
@@ -19,22 +20,6 @@ namespace sphflume::app {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-// Linear shoaling from deep water, Ks = H / H0 = 1 / sqrt(tanh(kd) (1 + 2kd / sinh 2kd)), falls to its least
-// value 0.913 near d / L0 = 0.15 before it rises in shallow water (the shoaling tables of the Shore Protection
-// Manual, 1984); between two shallow depths it is Green's law, (d0 / d)^(1/4).
-TEST(LinearShoaling, HasTheTablesLeastValueAndGreensLawInShallowWater) {
-  const double g = 9.81, T = 2.0, L0 = g * T * T / (2.0 * kPi);
-  double least = 10.0, where = 0.0;
-  for (double r = 0.05; r <= 0.4; r += 0.001) {
-    const double Ks = linear_shoaling_height(1.0, T, 2.0 * L0, r * L0, g);  // 2 L0: deep water
-    if (Ks < least) least = Ks, where = r;
-  }
-  EXPECT_NEAR(least, 0.913, 0.001);
-  EXPECT_NEAR(where, 0.15, 0.02);
-  EXPECT_NEAR(linear_shoaling_height(1.0, 20.0, 0.04, 0.01, g), std::pow(4.0, 0.25), 0.002);
-  EXPECT_DOUBLE_EQ(linear_shoaling_height(0.11, 2.0, 0.7, 0.7, g), 0.11);
-}
 
 class ReferenceErrors : public ::testing::Test {
  protected:
@@ -51,8 +36,9 @@ class ReferenceErrors : public ::testing::Test {
   }
   // A 0.5 m deep flat tank with a regular paddle wave (H 0.05 m, T 1.5 s), gauges at x = 2 and 4 m and a
   // sensor on the bed, and the test's references.
-  Scene scene(const std::string& references) {
-    const std::string text = "name = \"r\"\n[tank]\nlength = 10.0\nheight = 0.8\n[fluid]\nlevel = 0.5\n"
+  // `bed`: the tank's bed key ("bed = [...]\n"), flat without.
+  Scene scene(const std::string& references, const std::string& bed = "") {
+    const std::string text = "name = \"r\"\n[tank]\nlength = 10.0\nheight = 0.8\n" + bed + "[fluid]\nlevel = 0.5\n"
                              "[particles]\ndx = 0.02\n[time]\nend = 20.0\n[gauges]\ninterval = 0.01\n"
                              "analysis_start = 10.0\nanalysis_end = 20.0\n[paddle]\n[paddle.wave]\nkind = \"regular\"\n"
                              "height = 0.05\nperiod = 1.5\n[[gauge]]\nname = \"g1\"\nx = 2.0\n[[gauge]]\nname = \"g2\"\n"
@@ -166,6 +152,32 @@ TEST_F(ReferenceErrors, ARowOfGaugesReadsTheReflectedWave) {
   EXPECT_NEAR(r["reflection_coefficient"].get<double>(), 0.25, 2e-3);
   EXPECT_NEAR(r["height_incident"].get<double>(), 0.04, 2e-4);
   EXPECT_TRUE(std::filesystem::exists(dir / "reflection_reflection_g1.csv"));
+}
+
+// Gauge g2 at x = 4 m, at the top of a 1:5 slope, stands in 0.1 m of water, where the paddle's wave (0.05 m, 1.5 s from
+// 0.5 m) is past Ursell number 50: Shuto's height is well above linear theory's, and a gauge 10% over it
+// reads +10%.
+TEST_F(ReferenceErrors, AShoaledHeightIsJudgedByLinearTheoryOrShutosLaws) {
+  const Scene s = scene("[[reference]]\nkind = \"nonlinear_shoaling\"\ngauge = \"g2\"\n"
+                        "[[reference]]\nkind = \"linear_shoaling\"\ngauge = \"g2\"\n",
+                        "bed = [[0.0, 0.0], [2.0, 0.0], [4.0, 0.4], [10.0, 0.4]]\n");
+  write_run(0.0, 1.0);
+  const double shuto = wavegen::shuto_1974_shoaled_height(0.05, 1.5, 0.5, 0.1);
+  const double linear = wavegen::linear_shoaled_height(0.05, 1.5, 0.5, 0.1);
+  nlohmann::ordered_json j;
+  std::ifstream(dir / "run.json") >> j;
+  j["gauges"]["g2"]["period_height"] = 1.1 * shuto;
+  std::ofstream(dir / "run.json") << j.dump(2);
+  evaluate_references(s, dir.string());
+  const auto e = errors()["references"];
+  const auto& n = e["g2_nonlinear_shoaling"];
+  ASSERT_TRUE(n["compared"].get<bool>()) << n.dump();
+  EXPECT_NEAR(n["depth"].get<double>(), 0.1, 1e-12);
+  EXPECT_NEAR(n["height_reference"].get<double>(), shuto, 1e-12);
+  EXPECT_NEAR(n["height_error"].get<double>(), 0.1, 1e-12);
+  EXPECT_GT(n["ursell_number"].get<double>(), 50.0);
+  EXPECT_NEAR(e["g2_linear_shoaling"]["height_reference"].get<double>(), linear, 1e-12);
+  EXPECT_GT(shuto / linear, 1.1);
 }
 
 TEST_F(ReferenceErrors, AShortWindowIsSaidNotToBeCompared) {

@@ -116,6 +116,18 @@ TEST(SceneReference, ALinearReferenceAtADryGaugeIsRefused) {
                      "the still water (depth -0.1 m): allowed a gauge in water at rest")) << e;
 }
 
+// Shuto's laws follow a wave into shallower water only: a bar's lee between the paddle and the gauge is refused.
+TEST(SceneReference, NonlinearShoalingOverABedThatDeepensIsRefused) {
+  const std::string e = testing::scene_error_of(
+      tank() + "[[reference]]\nkind = \"nonlinear_shoaling\"\ngauge = \"g2\"\n", "scene.toml",
+      {"tank.bed=[[0.0, 0.0], [2.5, 0.0], [3.0, 0.2], [3.5, 0.1], [10.0, 0.3]]"}, flume_sections());
+  EXPECT_TRUE(has(e, "key 'reference[0].kind' = \"nonlinear_shoaling\": the bed between the paddle and gauge g2 (x = 4 m) "
+                     "deepens at x = 3.5 m (z = 0.1): allowed a bed that does not fall from the paddle to the gauge")) << e;
+  EXPECT_EQ(testing::scene_error_of(tank() + "[[reference]]\nkind = \"nonlinear_shoaling\"\ngauge = \"g2\"\n",
+                                    "scene.toml", {"tank.bed=[[0.0, 0.0], [2.5, 0.0], [10.0, 0.3]]"}, flume_sections()),
+            "no error");
+}
+
 TEST(SceneReference, NamesMustBeUnique) {
   const std::string e = error_of(tank() + "[[reference]]\nkind = \"linear_shoaling\"\ngauge = \"g1\"\n"
                                           "[[reference]]\nkind = \"linear_shoaling\"\ngauge = \"g1\"\n");

@@ -1,6 +1,7 @@
 // Validation (ctest -L validation, about 10 minutes on 2 cores): sphflume's preset for the paper's
-// regular-wave flume (cases/regular_slope.toml) against its targets: wave heights at sections 76,
-// 55 and 49 within 10% of linear shoaling (H = H0 sqrt(cg0 / cg), docs/cases.md depths), breaking starting
+// regular-wave flume (cases/regular_slope.toml) against its targets: wave heights at sections 76 and 55
+// within 10% of linear shoaling (H = H0 sqrt(cg0 / cg), docs/cases.md depths), at section 49 (Ursell number
+// 230) between 0.9 of linear shoaling and 1.1 of Shuto's (1974) nonlinear shoaling, breaking starting
 // between sections 49 and 47 (the break point: where the period height peaks along sections 51-44, placed
 // between them by a parabola, in x = 12.38-13.26 m), and no instability.
 // Reported in docs/validation/regular_slope.md.
@@ -11,7 +12,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <wavegen/dispersion.hpp>
+#include <wavegen/shoaling.hpp>
 
 #include "../coupling/quiet_paddle_run.hpp"
 #include "sphflume/io/break_point.hpp"
@@ -21,11 +22,11 @@
 namespace sphflume {
 namespace {
 
-double linear_shoaling_height(double h0, double period, double d0, double d) {
-  return h0 * std::sqrt(wavegen::group_speed(period, d0) / wavegen::group_speed(period, d));
-}
-
-TEST(RegularSlopePreset, HeightsWithin10PercentOfLinearShoalingAtSections76To49) {
+// At section 49 the wave is past Ursell number 50, where it grows faster than linear theory says: Hansen &
+// Svendsen's (1979) measured heights past Ursell number 100 stand 1.01-1.61 times linear shoaling and
+// 0.87-1.02 times Shuto's (tests/wavegen/shoaling_test.cpp; docs/validation/regular_slope.md, "Shoaling past
+// Ursell number 30"): the band from linear shoaling to Shuto's, widened by the other sections' 10%.
+TEST(RegularSlopePreset, HeightsWithin10PercentOfShoalingTheoryAtSections76To49) {
   const auto ls = load_flume_scene(std::string(SPHFLUME_SOURCE_DIR) + "/cases/regular_slope.toml", {"output.particles=false"});
   const RunResult r = run_scene(ls.scene, testing::quiet_paddle_run());
   ASSERT_EQ(r.status, RunStatus::ok) << r.stability();
@@ -35,10 +36,16 @@ TEST(RegularSlopePreset, HeightsWithin10PercentOfLinearShoalingAtSections76To49)
   for (const auto& g : r.gauges) {
     const auto it = depth.find(g.name);
     if (it == depth.end()) continue;
-    const double theory = linear_shoaling_height(0.11, 2.0, 0.70, it->second);
-    std::printf("%s: H = %.4f m, linear shoaling %.4f m, ratio %.3f\n", g.name.c_str(), g.wave_height, theory,
-                g.wave_height / theory);
-    EXPECT_NEAR(g.wave_height / theory, 1.0, 0.10) << g.name;
+    const double theory = wavegen::linear_shoaled_height(0.11, 2.0, 0.70, it->second);
+    const double shuto = wavegen::shuto_1974_shoaled_height(0.11, 2.0, 0.70, it->second);
+    std::printf("%s: H = %.4f m, linear shoaling %.4f m, ratio %.3f; Shuto %.4f m, ratio %.3f\n", g.name.c_str(),
+                g.wave_height, theory, g.wave_height / theory, shuto, g.wave_height / shuto);
+    if (g.name == "s49") {
+      EXPECT_GE(g.wave_height / theory, 0.90) << g.name;
+      EXPECT_LE(g.wave_height / shuto, 1.10) << g.name;
+    } else {
+      EXPECT_NEAR(g.wave_height / theory, 1.0, 0.10) << g.name;
+    }
     ++compared;
   }
   EXPECT_EQ(compared, 3);

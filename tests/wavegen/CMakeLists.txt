@@ -23,5 +23,6 @@ sphflume_add_gtest(wavegen_tests
     closed_loop_test.cpp
     periodic_record_test.cpp
     reflection_analysis_test.cpp
+    shoaling_test.cpp
   LIBS wavegen)
 gtest_discover_tests(wavegen_tests PROPERTIES LABELS unit)

@@ -11,6 +11,7 @@ enum class ReferenceKind {
   record,            // a time series from a file (measured, or another model's) at a gauge or a sensor
   linear_elevation,  // the paddle's wave by linear theory over a flat bed, at a gauge (wavegen::TargetElevation)
   linear_shoaling,   // the paddle's regular wave height shoaled by linear theory to a gauge's depth
+  nonlinear_shoaling,  // the same shoaled by Shuto's (1974) nonlinear long-wave laws (wavegen/shoaling.hpp)
   hydrostatic,       // rho0 g (still level - z) at a pressure sensor
   points,            // measured values along the flume (a wave height or a mean level) against the gauges'
   reflection,        // a row of gauges split into incident and reflected waves (Mansard & Funke 1980)
