@@ -31,7 +31,8 @@ std::vector<SceneKey> all_reference_keys() {
        .meaning = "record: a time series from a file at a gauge or sensor; linear_elevation: the paddle's wave by "
                   "linear theory over a flat bed at a gauge; linear_shoaling: the paddle's regular wave height "
                   "shoaled to a gauge's depth by linear theory; nonlinear_shoaling: the same by Shuto's (1974) laws, "
-                  "which follow a wave past Ursell number 30 as it steepens toward breaking; hydrostatic: rho0 g (level - z) at a sensor; points: measured heights "
+                  "which follow a wave past Ursell number 30 as it steepens toward breaking; hydrostatic: rho0 g "
+                  "(level - z) at a sensor; points: measured heights "
                   "or mean levels along the flume against the gauges'; reflection: a row of gauges split into "
                   "incident and reflected waves (Mansard & Funke 1980); arrival: the first time a gauge's elevation "
                   "or a sensor's pressure passes a threshold, against a measured time (a surge front, an impact)"},
@@ -203,8 +204,8 @@ ReferenceScene read_reference(SceneReader& r, const Entry& e, const Scene& s) {
   ReferenceScene ref;
   ref.kind = r.choice(e.t, e.at, "kind",
                       {ReferenceKind::record, ReferenceKind::linear_elevation, ReferenceKind::linear_shoaling,
-                       ReferenceKind::nonlinear_shoaling, ReferenceKind::hydrostatic, ReferenceKind::points, ReferenceKind::reflection,
-                       ReferenceKind::arrival});
+                       ReferenceKind::nonlinear_shoaling, ReferenceKind::hydrostatic, ReferenceKind::points,
+                       ReferenceKind::reflection, ReferenceKind::arrival});
   const bool either = ref.kind == ReferenceKind::record || ref.kind == ReferenceKind::arrival;
   const bool by_gauge = ref.kind == ReferenceKind::linear_elevation || ref.kind == ReferenceKind::linear_shoaling ||
                         ref.kind == ReferenceKind::nonlinear_shoaling ||

@@ -18,8 +18,10 @@ void require_positive(double v, const char* what) {
     throw std::invalid_argument(std::string("shoaling: ") + what + " must be positive and finite, got " + std::to_string(v));
 }
 
-// The height at depth d1 that keeps Shuto's third invariant C (Newton from H; the invariant grows with H
-// wherever U >= 50, since there 1.5 sqrt(U) > 2 sqrt 3).
+// The height at depth d1 that keeps Shuto's third invariant C, by Newton's method from the height H at the
+// deeper d. Past U = 50 the invariant grows with H (1.5 sqrt(U) > 2 sqrt 3) and is convex in it, and at fixed H
+// it grows with the depth (1.5 sqrt(U) > 5 sqrt 3), so H lies under the root: the first step lands above
+// it and the rest fall to it from above, positive throughout.
 double third_law_height(double C, double H, double period, double d1, double g) {
   const double d52 = std::pow(d1, 2.5);
   for (int it = 0; it < 50; ++it) {
@@ -27,7 +29,6 @@ double third_law_height(double C, double H, double period, double d1, double g) 
     const double f = H * d52 * (s - kTwoRootThree) - C;
     const double df = d52 * (1.5 * s - kTwoRootThree);
     const double next = H - f / df;
-    if (!(next > 0.0)) return 0.5 * H;  // not reached from a start past U = 50; kept positive
     if (std::abs(next - H) <= 1e-14 * H) return next;
     H = next;
   }
