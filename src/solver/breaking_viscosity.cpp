@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -40,14 +41,26 @@ struct BreakingPairLoop {
   }
 };
 
+// The surface of the water at rest over x: the still level or a block's top there, whichever is higher;
+// below the bed where neither covers x.
+double resting_surface(const Fluid& fluid, double x) {
+  double top = fluid.level.value_or(-std::numeric_limits<double>::infinity());
+  for (const FluidBlock& b : fluid.blocks)
+    if (x >= b.x_min && x <= b.x_max) top = std::max(top, b.z_max);
+  return top;
+}
+
 }  // namespace
 
-BreakingViscosity::BreakingViscosity(const BreakingParams& p, const Tank& tank, double still_level, double min_depth)
+BreakingViscosity::BreakingViscosity(const BreakingParams& p, const Tank& tank, const Fluid& fluid, double min_depth)
     : p_(p), min_depth_(min_depth) {
   if (!(p.column_width > 0.0)) throw std::invalid_argument("the breaking model's columns need a positive width");
   const auto n = std::max<std::size_t>(2, static_cast<std::size_t>(std::ceil(tank.length / p.column_width)));
   still_depth_.resize(n);
-  for (std::size_t c = 0; c < n; ++c) still_depth_[c] = std::max(still_level - tank.bed_z(column_centre(c)), min_depth);
+  for (std::size_t c = 0; c < n; ++c) {
+    const double x = column_centre(c);
+    still_depth_[c] = std::max(resting_surface(fluid, x) - tank.bed_z(x), min_depth);
+  }
   depth_.assign(n, 0.0);
   flux_.assign(n, 0.0);
   eta_t_.assign(n, 0.0);

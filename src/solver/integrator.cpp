@@ -62,7 +62,7 @@ Integrator::Integrator(const FlumeParameters& par, Flume flume, std::unique_ptr<
   }
   if (nm.breaking)
     breaking_.emplace(BreakingParams{nm.kernel, nm.h, par.fluid.gravity, 2.0 * nm.h, nm.breaking_constants}, par.tank,
-                      par.surface_level(), nm.dx);
+                      par.fluid, nm.dx);
   if (paddle_) {
     rest_x_ = P_.x;
     rest_z_ = P_.z;

@@ -133,6 +133,11 @@ add_test(NAME app.strip_volume_level_agrees_with_the_gauges_before_breaking
           -DTOOL=${CMAKE_SOURCE_DIR}/tools/strip_volume_level.py
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/strip_volume -P ${CMAKE_CURRENT_SOURCE_DIR}/strip_volume_level_run.cmake)
 set_tests_properties(app.strip_volume_level_agrees_with_the_gauges_before_breaking PROPERTIES LABELS integration)
+add_test(NAME app.wet_dam_break_bore_takes_the_jumps_energy
+  COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/bore_wet_dam_break.toml
+          -DTOOL=${CMAKE_SOURCE_DIR}/tools/bore_energy.py
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bore -P ${CMAKE_CURRENT_SOURCE_DIR}/bore_run.cmake)
+set_tests_properties(app.wet_dam_break_bore_takes_the_jumps_energy PROPERTIES LABELS integration TIMEOUT 900)
 add_test(NAME app.bed_gap_reads_the_lattice_half_a_spacing_above_the_bed
   COMMAND ${CMAKE_COMMAND} -DSPHFLUME=$<TARGET_FILE:sphflume> -DSCENE=${CMAKE_SOURCE_DIR}/cases/flume.toml
           -DTOOL=${CMAKE_SOURCE_DIR}/tools/bed_gap.py
@@ -250,3 +255,13 @@ set_tests_properties(app.wave_decay_tool_recovers_a_known_decay PROPERTIES LABEL
 add_test(NAME app.wave_decay_tool_refuses_too_few_gauges
   COMMAND ${python} ${CMAKE_SOURCE_DIR}/tools/wave_decay.py --period 1.2 --depth 0.4 --from 5 --to 6 ${CMAKE_CURRENT_SOURCE_DIR}/data/wave_decay_run)
 set_tests_properties(app.wave_decay_tool_refuses_too_few_gauges PROPERTIES LABELS unit WILL_FAIL TRUE)
+
+# ---- tools/bore_dissipation.py: a broken wave's energy loss against a bore of its height ----------------------
+# Sawtooth bores (B0 = 1/12) on a flat bed 0.1 m deep at T = 2 s, their heights falling from 0.05 m as a bore's
+# loss g H^3 / (4 T d) takes the flux g B0 H^2 sqrt(g d): 1 / H = 1 / H0 + x / (8 B0 sqrt(g d) T d). The tool
+# must read the loss as the bore's, within the 2% that a line through five gauges of a curved flux gives.
+add_test(NAME app.bore_dissipation_tool_reads_a_bore_as_a_bore
+  COMMAND ${python} ${CMAKE_SOURCE_DIR}/tools/bore_dissipation.py --period 2
+          --scene ${CMAKE_CURRENT_SOURCE_DIR}/data/bore_dissipation_run/scene.toml ${CMAKE_CURRENT_SOURCE_DIR}/data/bore_dissipation_run)
+set_tests_properties(app.bore_dissipation_tool_reads_a_bore_as_a_bore PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "\\| 2.00 \\| 0.100 \\| 0.0363 \\| 0.36 \\| 0.083 \\|.*D / D_bore over 1.00-4.00 m \\(11 gauges\\): mean 1.0[0-2], least 1.0[0-2], most 1.0[0-4]")

@@ -35,7 +35,9 @@ struct ConvergingLayer {
                      : std::vector<BedPoint>{{0.0, 0.0}, {kLength, 0.0}};
   }
   BreakingViscosity model() const {
-    return BreakingViscosity(BreakingParams{KernelKind::wendland_c2, kH, kG, kColumn, {}}, tank, kDepth, kDx);
+    Fluid still;
+    still.level = kDepth;
+    return BreakingViscosity(BreakingParams{KernelKind::wendland_c2, kH, kG, kColumn, {}}, tank, still, kDx);
   }
 };
 

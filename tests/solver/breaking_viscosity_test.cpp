@@ -1,5 +1,5 @@
-// The breaking model's columns and sweep on a layer of fluid against analytic flows: the depth and the rate
-// of rise of a converging stream (eta_t = -dq/dx), no breaking under the threshold, the eddy viscosity of a
+// The breaking model's columns and sweep on a layer of fluid against analytic flows: each column's still
+// depth from the water at rest over it; the depth and the rate of rise of a converging stream (eta_t = -dq/dx), no breaking under the threshold, the eddy viscosity of a
 // breaking column, an event that keeps breaking at a lower rate of rise as it ages and that follows its
 // front from column to column, the viscous term of a quadratic velocity profile, momentum kept and energy
 // taken.
@@ -36,7 +36,9 @@ struct Layer {
     tank.bed = {{0.0, 0.0}, {length, 0.0}};
   }
   BreakingViscosity model() const {
-    return BreakingViscosity(BreakingParams{KernelKind::wendland_c2, kH, kG, 2.0 * kH, {}}, tank, depth, kDx);
+    Fluid still;
+    still.level = depth;
+    return BreakingViscosity(BreakingParams{KernelKind::wendland_c2, kH, kG, 2.0 * kH, {}}, tank, still, kDx);
   }
 };
 
@@ -59,6 +61,29 @@ TEST(BreakingColumns, TheDepthAndTheRateOfRiseOfAConvergingStream) {
   // 0.2 m/s against the onset's 0.65 sqrt(g 0.1) = 0.64 m/s: nothing breaks, nothing acts
   EXPECT_EQ(b.largest_viscosity(), 0.0);
   for (double s : b.event_start()) EXPECT_EQ(s, BreakingViscosity::kNotBreaking);
+}
+
+// Kennedy et al.'s h is the still-water depth the front runs into: for a dam break over a wet bed, the
+// water in front of the gate, not the column behind it; the swash's floor where no water stands.
+TEST(BreakingColumns, EachColumnsStillDepthIsTheWaterAtRestOverIt) {
+  Tank tank;
+  tank.length = 10.0;
+  tank.height = 1.0;
+  tank.bed = {{0.0, 0.0}, {6.0, 0.0}, {10.0, 0.2}};
+  Fluid wet;  // 0.4 m behind a gate at x = 3 m, 0.1 m in front of it, up a slope from x = 6 m
+  wet.level = 0.1;
+  wet.blocks.push_back({0.0, 3.0, -1.0, 0.4});
+  const BreakingViscosity b(BreakingParams{KernelKind::wendland_c2, kH, kG, 0.5, {}}, tank, wet, kDx);
+  EXPECT_DOUBLE_EQ(b.still_depth(2), 0.4);   // x = 1.25 m, behind the gate
+  EXPECT_DOUBLE_EQ(b.still_depth(8), 0.1);   // x = 4.25 m, in front of it
+  EXPECT_NEAR(b.still_depth(14), 0.1 - 0.05 * 1.25, 1e-12);  // x = 7.25 m on the slope
+  EXPECT_DOUBLE_EQ(b.still_depth(18), kDx);  // x = 9.25 m, above the still shoreline at 8 m
+  EXPECT_FALSE(b.offshore_of_shoreline(18));
+  Fluid dry;  // the same column on a dry bed
+  dry.blocks.push_back({0.0, 3.0, -1.0, 0.4});
+  const BreakingViscosity d(BreakingParams{KernelKind::wendland_c2, kH, kG, 0.5, {}}, tank, dry, kDx);
+  EXPECT_DOUBLE_EQ(d.still_depth(2), 0.4);
+  EXPECT_DOUBLE_EQ(d.still_depth(8), kDx);
 }
 
 TEST(BreakingColumns, AUniformStreamDoesNotRise) {

@@ -33,8 +33,10 @@ struct BreakingParams {
 class BreakingViscosity {
  public:
   // Columns of width p.column_width from x = 0 to the tank's end; each column's still-water depth h is the
-  // still level over the bed at its centre, at least `min_depth` (the swash, where h falls to zero).
-  BreakingViscosity(const BreakingParams& p, const Tank& tank, double still_level, double min_depth);
+  // water at rest over the bed at its centre (the still level, or the top of a block of fluid standing
+  // there, whichever is higher: in front of a dam break's gate the depth the bore runs into), at least
+  // `min_depth` (the swash, where h falls to zero, and a dry bed).
+  BreakingViscosity(const BreakingParams& p, const Tank& tank, const Fluid& fluid, double min_depth);
   // The columns' depths, fluxes and rates of rise from the fluid at time t; the events that go on, begin
   // and end; each column's eddy viscosity.
   void update(const Particles& P, double t);
