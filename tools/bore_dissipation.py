@@ -66,6 +66,11 @@ def local_slope(x, y, i, span):
     return float(np.polyfit(x[i - k:i + k + 1], y[i - k:i + k + 1], 1)[0])
 
 
+def print_summary(label, ratios, x_from, x_to, what):
+    print(f"{label} over {x_from:.2f}-{x_to:.2f} m ({len(ratios)} {what}): mean {np.mean(ratios):.2f}, "
+          f"least {np.min(ratios):.2f}, most {np.max(ratios):.2f}")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--period", type=float, required=True, help="wave period T [s]")
@@ -118,8 +123,7 @@ def main():
               f"{bore_loss(height, a.period, d):.2e} | {ratio:.2f} |")
     if not ratios:
         sys.exit(f"no gauge between {x_from} and {x_to} m")
-    print(f"D / D_bore over {x_from:.2f}-{x_to:.2f} m ({len(ratios)} gauges): mean {np.mean(ratios):.2f}, "
-          f"least {np.min(ratios):.2f}, most {np.max(ratios):.2f}")
+    print_summary("D / D_bore", ratios, x_from, x_to, "gauges")
     if a.data:
         measured_ratios(a, bed, level, r, x_from, x_to)
 
@@ -145,8 +149,7 @@ def measured_ratios(a, bed, level, r, x_from, x_to):
             ratios.append(ratio)
         print(f"| {xd[i]:.2f} | {hd[i]:.4f} | {hd[i] / depth[i]:.2f} | {b0[i]:.3f} | {ratio:.2f} |")
     if ratios:
-        print(f"measured D / D_bore over {x_from:.2f}-{x_to:.2f} m ({len(ratios)} points): mean {np.mean(ratios):.2f}, "
-              f"least {np.min(ratios):.2f}, most {np.max(ratios):.2f}")
+        print_summary("measured D / D_bore", ratios, x_from, x_to, "points")
 
 
 if __name__ == "__main__":
