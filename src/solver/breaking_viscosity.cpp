@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -41,15 +40,6 @@ struct BreakingPairLoop {
   }
 };
 
-// The surface of the water at rest over x: the still level or a block's top there, whichever is higher;
-// below the bed where neither covers x.
-double resting_surface(const Fluid& fluid, double x) {
-  double top = fluid.level.value_or(-std::numeric_limits<double>::infinity());
-  for (const FluidBlock& b : fluid.blocks)
-    if (x >= b.x_min && x <= b.x_max) top = std::max(top, b.z_max);
-  return top;
-}
-
 }  // namespace
 
 BreakingViscosity::BreakingViscosity(const BreakingParams& p, const Tank& tank, const Fluid& fluid, double min_depth)
@@ -59,7 +49,7 @@ BreakingViscosity::BreakingViscosity(const BreakingParams& p, const Tank& tank, 
   still_depth_.resize(n);
   for (std::size_t c = 0; c < n; ++c) {
     const double x = column_centre(c);
-    still_depth_[c] = std::max(resting_surface(fluid, x) - tank.bed_z(x), min_depth);
+    still_depth_[c] = std::max(fluid.surface_at(x) - tank.bed_z(x), min_depth);
   }
   depth_.assign(n, 0.0);
   flux_.assign(n, 0.0);

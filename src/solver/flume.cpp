@@ -32,15 +32,6 @@ TaitEos scene_eos(const FlumeParameters& s) { return TaitEos{s.fluid.rho0, s.num
 
 namespace {
 
-// The still-water surface above x used for hydrostatic initial densities (the level, or the top of any
-// block within a kernel support of x).
-double local_surface(const FlumeParameters& s, double x, double reach) {
-  double top = s.fluid.level.value_or(-1e300);
-  for (const auto& b : s.fluid.blocks)
-    if (x >= b.x_min - reach && x <= b.x_max + reach) top = std::max(top, b.z_max);
-  return top;
-}
-
 double hydrostatic_density(const FlumeParameters& s, const TaitEos& eos, double surface, double z) {
   if (z >= surface) return s.fluid.rho0;
   return tait_density(eos, s.fluid.rho0 * s.fluid.gravity * (surface - z));
@@ -259,7 +250,7 @@ void add_boundary_rows(const FlumeParameters& s, const TaitEos& eos, Particles& 
         const bool inside_x = x > 0.0 && x < s.tank.length;
         if (inside_x && z > s.tank.bed_z(x) - 0.2 * dx) continue;  // would sit in the fluid region
         if (!seen.insert(x, z)) continue;
-        p.add(x, z, hydrostatic_density(s, eos, local_surface(s, x, reach), z), Kind::boundary);
+        p.add(x, z, hydrostatic_density(s, eos, s.fluid.surface_at(x, reach), z), Kind::boundary);
       }
     }
   }
@@ -370,7 +361,7 @@ void add_paddle_rows(const FlumeParameters& s, const TaitEos& eos, Particles& p,
     const double x = lattice ? -(k + 0.5) * dx : -(k + 1) * 0.5 * dx;
     const double shift = lattice ? 0.0 : (k % 2) * 0.5 * dx;
     for (double z = bed + 0.5 * dx + shift; z <= s.tank.height + 1e-9; z += dx)
-      p.add(x, z, hydrostatic_density(s, eos, local_surface(s, x, 2.0 * s.numerics.h), z), Kind::paddle);
+      p.add(x, z, hydrostatic_density(s, eos, s.fluid.surface_at(x, 2.0 * s.numerics.h), z), Kind::paddle);
   }
 }
 

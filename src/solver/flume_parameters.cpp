@@ -1,6 +1,7 @@
 #include "sphflume/solver/flume_parameters.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace sphflume {
 
@@ -12,6 +13,13 @@ double Tank::bed_z(double xq) const {
   const BedPoint& b = *it;
   const BedPoint& a = *(it - 1);
   return a.z + (b.z - a.z) * (xq - a.x) / (b.x - a.x);
+}
+
+double Fluid::surface_at(double x, double reach) const {
+  double top = level.value_or(-std::numeric_limits<double>::infinity());
+  for (const auto& b : blocks)
+    if (x >= b.x_min - reach && x <= b.x_max + reach) top = std::max(top, b.z_max);
+  return top;
 }
 
 double FlumeParameters::surface_level() const {

@@ -1,21 +1,10 @@
-# A short, coarse run of a scene with [breaking] (Hansen & Svendsen 031041 with the breaking model at dx = 0.04
-# for 2 s, the wave still ramping up): the summary line, run.json's "breaking" over the analysis window, breaking.csv with
+# A short, coarse run of a scene with [breaking] (Hansen & Svendsen 031041 at dx = 0.04 for 2 s, the wave
+# still ramping up): the summary line, run.json's "breaking" over the analysis window, breaking.csv with
 # one row per column of the model, and tools/hansen_svendsen_report.py's line of it (TOOL); then the same run
 # stopped by Ctrl-C about half way and resumed, whose record must be the uninterrupted run's (one thread
 # each: bit for bit).
 include(${CMAKE_CURRENT_LIST_DIR}/python.cmake)
-file(REMOVE_RECURSE ${OUT} ${OUT}_scene)
-# the case with the breaking model: a [breaking] table of the published constants appended where it has
-# none, the copy beside a copy of the case's data folder (its references name files relative to it)
-get_filename_component(case_dir ${SCENE} DIRECTORY)
-get_filename_component(case_file ${SCENE} NAME)
-file(READ ${SCENE} text)
-if(NOT text MATCHES "\n\\[breaking\\]")
-  string(APPEND text "\n[breaking]\n")
-endif()
-file(WRITE ${OUT}_scene/${case_file} "${text}")
-file(COPY ${case_dir}/data DESTINATION ${OUT}_scene)
-set(SCENE ${OUT}_scene/${case_file})
+file(REMOVE_RECURSE ${OUT})
 set(sets --set particles.dx=0.04 --set time.end=2.0 --set output.particles=false --set gauges.analysis_start=0.3
          --set gauges.analysis_end=2.0)
 execute_process(COMMAND ${SPHFLUME} run ${SCENE} --out ${OUT} --no-plot --threads 1 ${sets}

@@ -56,6 +56,9 @@ struct Fluid {
   std::vector<FluidBlock> blocks;   // or boxes (a dam-break column), above the bed
   double rho0 = 1000.0;
   double gravity = 9.81;
+  // The surface of the water at rest over x: the still level, or the top of a block within `reach` of x,
+  // whichever is higher; -infinity where neither covers x.
+  double surface_at(double x, double reach = 0.0) const;
 };
 
 struct Numerics {
