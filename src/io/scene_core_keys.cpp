@@ -116,6 +116,13 @@ std::vector<SceneKey> particle_and_kernel_keys() {
       {.path = "breaking.duration", .value = 5.0, .range = open_closed(0.0, 100.0),
        .meaning = "T* / sqrt(h / g): the time over which an event's threshold falls from the onset's to the "
                   "continuation's", .reference = "Kennedy et al. 2000"},
+      {.path = "breaking.stress", .type = T::choice, .options = {"particle_viscosity", "depth_integrated"},
+       .value = "particle_viscosity",
+       .meaning = "where the eddy viscosity acts: as each fluid particle's viscosity in the SPH viscous term (on "
+                  "the velocity's Laplacian, which irrotational flow does not have), or as the paper's "
+                  "depth-integrated term (1 / d) d/dx (nu dq/dx) on the columns' volume flux q, the same horizontal "
+                  "acceleration for all of a column's particles",
+       .reference = "Kennedy et al. 2000, eq. 26; Morris et al. 1997"},
   };
 }
 

@@ -72,6 +72,8 @@ void add_solver_parameters(ValueLines& o, const FlumeParameters& s) {
     const BreakingConstants& b = n.breaking_constants;
     o.add("breaking.mixing", b.mixing); o.add("breaking.onset", b.onset);
     o.add("breaking.continuation", b.continuation); o.add("breaking.duration", b.duration);
+    // only where set, as the wall guard below
+    if (n.breaking_stress != BreakingStress::particle_viscosity) o.add("breaking.stress", n.breaking_stress);
   }
   o.add("density_diffusion.model", n.diffusion); o.add("density_diffusion.delta", n.delta);
   o.add("boundary.model", n.boundary); o.add("boundary.layers", n.boundary_layers);

@@ -123,6 +123,8 @@ void read_numerics(SceneReader& r, Scene& s, std::vector<std::string>& warnings)
     c.onset = r.number(brk, "breaking", "onset");
     c.continuation = r.number(brk, "breaking", "continuation");
     c.duration = r.number(brk, "breaking", "duration");
+    s.numerics.breaking_stress =
+        r.choice(brk, "breaking", "stress", {BreakingStress::particle_viscosity, BreakingStress::depth_integrated});
     if (c.continuation > c.onset)
       r.fail(brk.get("continuation"), "breaking.continuation",
              "= " + fmt_num(c.continuation) + ": allowed at most breaking.onset = " + fmt_num(c.onset));

@@ -64,7 +64,8 @@ std::string scene_report(const Scene& s, const Flume& f, std::span<const SceneSe
   if (s.numerics.breaking) {
     const BreakingConstants& b = s.numerics.breaking_constants;
     o << "; breaking (Kennedy et al. 2000), mixing " << b.mixing << ", onset " << b.onset << " / continuation "
-      << b.continuation << " sqrt(g h) over " << b.duration << " sqrt(h / g)";
+      << b.continuation << " sqrt(g h) over " << b.duration << " sqrt(h / g), "
+      << (s.numerics.breaking_stress == BreakingStress::depth_integrated ? "depth-integrated" : "as particle viscosity");
   }
   o << "\n"
     << "xsph             epsilon = " << s.numerics.xsph_epsilon << "\n"

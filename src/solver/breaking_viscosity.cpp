@@ -55,6 +55,7 @@ BreakingViscosity::BreakingViscosity(const BreakingParams& p, const Tank& tank, 
   flux_.assign(n, 0.0);
   eta_t_.assign(n, 0.0);
   nu_.assign(n, 0.0);
+  term_.assign(n, 0.0);
   start_.assign(n, kNotBreaking);
 }
 
@@ -98,16 +99,38 @@ void BreakingViscosity::update(const Particles& P, double t) {
     }
     largest_ = std::max(largest_, nu_[c]);
   }
+  if (p_.stress == BreakingStress::depth_integrated) depth_integrated_terms();
 }
 
-double BreakingViscosity::viscosity_at(double x) const {
-  const double s = x / p_.column_width - 0.5;  // in column centres
-  const double n1 = static_cast<double>(nu_.size() - 1);
-  if (s <= 0.0) return nu_.front();
-  if (s >= n1) return nu_.back();
+// Central differences over the two neighbours, as for the rate of rise: a column 2h wide holds 3 or 4
+// lattice columns of particles by turns, and a difference between next columns would carry that alternation
+// into R_b. The end columns have no rate of rise, so the columns' d R_b w sum to zero (momentum kept). A
+// column's depth is taken at least min_depth: in the swash's last particle of water the stress's difference
+// over a vanishing depth would be an unbounded acceleration.
+void BreakingViscosity::depth_integrated_terms() {
+  const std::size_t n = depth_.size();
+  const auto stress = [&](std::size_t c) { return c >= n ? 0.0 : kennedy_2000_stress(nu_[c], -eta_t_[c]); };
+  for (std::size_t c = 0; c < n; ++c) {
+    const double before = c == 0 ? 0.0 : stress(c - 1), after = stress(c + 1);
+    term_[c] = depth_[c] > 0.0 && (before != 0.0 || after != 0.0)
+                   ? kennedy_2000_breaking_term(before, after, std::max(depth_[c], min_depth_), 2.0 * p_.column_width)
+                   : 0.0;
+  }
+}
+
+double BreakingViscosity::between_centres(const std::vector<double>& v, double s) {
+  const double n1 = static_cast<double>(v.size() - 1);
+  if (s <= 0.0) return v.front();
+  if (s >= n1) return v.back();
   const auto c = static_cast<std::size_t>(s);
   const double f = s - static_cast<double>(c);
-  return (1.0 - f) * nu_[c] + f * nu_[c + 1];
+  return (1.0 - f) * v[c] + f * v[c + 1];
+}
+
+double BreakingViscosity::viscosity_at(double x) const { return between_centres(nu_, x / p_.column_width - 0.5); }
+
+double BreakingViscosity::breaking_term_at(double x) const {
+  return between_centres(term_, x / p_.column_width - 0.5);
 }
 
 void BreakingViscosity::particle_viscosities(const Particles& P, std::vector<double>& nu) const {
@@ -125,6 +148,13 @@ std::vector<double> BreakingViscosity::eddy_viscosities(const Particles& P) cons
 
 void BreakingViscosity::add_to_rates(Particles& P, const NeighbourGrid& g) {
   if (largest_ == 0.0) return;
+  if (p_.stress == BreakingStress::depth_integrated) {
+    const std::size_t n = P.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      if (P.kind[i] == Kind::fluid) P.ax[i] += breaking_term_at(P.x[i]);
+    return;
+  }
   particle_viscosities(P, particle_nu_);
   with_kernel(p_.kernel, [&](auto kernel) {
     using K = decltype(kernel);
@@ -143,7 +173,7 @@ void BreakingViscosity::restore(std::vector<double> event_start) {
 
 std::size_t BreakingViscosity::bytes() const {
   std::size_t b = 0;
-  for (const auto* v : {&still_depth_, &depth_, &flux_, &eta_t_, &nu_, &start_, &start_before_, &particle_nu_})
+  for (const auto* v : {&still_depth_, &depth_, &flux_, &eta_t_, &nu_, &term_, &start_, &start_before_, &particle_nu_})
     b += v->capacity() * sizeof(double);
   return b;
 }

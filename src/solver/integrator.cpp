@@ -61,7 +61,8 @@ Integrator::Integrator(const FlumeParameters& par, Flume flume, std::unique_ptr<
     turbulence_.emplace(kp, P_.size());
   }
   if (nm.breaking)
-    breaking_.emplace(BreakingParams{nm.kernel, nm.h, par.fluid.gravity, 2.0 * nm.h, nm.breaking_constants}, par.tank,
+    breaking_.emplace(BreakingParams{nm.kernel, nm.h, par.fluid.gravity, 2.0 * nm.h, nm.breaking_constants,
+                                   nm.breaking_stress}, par.tank,
                       par.fluid, nm.dx);
   if (paddle_) {
     rest_x_ = P_.x;

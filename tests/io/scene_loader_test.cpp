@@ -120,6 +120,17 @@ TEST(SceneLoader, TheBreakingModelIsOnWhenItsTableIsPresent) {
   EXPECT_NE(e.find("'breaking.continuation' = 0.4: allowed at most breaking.onset = 0.3"), std::string::npos) << e;
 }
 
+TEST(SceneLoader, TheBreakingStressActsOnParticlesUnlessTheSceneAsksForTheDepthIntegratedTerm) {
+  EXPECT_EQ(load_scene_text(std::string(kMinimal) + "[breaking]\n", "scene.toml").scene.numerics.breaking_stress,
+            BreakingStress::particle_viscosity);
+  const std::string depth = std::string(kMinimal) + "[breaking]\nstress = \"depth_integrated\"\n";
+  EXPECT_EQ(load_scene_text(depth, "scene.toml").scene.numerics.breaking_stress, BreakingStress::depth_integrated);
+  const std::string e = error_of(std::string(kMinimal) + "[breaking]\nstress = \"column\"\n");
+  EXPECT_NE(e.find("'breaking.stress' = \"column\": allowed \"particle_viscosity\", \"depth_integrated\""),
+            std::string::npos)
+      << e;
+}
+
 TEST(SceneLoader, BadChoiceListsAllowedValues) {
   const std::string e = error_of(std::string(kMinimal) + "[boundary]\nmodel = \"ghost\"\n");
   EXPECT_NE(e.find("scene.toml:12:9"), std::string::npos) << e;

@@ -2,7 +2,8 @@
 // depth from the water at rest over it; the depth and the rate of rise of a converging stream (eta_t = -dq/dx), no breaking under the threshold, the eddy viscosity of a
 // breaking column, an event that keeps breaking at a lower rate of rise as it ages and that follows its
 // front from column to column, the viscous term of a quadratic velocity profile, momentum kept and energy
-// taken.
+// taken; the depth-integrated term of a quadratic flux, the same for a whole column, with momentum kept and
+// energy taken.
 #include "sphflume/solver/breaking_viscosity.hpp"
 
 #include <cmath>
@@ -35,10 +36,10 @@ struct Layer {
     tank.height = 2.0 * depth;
     tank.bed = {{0.0, 0.0}, {length, 0.0}};
   }
-  BreakingViscosity model() const {
+  BreakingViscosity model(BreakingStress stress = BreakingStress::particle_viscosity) const {
     Fluid still;
     still.level = depth;
-    return BreakingViscosity(BreakingParams{KernelKind::wendland_c2, kH, kG, 2.0 * kH, {}}, tank, still, kDx);
+    return BreakingViscosity(BreakingParams{KernelKind::wendland_c2, kH, kG, 2.0 * kH, {}, stress}, tank, still, kDx);
   }
 };
 
@@ -196,6 +197,65 @@ TEST(BreakingSweep, KeepsMomentumAndTakesEnergy) {
   double power = 0.0;
   for (std::size_t i = 0; i < L.p.size(); ++i) power += L.p.mass * (L.p.u[i] * L.p.ax[i] + L.p.w[i] * L.p.az[i]);
   EXPECT_LT(power, 0.0);
+}
+
+// u = 1 - 20 x + 2 x^2 in a layer 0.1 m deep breaking all along (eta_t = d (20 - 4 x) over twice the
+// onset's 0.65 sqrt(g d), so B = 1): nu = 1.44 d (-q_x) and R_b = (1/d) (nu q_x)_x = -2.88 q_x q_xx, the same
+// at every height in a column, and nothing vertical.
+TEST(BreakingDepthIntegrated, TheTermOfAQuadraticFluxActsAlikeOverTheDepth) {
+  const double d = 0.1, b = 20.0, a = 2.0;
+  Layer L(1.2, d, [&](double x, double) { return 1.0 - b * x + a * x * x; });
+  BreakingViscosity bv = L.model(BreakingStress::depth_integrated);
+  bv.update(L.p, 0.0);
+  const auto expected = [&](double x) { return -2.88 * (d * (-b + 2.0 * a * x)) * (2.0 * a * d); };
+  for (std::size_t c = 0; c < bv.columns(); ++c) {
+    if (c < 4 || c + 4 >= bv.columns()) continue;
+    const double x = bv.column_centre(c);
+    EXPECT_NEAR(bv.breaking_term()[c], expected(x), 0.02 * expected(x)) << c;
+  }
+  L.p.ax.assign(L.p.size(), 0.0);
+  L.p.az.assign(L.p.size(), 0.0);
+  bv.add_to_rates(L.p, L.g);
+  int n = 0;
+  for (std::size_t i = 0; i < L.p.size(); ++i) {
+    const double x = L.p.x[i];  // between the centres of the columns checked above
+    if (x < bv.column_centre(4) || x > bv.column_centre(bv.columns() - 5)) continue;
+    EXPECT_NEAR(L.p.ax[i], expected(x), 0.02 * expected(x)) << "x = " << x;
+    EXPECT_EQ(L.p.az[i], 0.0) << i;
+    ++n;
+  }
+  EXPECT_GT(n, 120);
+}
+
+// Random velocities on a breaking stream: over the flume the depth-integrated term's fluxes cancel, so the
+// fluid keeps its momentum, and it takes kinetic energy from the converging flow.
+TEST(BreakingDepthIntegrated, KeepsMomentumAndTakesEnergy) {
+  Layer L(1.2, 0.2, [](double x, double) { return 3.0 - 15.0 * x + 4.0 * x * x; });
+  testing::LatticeBlock noise;
+  noise.randomise(7);
+  for (std::size_t i = 0; i < L.p.size(); ++i) {
+    L.p.u[i] += noise.p.u[i % noise.p.size()];
+    L.p.w[i] = noise.p.w[i % noise.p.size()];
+  }
+  BreakingViscosity b = L.model(BreakingStress::depth_integrated);
+  b.update(L.p, 0.0);
+  ASSERT_GT(b.largest_viscosity(), 0.0);
+  L.p.ax.assign(L.p.size(), 0.0);
+  L.p.az.assign(L.p.size(), 0.0);
+  b.add_to_rates(L.p, L.g);
+  testing::expect_momentum_kept(L.p);
+  double power = 0.0;
+  for (std::size_t i = 0; i < L.p.size(); ++i) power += L.p.mass * (L.p.u[i] * L.p.ax[i] + L.p.w[i] * L.p.az[i]);
+  EXPECT_LT(power, 0.0);
+}
+
+// Where no column breaks there is no term, whatever the flux does.
+TEST(BreakingDepthIntegrated, AStreamUnderTheThresholdTakesNoTerm) {
+  Layer L(1.2, 0.1, [](double x, double) { return 0.5 - 0.5 * x + 0.3 * x * x; });
+  BreakingViscosity b = L.model(BreakingStress::depth_integrated);
+  b.update(L.p, 0.0);
+  EXPECT_EQ(b.largest_viscosity(), 0.0);
+  for (double t : b.breaking_term()) EXPECT_EQ(t, 0.0);
 }
 
 TEST(BreakingColumns, ASavedStateOfOtherColumnsIsRefused) {

@@ -12,6 +12,16 @@
 
 namespace sphflume {
 
+// Where the eddy viscosity acts. Kennedy et al.'s term is a depth-integrated one, R_b = (1/d) (nu q_x)_x on
+// the volume flux q: it takes momentum from the mean flow where the flux converges at the front, whatever the
+// velocity's profile over the depth. As each particle's own viscosity in a 2-D viscous term, the same nu acts
+// on the Laplacian of the velocity instead, which is zero in irrotational flow: it takes energy only where
+// there is vorticity or the kernel is cut at the surface, and it damps the shear of an overturning crest.
+enum class BreakingStress {
+  particle_viscosity,  // nu as each fluid particle's viscosity in the pair term (Morris et al. 1997)
+  depth_integrated,    // Kennedy et al.'s R_b on the columns, the same acceleration for a column's particles
+};
+
 // The model's constants (Kennedy et al. 2000, eqs. 27-30).
 struct BreakingConstants {
   double mixing = 1.2;        // delta_b: the mixing length, a fraction of the total depth
@@ -38,6 +48,17 @@ inline double kennedy_2000_breaking_share(double eta_t, double threshold) {
 // nu = B delta_b^2 d eta_t [m^2/s], d = h + eta the total depth.
 inline double kennedy_2000_eddy_viscosity(const BreakingConstants& c, double share, double depth, double eta_t) {
   return share * c.mixing * c.mixing * depth * eta_t;
+}
+
+// nu q_x [m^3/s^2]: the depth-integrated breaking stress over the density, the flux of momentum that
+// Kennedy et al.'s term differences (q_x = -eta_t, the flux gradient that the rate of rise already measures).
+inline double kennedy_2000_stress(double nu, double q_x) { return nu * q_x; }
+
+// R_b = (1/d) (nu q_x)_x [m/s^2], Kennedy et al.'s (2000, eq. 26 in one horizontal dimension) breaking term
+// at a column of total depth d, from the stresses nu q_x on either side, `span` apart: a flux form, so that
+// over a row of columns d R_b sums to the stresses at the row's ends.
+inline double kennedy_2000_breaking_term(double stress_before, double stress_after, double depth, double span) {
+  return (stress_after - stress_before) / (span * depth);
 }
 
 // The surface's rate of rise over a column from the depth-integrated continuity equation,

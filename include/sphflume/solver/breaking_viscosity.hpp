@@ -8,7 +8,10 @@
 // so its age, and with it the lower threshold of an old bore, follow the front. Each fluid particle takes
 // the eddy viscosity of the columns around it (interpolated linearly between their centres), and one sweep
 // over the fluid pairs adds the viscous term with each particle's own viscosity (Morris et al. 1997); none
-// when no column breaks. Fluid pairs only: the walls slip, as the other viscous stresses leave them.
+// when no column breaks. Fluid pairs only: the walls slip, as the other viscous stresses leave them. Or, as
+// Kennedy et al. wrote it, the depth-integrated term R_b = (1/d) (nu q_x)_x on the columns, each fluid
+// particle taking it (interpolated as the viscosity) as a horizontal acceleration: the whole column is slowed
+// alike, and the velocity's profile over the depth is left to the SPH flow.
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -28,6 +31,7 @@ struct BreakingParams {
   double gravity = 9.81;
   double column_width = 0.0;  // w [m]
   BreakingConstants c;
+  BreakingStress stress = BreakingStress::particle_viscosity;
 };
 
 class BreakingViscosity {
@@ -40,10 +44,13 @@ class BreakingViscosity {
   // The columns' depths, fluxes and rates of rise from the fluid at time t; the events that go on, begin
   // and end; each column's eddy viscosity.
   void update(const Particles& P, double t);
-  // The viscous term of the breaking columns' eddy viscosity, added to the fluid's ax, az.
+  // The breaking columns' term, added to the fluid's ax, az: the viscous term of each particle's eddy
+  // viscosity, or the depth-integrated term of its column (BreakingStress).
   void add_to_rates(Particles& P, const NeighbourGrid& g);
   // The eddy viscosity at x: linear between the column centres.
   double viscosity_at(double x) const;
+  // The depth-integrated term at x, linear between the column centres as the viscosity.
+  double breaking_term_at(double x) const;
   // Each particle's eddy viscosity from the last update, zero for walls (the snapshots').
   std::vector<double> eddy_viscosities(const Particles& P) const;
   double largest_viscosity() const { return largest_; }
@@ -52,6 +59,8 @@ class BreakingViscosity {
   const std::vector<double>& depth() const { return depth_; }
   const std::vector<double>& rate_of_rise() const { return eta_t_; }
   const std::vector<double>& viscosity() const { return nu_; }
+  // Each column's depth-integrated term R_b [m/s^2] (zero unless p.stress is depth_integrated).
+  const std::vector<double>& breaking_term() const { return term_; }
   // Column c's still-water depth (at least the swash's min_depth), whether it lies offshore of the still
   // shoreline (its still depth above min_depth: the last min_depth of water before the shoreline counts as
   // swash), whether it broke at the last update, and its rate of rise over sqrt(g h), the measure the onset
@@ -71,10 +80,12 @@ class BreakingViscosity {
  private:
   BreakingParams p_;
   double min_depth_;
-  std::vector<double> still_depth_, depth_, flux_, eta_t_, nu_, start_;
+  std::vector<double> still_depth_, depth_, flux_, eta_t_, nu_, term_, start_;
   std::vector<double> start_before_;  // update()'s copy of the last update's events
   std::vector<double> particle_nu_;   // each particle's, the last add_to_rates'
   void particle_viscosities(const Particles& P, std::vector<double>& nu) const;  // viscosity_at each fluid x
+  void depth_integrated_terms();  // term_ from the columns' fluxes, depths and viscosities
+  static double between_centres(const std::vector<double>& v, double s);  // v at s column centres, linear
   double largest_ = 0.0;
 };
 

@@ -84,6 +84,7 @@ struct Numerics {
   // [breaking] (present = on): the breaking model of Kennedy et al. (2000), solver/breaking_viscosity.hpp
   bool breaking = false;
   BreakingConstants breaking_constants;
+  BreakingStress breaking_stress = BreakingStress::particle_viscosity;
   double xsph_epsilon = 0.5;
   bool xsph() const { return xsph_epsilon > 0.0; }  // at 0 the pair loop is built without the XSPH sums
   bool gradient_correction = false;  // Bonet & Lok (1999) in the pressure gradient (solver/gradient_correction.hpp)
