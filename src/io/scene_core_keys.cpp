@@ -118,8 +118,8 @@ std::vector<SceneKey> particle_and_kernel_keys() {
                   "continuation's", .reference = "Kennedy et al. 2000"},
       {.path = "breaking.stress", .type = T::choice, .options = {"particle_viscosity", "depth_integrated"},
        .value = "particle_viscosity",
-       .meaning = "where the eddy viscosity acts: as each fluid particle's viscosity in the SPH viscous term (on "
-                  "the velocity's Laplacian, which irrotational flow does not have), or as the paper's "
+       .meaning = "where the eddy viscosity acts: as each fluid particle's viscosity in the SPH viscous term, "
+                  "div(nu grad u), whose Laplacian part irrotational flow does not have, or as the paper's "
                   "depth-integrated term (1 / d) d/dx (nu dq/dx) on the columns' volume flux q, the same horizontal "
                   "acceleration for all of a column's particles",
        .reference = "Kennedy et al. 2000, eq. 26; Morris et al. 1997"},

@@ -15,8 +15,9 @@ namespace sphflume {
 // Where the eddy viscosity acts. Kennedy et al.'s term is a depth-integrated one, R_b = (1/d) (nu q_x)_x on
 // the volume flux q: it takes momentum from the mean flow where the flux converges at the front, whatever the
 // velocity's profile over the depth. As each particle's own viscosity in a 2-D viscous term, the same nu acts
-// on the Laplacian of the velocity instead, which is zero in irrotational flow: it takes energy only where
-// there is vorticity or the kernel is cut at the surface, and it damps the shear of an overturning crest.
+// as div(nu grad u) = nu laplacian(u) + grad(nu) . grad(u) instead, whose first part irrotational flow does
+// not have: it takes energy where there is vorticity, where nu varies along the columns, and where the
+// kernel is cut at the surface, and it damps the shear of an overturning crest.
 enum class BreakingStress {
   particle_viscosity,  // nu as each fluid particle's viscosity in the pair term (Morris et al. 1997)
   depth_integrated,    // Kennedy et al.'s R_b on the columns, the same acceleration for a column's particles
