@@ -178,16 +178,17 @@ TEST(BreakingSweep, TheViscousTermOfAQuadraticProfile) {
   EXPECT_GT(n, 100);
 }
 
-// Random velocities on a breaking stream: the pair terms keep the momentum and take kinetic energy.
-TEST(BreakingSweep, KeepsMomentumAndTakesEnergy) {
-  Layer L(1.2, 0.2, [](double x, double) { return 3.0 - 15.0 * x; });
+// Random velocities on a converging stream u0(x) that breaks: the model's term keeps the fluid's momentum and
+// takes kinetic energy.
+void expect_momentum_kept_and_energy_taken(BreakingStress stress, const std::function<double(double)>& u0) {
+  Layer L(1.2, 0.2, [&](double x, double) { return u0(x); });
   testing::LatticeBlock noise;
   noise.randomise(7);
   for (std::size_t i = 0; i < L.p.size(); ++i) {
     L.p.u[i] += noise.p.u[i % noise.p.size()];
     L.p.w[i] = noise.p.w[i % noise.p.size()];
   }
-  BreakingViscosity b = L.model();
+  BreakingViscosity b = L.model(stress);
   b.update(L.p, 0.0);
   ASSERT_GT(b.largest_viscosity(), 0.0);
   L.p.ax.assign(L.p.size(), 0.0);
@@ -197,6 +198,11 @@ TEST(BreakingSweep, KeepsMomentumAndTakesEnergy) {
   double power = 0.0;
   for (std::size_t i = 0; i < L.p.size(); ++i) power += L.p.mass * (L.p.u[i] * L.p.ax[i] + L.p.w[i] * L.p.az[i]);
   EXPECT_LT(power, 0.0);
+}
+
+// The pair terms are equal and opposite.
+TEST(BreakingSweep, KeepsMomentumAndTakesEnergy) {
+  expect_momentum_kept_and_energy_taken(BreakingStress::particle_viscosity, [](double x) { return 3.0 - 15.0 * x; });
 }
 
 // u = 1 - 20 x + 2 x^2 in a layer 0.1 m deep breaking all along (eta_t = d (20 - 4 x) over twice the
@@ -227,26 +233,10 @@ TEST(BreakingDepthIntegrated, TheTermOfAQuadraticFluxActsAlikeOverTheDepth) {
   EXPECT_GT(n, 120);
 }
 
-// Random velocities on a breaking stream: over the flume the depth-integrated term's fluxes cancel, so the
-// fluid keeps its momentum, and it takes kinetic energy from the converging flow.
+// Over the flume the depth-integrated term's stresses cancel.
 TEST(BreakingDepthIntegrated, KeepsMomentumAndTakesEnergy) {
-  Layer L(1.2, 0.2, [](double x, double) { return 3.0 - 15.0 * x + 4.0 * x * x; });
-  testing::LatticeBlock noise;
-  noise.randomise(7);
-  for (std::size_t i = 0; i < L.p.size(); ++i) {
-    L.p.u[i] += noise.p.u[i % noise.p.size()];
-    L.p.w[i] = noise.p.w[i % noise.p.size()];
-  }
-  BreakingViscosity b = L.model(BreakingStress::depth_integrated);
-  b.update(L.p, 0.0);
-  ASSERT_GT(b.largest_viscosity(), 0.0);
-  L.p.ax.assign(L.p.size(), 0.0);
-  L.p.az.assign(L.p.size(), 0.0);
-  b.add_to_rates(L.p, L.g);
-  testing::expect_momentum_kept(L.p);
-  double power = 0.0;
-  for (std::size_t i = 0; i < L.p.size(); ++i) power += L.p.mass * (L.p.u[i] * L.p.ax[i] + L.p.w[i] * L.p.az[i]);
-  EXPECT_LT(power, 0.0);
+  expect_momentum_kept_and_energy_taken(BreakingStress::depth_integrated,
+                                        [](double x) { return 3.0 - 15.0 * x + 4.0 * x * x; });
 }
 
 // Where no column breaks there is no term, whatever the flux does.
