@@ -112,7 +112,7 @@ void BreakingViscosity::depth_integrated_terms() {
   const auto stress = [&](std::size_t c) { return c >= n ? 0.0 : kennedy_2000_stress(nu_[c], -eta_t_[c]); };
   for (std::size_t c = 0; c < n; ++c) {
     const double before = c == 0 ? 0.0 : stress(c - 1), after = stress(c + 1);
-    term_[c] = depth_[c] > 0.0 && (before != 0.0 || after != 0.0)
+    term_[c] = depth_[c] > 0.0
                    ? kennedy_2000_breaking_term(before, after, std::max(depth_[c], min_depth_), 2.0 * p_.column_width)
                    : 0.0;
   }
